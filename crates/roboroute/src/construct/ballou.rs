@@ -1,0 +1,1 @@
+pub fn ballou() {} pub fn ballou_reference() {}

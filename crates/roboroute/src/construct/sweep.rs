@@ -1,0 +1,1 @@
+pub fn sweep(inst: &crate::model::Instance) -> crate::plan::Plan { let _ = inst; todo!() }

@@ -1,0 +1,305 @@
+//! The JSON mission format (documented in `docs/mission-format.md`): a depot, sites with task
+//! energy, robots each with its own capacity and limits, the travel-energy rate alpha of
+//! `f(d) = alpha * d`, and optionally a network of nodes and arcs (two-way, one-way, closed) on
+//! which distances are shortest paths (seed paper, Section 3, initialisation step iii).
+//!
+//! Unknown fields and wrong types are errors that name the field's path, e.g.
+//! `sites[2].task_energy: invalid type: string "a", expected f64`.
+
+use crate::error::{Error, Result};
+use crate::formats::Overrides;
+use crate::graph::{Arc, ArcStatus, Embedding, Network, dijkstra};
+use crate::model::{Convention, Distances, Excluded, Fleet, Id, Instance, Node, Point, Reason, Robot};
+use rayon::prelude::*;
+use serde::Deserialize;
+use std::collections::HashMap;
+use std::sync::Arc as Shared;
+
+/// An id: a JSON number or string.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(untagged)]
+pub enum IdSpec {
+    Num(u64),
+    Name(String),
+}
+
+impl From<&IdSpec> for Id {
+    fn from(s: &IdSpec) -> Id {
+        match s {
+            IdSpec::Num(n) => Id::Num(*n),
+            IdSpec::Name(s) => Id::Name(s.clone()),
+        }
+    }
+}
+
+/// The depot.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DepotSpec {
+    pub id: IdSpec,
+    pub x: Option<f64>,
+    pub y: Option<f64>,
+}
+
+/// A site with its task energy.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SiteSpec {
+    pub id: IdSpec,
+    pub x: Option<f64>,
+    pub y: Option<f64>,
+    #[serde(default)]
+    pub task_energy: f64,
+}
+
+/// A robot, or `count` identical robots.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotSpec {
+    pub id: Option<IdSpec>,
+    pub capacity: f64,
+    pub travel_energy_rate: Option<f64>,
+    #[serde(default)]
+    pub reserve: f64,
+    pub max_sites: Option<usize>,
+    pub max_distance: Option<f64>,
+    pub count: Option<usize>,
+}
+
+/// How an arc may be driven.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq)]
+#[serde(rename_all = "kebab-case")]
+pub enum StatusSpec {
+    TwoWay,
+    OneWay,
+    Closed,
+}
+
+/// A network node.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NodeSpec {
+    pub id: IdSpec,
+    pub x: f64,
+    pub y: f64,
+}
+
+/// An arc between two network nodes; the length defaults to the Euclidean one.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ArcSpec {
+    pub from: IdSpec,
+    pub to: IdSpec,
+    pub length: Option<f64>,
+    #[serde(default = "two_way")]
+    pub status: StatusSpec,
+}
+
+fn two_way() -> StatusSpec {
+    StatusSpec::TwoWay
+}
+
+/// A sparse network.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NetworkSpec {
+    pub nodes: Vec<NodeSpec>,
+    pub arcs: Vec<ArcSpec>,
+}
+
+/// The distance convention of a mission without a network.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq)]
+#[serde(rename_all = "lowercase")]
+pub enum ConventionSpec {
+    Exact,
+    Rounded,
+}
+
+/// A mission file.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Mission {
+    pub name: Option<String>,
+    pub depot: DepotSpec,
+    pub sites: Vec<SiteSpec>,
+    pub robots: Vec<RobotSpec>,
+    /// alpha for every robot that does not set its own (default 0).
+    pub travel_energy_rate: Option<f64>,
+    pub distance: Option<ConventionSpec>,
+    pub network: Option<NetworkSpec>,
+}
+
+/// Parses a mission; errors name the field's path and the line.
+pub fn parse(text: &str, file: &str) -> Result<Mission> {
+    let de = &mut serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        let at = if path == "." { String::new() } else { format!("{path}: ") };
+        Error::at(file, inner.line(), format!("{at}{inner}"))
+    })
+}
+
+fn finite(file: &str, what: String, v: f64) -> Result<f64> {
+    if v.is_finite() { Ok(v) } else { Err(Error::input(file, format!("{what} is not finite"))) }
+}
+
+fn nonneg(file: &str, what: String, v: f64) -> Result<f64> {
+    let v = finite(file, what.clone(), v)?;
+    if v < 0.0 { Err(Error::input(file, format!("{what} is negative ({v})"))) } else { Ok(v) }
+}
+
+impl Mission {
+    /// The robots, with `count` expanded and the overrides applied.
+    fn fleet(&self, file: &str, o: &Overrides) -> Result<Fleet> {
+        let alpha = nonneg(file, "travel_energy_rate".into(), self.travel_energy_rate.unwrap_or(0.0))?;
+        let mut robots = Vec::new();
+        for (k, r) in self.robots.iter().enumerate() {
+            let at = |f: &str| format!("robots[{k}].{f}");
+            let count = r.count.unwrap_or(1);
+            for c in 0..count {
+                let id = match (&r.id, count) {
+                    (Some(id), 1) => Id::from(id),
+                    (Some(id), _) => Id::Name(format!("{}-{}", Id::from(id), c + 1)),
+                    (None, _) => Id::Num(robots.len() as u64 + 1),
+                };
+                let mut robot = Robot {
+                    id,
+                    capacity: nonneg(file, at("capacity"), r.capacity)?,
+                    travel_energy_rate: nonneg(file, at("travel_energy_rate"), r.travel_energy_rate.unwrap_or(alpha))?,
+                    reserve: nonneg(file, at("reserve"), r.reserve)?,
+                    max_sites: r.max_sites,
+                    max_distance: r.max_distance.map(|d| nonneg(file, at("max_distance"), d)).transpose()?,
+                };
+                o.apply(&mut robot);
+                if robot.capacity <= 0.0 {
+                    return Err(Error::input(file, format!("{}: capacity must be positive", at("capacity"))));
+                }
+                robots.push(robot);
+            }
+        }
+        if robots.is_empty() {
+            return Err(Error::input(file, "robots: the mission has no robot"));
+        }
+        if let Some(m) = o.robots {
+            if m > robots.len() {
+                return Err(Error::input(file, format!("--robots {m}: the mission lists only {} robots", robots.len())));
+            }
+            robots.truncate(m);
+        }
+        Ok(Fleet::fixed(robots))
+    }
+
+    /// Builds the instance: positions, distances (Euclidean or shortest paths), fleet.
+    pub fn instance(&self, file: &str, _dir: Option<&std::path::Path>, o: &Overrides) -> Result<Instance> {
+        let fleet = self.fleet(file, o)?;
+        let depot_id = Id::from(&self.depot.id);
+        let mut seen: HashMap<Id, usize> = HashMap::new();
+        seen.insert(depot_id.clone(), usize::MAX);
+        for (k, s) in self.sites.iter().enumerate() {
+            let id = Id::from(&s.id);
+            if seen.insert(id.clone(), k).is_some() {
+                return Err(Error::input(file, format!("sites[{k}].id: `{id}` is used twice")));
+            }
+            nonneg(file, format!("sites[{k}].task_energy"), s.task_energy)?;
+        }
+        let name = self.name.clone().unwrap_or_else(|| file.rsplit('/').next().unwrap_or(file).to_string());
+        match &self.network {
+            None => {
+                let xy = |what: String, x: Option<f64>, y: Option<f64>| -> Result<Point> {
+                    match (x, y) {
+                        (Some(x), Some(y)) => Ok(Point::new(finite(file, format!("{what}.x"), x)?, finite(file, format!("{what}.y"), y)?)),
+                        _ => Err(Error::input(file, format!("{what}: x and y are needed when the mission has no network"))),
+                    }
+                };
+                let mut nodes = vec![Node { id: depot_id, pos: Some(xy("depot".into(), self.depot.x, self.depot.y)?), task_energy: 0.0 }];
+                for (k, s) in self.sites.iter().enumerate() {
+                    nodes.push(Node { id: Id::from(&s.id), pos: Some(xy(format!("sites[{k}]"), s.x, s.y)?), task_energy: s.task_energy });
+                }
+                let convention = match (o.distance, self.distance) {
+                    (Some(c), _) => c,
+                    (None, Some(ConventionSpec::Rounded)) => Convention::Rounded,
+                    _ => Convention::Exact,
+                };
+                let pos = nodes.iter().filter_map(|n| n.pos).collect();
+                Ok(Instance { name, nodes, fleet, dist: Distances::Euclidean { pos, convention }, excluded: Vec::new(), network: None })
+            }
+            Some(net) => {
+                let (network, index) = build_network(net, file)?;
+                let place = |what: String, id: &Id| -> Result<u32> {
+                    index.get(id).copied().ok_or_else(|| Error::input(file, format!("{what}: `{id}` is not a network node")))
+                };
+                let mut node_of = vec![place("depot.id".into(), &depot_id)?];
+                let mut nodes = vec![Node { id: depot_id, pos: Some(network.pos(node_of[0])), task_energy: 0.0 }];
+                for (k, s) in self.sites.iter().enumerate() {
+                    let id = Id::from(&s.id);
+                    let v = place(format!("sites[{k}].id"), &id)?;
+                    node_of.push(v);
+                    nodes.push(Node { id, pos: Some(network.pos(v)), task_energy: s.task_energy });
+                }
+                Ok(on_network(name, nodes, fleet, Shared::new(network), node_of))
+            }
+        }
+    }
+}
+
+fn build_network(net: &NetworkSpec, file: &str) -> Result<(Network, HashMap<Id, u32>)> {
+    let mut index = HashMap::new();
+    let mut ids = Vec::new();
+    let mut pos = Vec::new();
+    for (k, n) in net.nodes.iter().enumerate() {
+        let id = Id::from(&n.id);
+        if index.insert(id.clone(), k as u32).is_some() {
+            return Err(Error::input(file, format!("network.nodes[{k}].id: `{id}` is used twice")));
+        }
+        ids.push(id);
+        pos.push(Point::new(finite(file, format!("network.nodes[{k}].x"), n.x)?, finite(file, format!("network.nodes[{k}].y"), n.y)?));
+    }
+    let mut arcs = Vec::new();
+    for (k, a) in net.arcs.iter().enumerate() {
+        let end = |f: &str, id: &IdSpec| -> Result<u32> {
+            let id = Id::from(id);
+            index.get(&id).copied().ok_or_else(|| Error::input(file, format!("network.arcs[{k}].{f}: `{id}` is not a node")))
+        };
+        let (from, to) = (end("from", &a.from)?, end("to", &a.to)?);
+        let length = match a.length {
+            Some(l) => nonneg(file, format!("network.arcs[{k}].length"), l)?,
+            None => pos[from as usize].dist(&pos[to as usize]),
+        };
+        let status = match a.status {
+            StatusSpec::TwoWay => ArcStatus::TwoWay,
+            StatusSpec::OneWay => ArcStatus::OneWay,
+            StatusSpec::Closed => ArcStatus::Closed,
+        };
+        arcs.push(Arc { from, to, length, status });
+    }
+    Ok((Network::new(ids, pos, &arcs), index))
+}
+
+/// An instance whose distances are shortest paths on `network` between the instance nodes
+/// (`node_of[i]` is the network node of instance node `i`, the depot first). One Dijkstra per
+/// terminal, in parallel; sites that cannot be reached from the depot and back are excluded.
+pub fn on_network(name: String, nodes: Vec<Node>, fleet: Fleet, network: Shared<Network>, node_of: Vec<u32>) -> Instance {
+    let t = node_of.len();
+    let rows: Vec<Vec<f64>> = node_of
+        .par_iter()
+        .map(|&s| {
+            let sp = dijkstra(&network, s, None);
+            node_of.iter().map(|&v| sp.dist[v as usize]).collect()
+        })
+        .collect();
+    let d: Vec<f64> = rows.into_iter().flatten().collect();
+    let full = Instance {
+        name,
+        nodes,
+        fleet,
+        dist: Distances::Matrix { n: t, d },
+        excluded: Vec::<Excluded>::new(),
+        network: Some(Embedding { network, node_of }),
+    };
+    let unreachable: Vec<(usize, Reason)> = (1..t)
+        .filter(|&i| !(full.d(0, i).is_finite() && full.d(i, 0).is_finite()))
+        .map(|i| (i, Reason::Unreachable))
+        .collect();
+    full.without(&unreachable)
+}

@@ -1,0 +1,144 @@
+//! Crossings between robots' routes: the number of pairs of segments of different robots that
+//! meet, where meeting only at the depot does not count.
+//!
+//! Two segments cross when they share any point (a proper crossing, a site lying on another
+//! robot's segment, or collinear overlap), unless the only shared point is the depot. Candidate
+//! pairs come from a sweep over the segments' x-extents, which keeps the count near-linear for
+//! plans of thousands of sites.
+//!
+//! ```
+//! use roboroute::geometry::count_crossings;
+//! use roboroute::model::Point;
+//! let p = |x, y| Point::new(x, y);
+//! let depot = p(0.0, 0.0);
+//! // Two triangles that share only the depot: no crossing.
+//! let a = vec![depot, p(1.0, 1.0), p(2.0, 0.0), depot];
+//! let b = vec![depot, p(-1.0, 1.0), p(-2.0, 0.0), depot];
+//! assert_eq!(count_crossings(depot, &[a.clone(), b]), 0);
+//! // One that cuts through the first: its segment (1,0)-(1,2) meets two of a's segments.
+//! let c = vec![depot, p(1.0, 2.0), p(1.0, 0.1), depot];
+//! assert_eq!(count_crossings(depot, &[a, c]), 2);
+//! ```
+
+use crate::model::Point;
+
+fn orient(a: Point, b: Point, c: Point) -> f64 {
+    (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)
+}
+
+fn on_segment(a: Point, b: Point, p: Point) -> bool {
+    p.x >= a.x.min(b.x) && p.x <= a.x.max(b.x) && p.y >= a.y.min(b.y) && p.y <= a.y.max(b.y)
+}
+
+/// Whether closed segments `a-b` and `c-d` share a point other than `depot`.
+pub fn segments_cross(a: Point, b: Point, c: Point, d: Point, depot: Point) -> bool {
+    let (o1, o2, o3, o4) = (orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b));
+    let proper = ((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0))
+        && ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0));
+    if proper {
+        return true;
+    }
+    // Touching or collinear cases: collect the shared endpoints.
+    let mut touch: Vec<Point> = Vec::new();
+    if o1 == 0.0 && on_segment(a, b, c) {
+        touch.push(c);
+    }
+    if o2 == 0.0 && on_segment(a, b, d) {
+        touch.push(d);
+    }
+    if o3 == 0.0 && on_segment(c, d, a) {
+        touch.push(a);
+    }
+    if o4 == 0.0 && on_segment(c, d, b) {
+        touch.push(b);
+    }
+    touch.iter().any(|&p| p != depot)
+}
+
+/// Number of pairs of segments from different routes that cross; each route is a polyline of
+/// points (the depot at both ends for a plain route, every map point for an expanded path).
+pub fn count_crossings(depot: Point, routes: &[Vec<Point>]) -> usize {
+    struct Seg {
+        route: usize,
+        a: Point,
+        b: Point,
+        xmin: f64,
+        xmax: f64,
+    }
+    let mut segs: Vec<Seg> = Vec::new();
+    for (r, pts) in routes.iter().enumerate() {
+        for w in pts.windows(2) {
+            if w[0] == w[1] {
+                continue;
+            }
+            segs.push(Seg { route: r, a: w[0], b: w[1], xmin: w[0].x.min(w[1].x), xmax: w[0].x.max(w[1].x) });
+        }
+    }
+    segs.sort_by(|s, t| s.xmin.total_cmp(&t.xmin));
+    let mut active: Vec<usize> = Vec::new();
+    let mut count = 0;
+    for i in 0..segs.len() {
+        let s = &segs[i];
+        active.retain(|&j| segs[j].xmax >= s.xmin);
+        for &j in &active {
+            let t = &segs[j];
+            if t.route == s.route {
+                continue;
+            }
+            let (ymin_s, ymax_s) = (s.a.y.min(s.b.y), s.a.y.max(s.b.y));
+            if t.a.y.max(t.b.y) < ymin_s || t.a.y.min(t.b.y) > ymax_s {
+                continue;
+            }
+            if segments_cross(s.a, s.b, t.a, t.b, depot) {
+                count += 1;
+            }
+        }
+        active.push(i);
+    }
+    count
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point {
+        Point::new(x, y)
+    }
+
+    #[test]
+    fn meeting_at_the_depot_is_not_a_crossing() {
+        let o = p(0.0, 0.0);
+        assert!(!segments_cross(o, p(1.0, 0.0), o, p(0.0, 1.0), o));
+        // Collinear overlap beyond the depot is.
+        assert!(segments_cross(o, p(2.0, 0.0), o, p(1.0, 0.0), o));
+    }
+
+    #[test]
+    fn a_site_on_another_robots_segment_counts() {
+        let o = p(9.0, 9.0);
+        assert!(segments_cross(p(0.0, 0.0), p(2.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), o));
+    }
+
+    #[test]
+    fn sweep_equals_all_pairs() {
+        let o = p(0.0, 0.0);
+        let routes = vec![
+            vec![o, p(3.0, 1.0), p(1.0, 4.0), o],
+            vec![o, p(4.0, 3.0), p(-1.0, 2.0), o],
+            vec![o, p(-3.0, -1.0), p(2.0, -2.0), o],
+        ];
+        let mut brute = 0;
+        for r in 0..routes.len() {
+            for s in r + 1..routes.len() {
+                for a in routes[r].windows(2) {
+                    for b in routes[s].windows(2) {
+                        brute += segments_cross(a[0], a[1], b[0], b[1], o) as usize;
+                    }
+                }
+            }
+        }
+        assert_eq!(count_crossings(o, &routes), brute);
+        assert!(brute > 0);
+    }
+}

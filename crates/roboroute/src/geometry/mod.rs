@@ -1,0 +1,27 @@
+//! Plane geometry for plans: polar angles around the depot (the sweep) and crossings between the
+//! routes of different robots (the seed paper's non-intersecting routes).
+
+mod crossing;
+
+pub use crossing::{count_crossings, segments_cross};
+
+use crate::model::Point;
+
+/// Polar angle of `p` around `origin`, counter-clockwise from the +x axis (y up), in `[0, 2 pi)`.
+pub fn polar_angle(origin: Point, p: Point) -> f64 {
+    let a = (p.y - origin.y).atan2(p.x - origin.x);
+    if a < 0.0 { a + std::f64::consts::TAU } else { a }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn angles_run_counter_clockwise_from_east() {
+        let o = Point::new(1.0, 1.0);
+        assert_eq!(polar_angle(o, Point::new(2.0, 1.0)), 0.0);
+        assert!((polar_angle(o, Point::new(1.0, 2.0)) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        assert!((polar_angle(o, Point::new(1.0, 0.0)) - 1.5 * std::f64::consts::PI).abs() < 1e-12);
+    }
+}

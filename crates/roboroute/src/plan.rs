@@ -1,0 +1,152 @@
+//! Plans and their measures.
+//!
+//! A `Plan` is what a method returns: for each used robot the sites in visiting order (node
+//! indices of the instance, depot excluded), and the sites left unassigned with a reason.
+//! `Report` measures a plan on its instance (distances, energies, totals, crossings, the network
+//! paths behind each leg) and is what the formats write. The checker (`check`) does not use this
+//! module: it recomputes everything itself.
+
+use crate::geometry::count_crossings;
+use crate::model::{Excluded, Id, Instance, Point, Reason, Robot};
+
+/// One robot's route: the robot's index in the fleet and the sites in visiting order.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Route {
+    pub robot: usize,
+    pub sites: Vec<usize>,
+}
+
+/// Routes and unassigned sites (node indices of the instance).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Plan {
+    pub routes: Vec<Route>,
+    pub unassigned: Vec<(usize, Reason)>,
+}
+
+impl Plan {
+    /// A plan that gives route `k` of `routes` to robot `k`, dropping empty routes.
+    pub fn from_routes(routes: Vec<Vec<usize>>) -> Plan {
+        Plan {
+            routes: routes
+                .into_iter()
+                .enumerate()
+                .filter(|(_, r)| !r.is_empty())
+                .map(|(robot, sites)| Route { robot, sites })
+                .collect(),
+            unassigned: Vec::new(),
+        }
+    }
+}
+
+/// The measures of one route.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RouteReport {
+    pub robot: Robot,
+    pub robot_index: usize,
+    pub sites: Vec<usize>,
+    pub distance: f64,
+    pub task_energy: f64,
+    pub travel_energy: f64,
+    pub energy: f64,
+    /// On a network: the network nodes driven between consecutive stops, one list per leg
+    /// (depot to first site, ..., last site to depot), both ends included.
+    pub legs: Option<Vec<Vec<u32>>>,
+}
+
+/// A plan measured on its instance.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Report {
+    pub feasible: bool,
+    pub total_distance: f64,
+    pub total_energy: f64,
+    pub max_route_distance: f64,
+    /// `None` when the instance has no coordinates.
+    pub crossings: Option<usize>,
+    pub unassigned: Vec<Excluded>,
+    pub routes: Vec<RouteReport>,
+}
+
+impl Report {
+    /// Measures `plan` on `inst`.
+    pub fn new(inst: &Instance, plan: &Plan) -> Report {
+        let mut routes = Vec::new();
+        let mut feasible = plan.unassigned.is_empty() && inst.excluded.is_empty();
+        for r in plan.routes.iter().filter(|r| !r.sites.is_empty()) {
+            let Some(robot) = inst.fleet.robot(r.robot) else {
+                feasible = false;
+                continue;
+            };
+            let distance = inst.route_distance(&r.sites);
+            let task_energy = inst.route_task(&r.sites);
+            let travel_energy = robot.travel_energy_rate * distance;
+            feasible &= robot.fits(r.sites.len(), task_energy, distance);
+            let legs = inst.network.as_ref().map(|e| {
+                let stops: Vec<usize> =
+                    std::iter::once(0).chain(r.sites.iter().copied()).chain([0]).collect();
+                stops.windows(2).map(|w| e.leg(w[0], w[1]).unwrap_or_default()).collect()
+            });
+            routes.push(RouteReport {
+                robot_index: r.robot,
+                sites: r.sites.clone(),
+                distance,
+                task_energy,
+                travel_energy,
+                energy: task_energy + travel_energy,
+                robot,
+                legs,
+            });
+        }
+        let crossings = polylines(inst, &routes).map(|(depot, lines)| count_crossings(depot, &lines));
+        let mut unassigned = inst.excluded.clone();
+        unassigned.extend(plan.unassigned.iter().map(|(i, reason)| Excluded {
+            id: inst.nodes[*i].id.clone(),
+            reason: reason.clone(),
+        }));
+        Report {
+            feasible,
+            total_distance: routes.iter().map(|r| r.distance).sum(),
+            total_energy: routes.iter().map(|r| r.energy).sum(),
+            max_route_distance: routes.iter().map(|r| r.distance).fold(0.0, f64::max),
+            crossings,
+            unassigned,
+            routes,
+        }
+    }
+
+    /// Ids of the sites of route `k` as the input spells them.
+    pub fn site_ids<'a>(&'a self, inst: &'a Instance, k: usize) -> impl Iterator<Item = &'a Id> {
+        self.routes[k].sites.iter().map(move |&s| &inst.nodes[s].id)
+    }
+}
+
+/// The depot's position and each route's polyline (expanded on a network), when positions exist.
+fn polylines(inst: &Instance, routes: &[RouteReport]) -> Option<(Point, Vec<Vec<Point>>)> {
+    if let Some(e) = &inst.network {
+        let depot = e.network.pos(e.node_of[0]);
+        let lines = routes
+            .iter()
+            .map(|r| {
+                let mut pts: Vec<Point> = Vec::new();
+                for leg in r.legs.iter().flatten() {
+                    for &v in leg {
+                        let p = e.network.pos(v);
+                        if pts.last() != Some(&p) {
+                            pts.push(p);
+                        }
+                    }
+                }
+                pts
+            })
+            .collect();
+        return Some((depot, lines));
+    }
+    if !inst.has_positions() {
+        return None;
+    }
+    let pos = |i: usize| inst.nodes[i].pos.unwrap_or(Point::new(0.0, 0.0));
+    let lines = routes
+        .iter()
+        .map(|r| std::iter::once(0).chain(r.sites.iter().copied()).chain([0]).map(pos).collect())
+        .collect();
+    Some((pos(0), lines))
+}

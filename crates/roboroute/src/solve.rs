@@ -1,0 +1,142 @@
+//! The planner's entry point: screens out sites no robot can serve, runs the chosen method on the
+//! rest, and maps the plan back to the instance.
+
+use crate::construct;
+use crate::model::{Instance, Reason};
+use crate::plan::Plan;
+use crate::search;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+use std::time::Duration;
+
+pub use search::{Crossings, Objective, Status};
+
+/// A planning method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// The seed paper's sweep + Ballou insertion savings, exactly (`construct::paper`).
+    Paper,
+    /// Gillett-Miller sweep clustering, then a good tour per cluster (`construct::sweep`).
+    Sweep,
+    /// Clarke-Wright parallel savings (`construct::savings`).
+    Savings,
+    /// The improvement search (`search`), started from the best construction.
+    Best,
+}
+
+/// What to plan and how.
+#[derive(Clone, Debug)]
+pub struct Options {
+    pub method: Method,
+    /// Seed of every random choice; the same seed and iteration limit give the same plan.
+    pub seed: u64,
+    /// Stop the search after this long (with the best plan so far).
+    pub time_limit: Option<Duration>,
+    /// Stop the search after this many iterations.
+    pub iterations: Option<u64>,
+    pub crossings: Crossings,
+    pub objective: Objective,
+    /// A plan to start the search from.
+    pub initial: Option<Plan>,
+    /// Set to `true` to stop the search early (it returns the best plan so far).
+    pub stop: Option<Arc<AtomicBool>>,
+}
+
+impl Options {
+    /// Defaults for `method`: seed 1, no limits, crossings avoided, energy objective.
+    pub fn method(method: Method) -> Self {
+        Options {
+            method,
+            seed: 1,
+            time_limit: None,
+            iterations: None,
+            crossings: Crossings::Avoid,
+            objective: Objective::Energy,
+            initial: None,
+            stop: None,
+        }
+    }
+}
+
+/// Plans `inst` with `opts`.
+pub fn solve(inst: &Instance, opts: &Options) -> crate::Result<Plan> {
+    solve_observed(inst, opts, &mut |_| {})
+}
+
+/// Plans `inst` with `opts`, telling `observer` how a long search is going.
+pub fn solve_observed(
+    inst: &Instance,
+    opts: &Options,
+    observer: &mut dyn FnMut(&Status),
+) -> crate::Result<Plan> {
+    let (screened, dropped) = screen(inst);
+    let keep: Vec<usize> = {
+        let mut gone = vec![false; inst.nodes.len()];
+        dropped.iter().for_each(|(i, _)| gone[*i] = true);
+        (0..inst.nodes.len()).filter(|&i| !gone[i]).collect()
+    };
+    let sub = inst.without(&dropped);
+    let mut plan = if sub.n_sites() == 0 {
+        Plan::default()
+    } else {
+        match opts.method {
+            Method::Paper => construct::paper(&sub),
+            Method::Sweep => construct::sweep(&sub),
+            Method::Savings => construct::savings(&sub),
+            Method::Best => {
+                let params = search::Params {
+                    seed: opts.seed,
+                    time_limit: opts.time_limit,
+                    iterations: opts.iterations,
+                    crossings: opts.crossings,
+                    objective: opts.objective,
+                    stop: opts.stop.clone(),
+                };
+                let initial = opts.initial.as_ref().map(|p| restrict(p, &keep));
+                search::run(&sub, &params, initial.as_ref(), observer)
+            }
+        }
+    };
+    for r in &mut plan.routes {
+        r.sites.iter_mut().for_each(|s| *s = keep[*s]);
+    }
+    plan.unassigned.iter_mut().for_each(|(s, _)| *s = keep[*s]);
+    plan.unassigned.extend(screened.into_iter().zip(dropped).map(|(_, d)| d));
+    plan.unassigned.sort_by_key(|(s, _)| *s);
+    Ok(plan)
+}
+
+/// Sites that no robot can serve even alone on a route, with the limit that stops the first
+/// robot; returned twice for convenience (indices, and index with reason).
+fn screen(inst: &Instance) -> (Vec<usize>, Vec<(usize, Reason)>) {
+    let robots = inst.fleet.listed();
+    let mut out = Vec::new();
+    for i in 1..inst.nodes.len() {
+        let (task, dist) = (inst.task(i), inst.d(0, i) + inst.d(i, 0));
+        if robots.iter().any(|r| r.fits(1, task, dist)) {
+            continue;
+        }
+        let why = robots
+            .first()
+            .and_then(|r| r.broken(1, task, dist))
+            .map(|b| b.to_string())
+            .unwrap_or_else(|| "the fleet is empty".into());
+        out.push((i, Reason::NoRobotCanServe(why)));
+    }
+    (out.iter().map(|(i, _)| *i).collect(), out)
+}
+
+/// `plan` (on the full instance) restricted to the kept nodes, re-indexed.
+fn restrict(plan: &Plan, keep: &[usize]) -> Plan {
+    let mut pos = std::collections::HashMap::new();
+    keep.iter().enumerate().for_each(|(k, &i)| {
+        pos.insert(i, k);
+    });
+    let mut out = plan.clone();
+    for r in &mut out.routes {
+        r.sites = r.sites.iter().filter_map(|s| pos.get(s).copied()).collect();
+    }
+    out.routes.retain(|r| !r.sites.is_empty());
+    out.unassigned.clear();
+    out
+}
