@@ -1,0 +1,524 @@
+//! Small fixtures, one or more per kind of violation, and round trips through the plan writers.
+
+use super::*;
+use crate::formats::{Overrides, load_text, plan_json, sol};
+use crate::model::{Distances, Fleet, Node};
+use crate::plan::{Plan, Report};
+
+/// Four sites on a square around the depot, demand 1 each, capacity 3.
+const VRP: &str = "NAME : sq\nDIMENSION : 5\nEDGE_WEIGHT_TYPE : EUC_2D\nCAPACITY : 3\nNODE_COORD_SECTION\n\
+    1 0 0\n2 10 0\n3 10 10\n4 -10 10\n5 -10 0\nDEMAND_SECTION\n1 0\n2 1\n3 1\n4 1\n5 1\nDEPOT_SECTION\n1\n-1\nEOF\n";
+
+/// Two robots of different capacity and limits, three sites.
+const MISSION: &str = r#"{"name": "m", "depot": {"id": "D", "x": 0, "y": 0},
+  "sites": [{"id": "a", "x": 3, "y": 4, "task_energy": 5},
+            {"id": "b", "x": -3, "y": 4, "task_energy": 5},
+            {"id": "c", "x": 0, "y": -5, "task_energy": 5}],
+  "travel_energy_rate": 1,
+  "robots": [{"id": "r1", "capacity": 40, "reserve": 10, "max_sites": 2},
+             {"id": "r2", "capacity": 100, "max_distance": 12}]}"#;
+
+/// A network: a one-way arc from a to b, and a node u that no arc reaches.
+const NETWORK: &str = r#"{"depot": {"id": "D"},
+  "sites": [{"id": "a", "task_energy": 1}, {"id": "b", "task_energy": 1}, {"id": "c", "task_energy": 1},
+            {"id": "u", "task_energy": 1}],
+  "robots": [{"id": 1, "capacity": 100}, {"id": 2, "capacity": 100}],
+  "network": {"nodes": [{"id": "D", "x": 0, "y": 0}, {"id": "m", "x": 5, "y": 0}, {"id": "a", "x": 10, "y": 0},
+                        {"id": "b", "x": 10, "y": 10}, {"id": "c", "x": 0, "y": 10}, {"id": "u", "x": 50, "y": 50}],
+              "arcs": [{"from": "D", "to": "m"}, {"from": "m", "to": "a"},
+                       {"from": "a", "to": "b", "status": "one-way"},
+                       {"from": "b", "to": "c"}, {"from": "c", "to": "D"}]}}"#;
+
+fn load(text: &str, file: &str) -> Instance {
+    load_text(text, file, None, &Overrides::default()).unwrap()
+}
+
+fn sol_check(inst: &Instance, text: &str) -> CheckReport {
+    check(inst, &sol::read(text, "p.sol").unwrap())
+}
+
+fn json_check(inst: &Instance, text: &str) -> CheckReport {
+    check(inst, &plan_json::read(text, "p.json").unwrap())
+}
+
+fn report_of(inst: &Instance, plan: &Plan) -> Report {
+    Report::new(inst, plan)
+}
+
+fn texts(r: &CheckReport) -> Vec<String> {
+    r.violations.iter().map(|v| v.to_string()).collect()
+}
+
+#[test]
+fn a_good_sol_is_valid_and_complete() {
+    let inst = load(VRP, "sq.vrp");
+    let r = sol_check(&inst, "Route #1: 1 2\nRoute #2: 3 4\nCost 68\n");
+    assert!(r.is_complete(), "{:?}", texts(&r));
+    assert_eq!(r.total_distance, 68.0); // 10 + 10 + 14, twice
+    assert_eq!(r.crossings, Some(0));
+    assert!(r.feasible);
+}
+
+#[test]
+fn visited_twice_missing_and_unknown_sites() {
+    let inst = load(VRP, "sq.vrp");
+    let r = sol_check(&inst, "Route #1: 1 2\nRoute #2: 2 4 9\n");
+    assert_eq!(r.violations.len(), 3, "{:?}", texts(&r));
+    assert!(matches!(
+        &r.violations[0],
+        Violation::UnknownSite {
+            site: Id::Num(9),
+            ..
+        }
+    ));
+    assert!(
+        matches!(&r.violations[1], Violation::VisitedTwice { site: Id::Num(2), routes } if routes.len() == 2)
+    );
+    assert_eq!(r.violations[2], Violation::Missing { site: Id::Num(3) });
+    assert_eq!(
+        texts(&r)[1],
+        "site 2 is visited 2 times (line 1 (Route #1), line 2 (Route #2))"
+    );
+    assert!(!r.feasible);
+}
+
+#[test]
+fn the_depot_inside_a_route() {
+    let inst = load(VRP, "sq.vrp");
+    let r = sol_check(&inst, "Route #1: 1 0 2\nRoute #2: 3 4\n");
+    assert_eq!(
+        r.violations,
+        vec![Violation::DepotInRoute {
+            route: "line 1 (Route #1)".into()
+        }]
+    );
+}
+
+#[test]
+fn cost_line_against_the_routes() {
+    let inst = load(VRP, "sq.vrp");
+    let r = sol_check(&inst, "Route #1: 1 2\nRoute #2: 3 4\nCost 67\n");
+    assert_eq!(
+        r.violations,
+        vec![Violation::CostMismatch {
+            claimed: 67.0,
+            actual: 68.0
+        }]
+    );
+    assert_eq!(
+        texts(&r)[0],
+        "Cost: the plan says 67 but its routes cost 68"
+    );
+    // Exact distances: a cost written with two decimals agrees to its last decimal.
+    let exact = load_text(
+        VRP,
+        "sq.vrp",
+        None,
+        &Overrides {
+            distance: Some(crate::model::Convention::Exact),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(sol_check(&exact, "Route #1: 1 2\nRoute #2: 3 4\nCost 68.28\n").is_valid());
+    assert!(!sol_check(&exact, "Route #1: 1 2\nRoute #2: 3 4\nCost 68.30\n").is_valid());
+}
+
+#[test]
+fn capacity_and_fleet_size() {
+    let inst = load(VRP, "sq.vrp");
+    let r = sol_check(&inst, "Route #1: 1 2 3 4\n");
+    assert_eq!(
+        texts(&r),
+        vec!["line 1 (Route #1): robot 1 breaks its energy: spends 4, above its capacity 3"]
+    );
+    let fixed = load_text(
+        VRP,
+        "sq.vrp",
+        None,
+        &Overrides {
+            robots: Some(1),
+            capacity: Some(9.0),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let r = sol_check(&fixed, "Route #1: 1 2\nRoute #2: 3 4\n");
+    assert_eq!(
+        r.violations,
+        vec![Violation::TooManyRoutes {
+            routes: 2,
+            robots: 1
+        }]
+    );
+    // An unlimited fleet takes any number of routes.
+    assert!(
+        sol_check(
+            &inst,
+            "Route #1: 1\nRoute #2: 2\nRoute #3: 3\nRoute #4: 4\n"
+        )
+        .is_valid()
+    );
+}
+
+#[test]
+fn every_limit_is_named_with_its_robot() {
+    let inst = load(MISSION, "m.json");
+    // r1: three sites (max 2), energy 15 + 20 = 35 > 40 - 10; r2 unused.
+    let r = json_check(
+        &inst,
+        r#"{"routes": [{"robot": "r1", "sites": ["a", "b", "c"]}]}"#,
+    );
+    let t = texts(&r);
+    assert_eq!(t.len(), 2, "{t:?}");
+    assert!(
+        t[0].contains("robot r1 breaks its energy") && t[0].contains("capacity 40 less reserve 10"),
+        "{t:?}"
+    );
+    assert_eq!(
+        t[1],
+        "routes[0]: robot r1 breaks its max_sites: visits 3 sites, more than 2"
+    );
+    // r2 may drive at most 12: a and b cost 5 + 6 + 5 = 16.
+    let r = json_check(
+        &inst,
+        r#"{"routes": [{"robot": "r1", "sites": ["c"]}, {"robot": "r2", "sites": ["a", "b"]}]}"#,
+    );
+    assert!(
+        matches!(&r.violations[..], [Violation::LimitBroken { robot: Id::Name(n), limit: Limit::Distance { .. }, .. }] if n == "r2")
+    );
+}
+
+#[test]
+fn robots_unknown_reused_or_taken_in_order() {
+    let inst = load(MISSION, "m.json");
+    let r = json_check(
+        &inst,
+        r#"{"routes": [{"robot": "r9", "sites": ["a"]}, {"robot": "r2", "sites": ["b"]}, {"robot": "r2", "sites": ["c"]}]}"#,
+    );
+    let t = texts(&r);
+    assert!(
+        t.contains(&"robot r2 drives 2 routes (routes[1], routes[2])".to_string()),
+        "{t:?}"
+    );
+    assert!(
+        t.contains(&"routes[0]: robot r9 is not in the fleet".to_string()),
+        "{t:?}"
+    );
+    assert!(
+        t.contains(&"3 routes but the fleet has only 2 robots".to_string()),
+        "{t:?}"
+    );
+    // Unnamed routes take the robots no route names, in fleet order.
+    let r = json_check(
+        &inst,
+        r#"{"routes": [{"sites": ["a", "b"]}, {"robot": "r1", "sites": ["c"]}]}"#,
+    );
+    assert_eq!(
+        r.routes[0].robot.as_ref().map(|x| x.id.clone()),
+        Some(Id::Name("r2".into()))
+    );
+    assert!(matches!(
+        &r.violations[..],
+        [Violation::LimitBroken {
+            limit: Limit::Distance { .. },
+            ..
+        }]
+    ));
+}
+
+#[test]
+fn unassigned_sites_make_a_plan_incomplete_not_wrong() {
+    let inst = load(MISSION, "m.json");
+    let r = json_check(
+        &inst,
+        r#"{"routes": [{"robot": "r2", "sites": ["c"]}], "unassigned": [{"site": "a", "reason": "x"}, "b"]}"#,
+    );
+    assert!(
+        r.is_valid() && !r.is_complete() && !r.feasible,
+        "{:?}",
+        texts(&r)
+    );
+    assert_eq!(r.unassigned.len(), 2);
+    let r = json_check(
+        &inst,
+        r#"{"routes": [{"robot": "r2", "sites": ["c"]}, {"robot": "r1", "sites": ["a", "b"]}],
+        "unassigned": [{"site": "a", "reason": "x"}, {"site": "zz", "reason": "y"}, {"site": "D", "reason": "y"}]}"#,
+    );
+    let t = texts(&r);
+    assert_eq!(
+        t,
+        vec![
+            "site a is listed unassigned but visited on routes[1]",
+            "unassigned: zz is not a site of the instance",
+            "unassigned: D is not a site of the instance",
+        ]
+    );
+    let r = json_check(
+        &inst,
+        r#"{"routes": [{"robot": "r2", "sites": ["c"]}], "unassigned": ["a", "a", "b"]}"#,
+    );
+    assert_eq!(
+        r.violations,
+        vec![Violation::UnassignedTwice {
+            site: Id::Name("a".into())
+        }]
+    );
+}
+
+#[test]
+fn stated_figures_are_recomputed() {
+    let inst = load(MISSION, "m.json");
+    let plan = r#"{"feasible": true, "total_distance": 30, "total_energy": 45.5, "max_route_distance": 10,
+        "crossings": 1, "robots_used": 2,
+        "routes": [{"robot": "r2", "sites": ["a"], "distance": 10, "task_energy": 5, "travel_energy": 10, "energy": 15, "capacity": 100},
+                   {"robot": "r1", "sites": ["b", "c"], "distance": 20.0000001, "energy": 1, "capacity": 99}]}"#;
+    let r = json_check(&inst, plan);
+    let t = texts(&r);
+    // b-c is sqrt(90), so r1 drives 5 + 9.4868 + 5 and spends 10 + that; nothing crosses.
+    let d2 = 10.0 + 90f64.sqrt();
+    assert!(
+        t.contains(&format!(
+            "routes[1].energy: the plan says 1, recomputed {}",
+            10.0 + d2
+        )),
+        "{t:?}"
+    );
+    assert!(
+        t.contains(&format!(
+            "routes[1].distance: the plan says 20.0000001, recomputed {d2}"
+        )),
+        "{t:?}"
+    );
+    assert!(
+        t.contains(&"routes[1].capacity: the plan says 99, recomputed 40".to_string()),
+        "{t:?}"
+    );
+    assert!(
+        t.contains(&format!(
+            "total_distance: the plan says 30, recomputed {}",
+            10.0 + d2
+        )),
+        "{t:?}"
+    );
+    assert!(
+        t.contains(&format!(
+            "max_route_distance: the plan says 10, recomputed {d2}"
+        )),
+        "{t:?}"
+    );
+    assert!(
+        t.contains(&"crossings: the plan says 1, recomputed 0".to_string()),
+        "{t:?}"
+    );
+    assert!(
+        t.iter()
+            .any(|x| x.starts_with("total_energy: the plan says 45.5")),
+        "{t:?}"
+    );
+    assert_eq!(t.len(), 7, "{t:?}");
+    assert!(r.feasible);
+    // Within the relative tolerance of 1e-6 a figure agrees.
+    let close = format!(
+        r#"{{"total_distance": {}, "routes": [{{"robot": "r2", "sites": ["a"]}}, {{"robot": "r1", "sites": ["b", "c"]}}]}}"#,
+        (10.0 + d2) * (1.0 + 1e-7)
+    );
+    assert!(json_check(&inst, &close).is_valid());
+}
+
+#[test]
+fn crossings_are_counted_and_null_without_coordinates() {
+    let inst = load(VRP, "sq.vrp");
+    // 1 -> 3 and 2 -> 4 are the square's diagonals from (10,0) to (-10,10)... they cross.
+    let r = sol_check(&inst, "Route #1: 1 3\nRoute #2: 2 4\n");
+    assert!(r.crossings.unwrap() > 0);
+    let r = json_check(
+        &inst,
+        r#"{"crossings": 0, "routes": [{"sites": [2, 4]}, {"sites": [3, 5]}]}"#,
+    );
+    assert!(
+        matches!(&r.violations[..], [Violation::Mismatch { what, .. }] if what == "crossings"),
+        "{:?}",
+        texts(&r)
+    );
+    // Without coordinates, crossings are null.
+    let mut blind = inst.clone();
+    blind.nodes.iter_mut().for_each(|n| n.pos = None);
+    let r = json_check(
+        &blind,
+        r#"{"crossings": null, "routes": [{"sites": [2, 3]}, {"sites": [4, 5]}]}"#,
+    );
+    assert!(r.is_valid() && r.crossings.is_none(), "{:?}", texts(&r));
+    let r = json_check(
+        &blind,
+        r#"{"crossings": 0, "routes": [{"sites": [2, 3]}, {"sites": [4, 5]}]}"#,
+    );
+    assert_eq!(
+        texts(&r),
+        vec!["crossings: the plan says 0, recomputed null"]
+    );
+}
+
+#[test]
+fn no_path_between_stops() {
+    let nodes = (0..3)
+        .map(|i| Node {
+            id: Id::Num(i),
+            pos: None,
+            task_energy: 1.0,
+        })
+        .collect();
+    let inf = f64::INFINITY;
+    let inst = Instance {
+        name: "x".into(),
+        nodes,
+        fleet: Fleet::unlimited(Robot::new(Id::Num(1), 10.0, 0.0)),
+        dist: Distances::Matrix {
+            n: 3,
+            d: vec![0., 1., 1., 1., 0., inf, 1., 1., 0.],
+        },
+        excluded: Vec::new(),
+        network: None,
+    };
+    let r = sol_check(&inst, "Route #1: 1 2\n");
+    assert_eq!(
+        texts(&r),
+        vec!["line 1 (Route #1): no path from site 1 to site 2"]
+    );
+    assert!(sol_check(&inst, "Route #1: 2 1\n").is_valid());
+}
+
+#[test]
+fn network_plans_round_trip_and_paths_are_checked() {
+    let inst = load(NETWORK, "n.json");
+    assert_eq!(inst.n_sites(), 3); // u is unreachable
+    let report = Report::new(&inst, &Plan::from_routes(vec![vec![1, 2, 3]]));
+    let text = plan_json::write(&inst, &report, "test");
+    let r = json_check(&inst, &text);
+    assert!(r.is_valid(), "{:?}", texts(&r));
+    assert_eq!(
+        r.unassigned,
+        vec![(Id::Name("u".into()), "unreachable".into())]
+    );
+    assert_eq!(
+        (r.total_distance, r.shared_nodes, r.crossings),
+        (40.0, Some(0), Some(0))
+    );
+    let route = |sites: &str, path: &str| {
+        format!(
+            r#"{{"routes": [{{"sites": [{sites}], "path": [{path}], "path_length": 40}}], "unassigned": ["u"]}}"#
+        )
+    };
+    let bad = [
+        (
+            route(r#""a", "b", "c""#, r#""m", "a", "b", "c", "D""#),
+            "does not start and end at the depot's node D",
+        ),
+        (
+            route(r#""a", "b", "c""#, r#""D", "a", "b", "c", "D""#),
+            "no arc from D to a",
+        ),
+        (
+            route(r#""a", "b", "c""#, r#""D", "m", "a", "b", "c", "q""#),
+            "node q is not in the network",
+        ),
+        (
+            route(r#""a", "c""#, r#""D", "m", "a", "b", "D""#),
+            "no arc from b to D",
+        ),
+        (
+            route(r#""c", "a""#, r#""D", "m", "a", "b", "c", "D""#),
+            "does not pass through node a of the route's sites in order",
+        ),
+    ];
+    for (plan, problem) in bad {
+        let r = json_check(&inst, &plan);
+        assert!(
+            texts(&r).contains(&format!("routes[0]: path: {problem}")),
+            "{plan}: {:?}",
+            texts(&r)
+        );
+    }
+    // A valid path longer than the route's distance.
+    let long = route(
+        r#""a", "b", "c""#,
+        r#""D", "m", "a", "b", "c", "D", "c", "D""#,
+    );
+    let t = texts(&json_check(&inst, &long));
+    assert!(
+        t.contains(&"routes[0].path_length: the plan says 40, recomputed 60".to_string()),
+        "{t:?}"
+    );
+    assert!(
+        t.contains(
+            &"routes[0]: path: its length 60 differs from the route's distance 40".to_string()
+        ),
+        "{t:?}"
+    );
+}
+
+#[test]
+fn excluded_sites_routed_or_forgotten() {
+    let inst = load(NETWORK, "n.json");
+    let r = json_check(&inst, r#"{"routes": [{"sites": ["a", "b", "c", "u"]}]}"#);
+    assert_eq!(
+        texts(&r),
+        vec!["routes[0]: site u cannot be planned (unreachable) but is visited"]
+    );
+    // Not mentioned at all: the instance's own reason is reported, the plan is incomplete.
+    let r = json_check(&inst, r#"{"routes": [{"sites": ["a", "b", "c"]}]}"#);
+    assert!(r.is_valid() && !r.is_complete());
+}
+
+#[test]
+fn shared_nodes_and_crossings_on_a_network() {
+    let inst = load(NETWORK, "n.json");
+    // Robot 2 reaches b through m and a, on robot 1's lane: m and a are shared, and the lane's
+    // segments meet 10 times (overlaps and touches away from the depot).
+    let plan = r#"{"shared_nodes": 2, "crossings": 10, "unassigned": ["u", "c"], "routes": [
+        {"robot": 1, "sites": ["a"], "path": ["D", "m", "a", "m", "D"], "path_length": 20},
+        {"robot": 2, "sites": ["b"], "path": ["D", "m", "a", "b", "c", "D"], "path_length": 40}]}"#;
+    let r = json_check(&inst, plan);
+    assert!(r.is_valid(), "{:?}", texts(&r));
+    assert_eq!((r.shared_nodes, r.crossings), (Some(2), Some(10)));
+    // What the writer states, the checker finds.
+    let report = Report::new(&inst, &Plan::from_routes(vec![vec![1], vec![3, 2]]));
+    let text = plan_json::write(&inst, &report, "test");
+    assert!(
+        json_check(&inst, &text).is_valid(),
+        "{:?}",
+        texts(&json_check(&inst, &text))
+    );
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["shared_nodes"] = serde_json::Value::from(7);
+    assert_eq!(
+        texts(&json_check(&inst, &v.to_string())),
+        vec!["shared_nodes: the plan says 7, recomputed 0"]
+    );
+}
+
+#[test]
+fn written_plans_check_valid() {
+    let inst = load(VRP, "sq.vrp");
+    let report = Report::new(&inst, &Plan::from_routes(vec![vec![1, 2], vec![4, 3]]));
+    let s = sol_check(&inst, &sol::write(&inst, &report));
+    assert!(s.is_complete(), "{:?}", texts(&s));
+    let j = json_check(&inst, &plan_json::write(&inst, &report, "test"));
+    assert!(j.is_complete(), "{:?}", texts(&j));
+    assert_eq!(
+        (s.total_distance, j.crossings),
+        (report.total_distance, report.crossings)
+    );
+    let inst = load(MISSION, "m.json");
+    let mut plan = Plan::from_routes(vec![vec![3], vec![2]]);
+    plan.unassigned.push((1, crate::model::Reason::FleetFull));
+    let j = json_check(
+        &inst,
+        &plan_json::write(&inst, &report_of(&inst, &plan), "test"),
+    );
+    assert!(j.is_valid() && !j.is_complete(), "{:?}", texts(&j));
+    assert_eq!(
+        j.unassigned,
+        vec![(Id::Name("a".into()), "every robot is full".into())]
+    );
+}
