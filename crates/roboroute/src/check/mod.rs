@@ -19,13 +19,17 @@
 //! assert_eq!(report.violations.len(), 3); // site 1 twice, site 2 missing, cost 10 not 16
 //! ```
 
+mod coverage;
 mod crossings;
 mod paths;
+mod routes;
 mod submitted;
 mod violation;
 
 #[cfg(test)]
 mod cvrplib_tests;
+#[cfg(test)]
+mod network_tests;
 #[cfg(test)]
 mod tests;
 
@@ -33,7 +37,6 @@ pub use submitted::{Numbering, PlanClaims, RouteClaims, SubmittedPlan, Submitted
 pub use violation::{Figure, Limit, Violation};
 
 use crate::model::{Id, Instance, Point, Robot};
-use std::collections::HashMap;
 
 /// Relative tolerance of a limit (the model's own, so that a plan judged within its limits by
 /// the planner is judged so here).
@@ -97,163 +100,21 @@ impl CheckReport {
     }
 }
 
-/// Resolves the site references of a plan to instance nodes.
-struct Sites<'a> {
-    inst: &'a Instance,
-    numbering: Numbering,
-    by_id: HashMap<&'a Id, usize>,
-    excluded: HashMap<&'a Id, String>,
-}
-
-enum Site {
-    Node(usize),
-    Depot,
-    Excluded(String),
-    Unknown,
-}
-
-impl<'a> Sites<'a> {
-    fn new(inst: &'a Instance, numbering: Numbering) -> Self {
-        let by_id = inst
-            .nodes
-            .iter()
-            .enumerate()
-            .map(|(i, n)| (&n.id, i))
-            .collect();
-        let excluded = inst
-            .excluded
-            .iter()
-            .map(|x| (&x.id, x.reason.to_string()))
-            .collect();
-        Sites {
-            inst,
-            numbering,
-            by_id,
-            excluded,
-        }
-    }
-
-    fn resolve(&self, r: &Id) -> Site {
-        let i = match self.numbering {
-            Numbering::Indices => match r {
-                Id::Num(k) if (*k as usize) < self.inst.nodes.len() => Some(*k as usize),
-                _ => None,
-            },
-            Numbering::Ids => self.by_id.get(r).copied(),
-        };
-        match i {
-            Some(0) => Site::Depot,
-            Some(i) => Site::Node(i),
-            None => match self.excluded.get(r) {
-                Some(reason) if self.numbering == Numbering::Ids => Site::Excluded(reason.clone()),
-                _ => Site::Unknown,
-            },
-        }
-    }
-
-    /// How the plan refers to node `i`.
-    fn name(&self, i: usize) -> Id {
-        match self.numbering {
-            Numbering::Indices => Id::Num(i as u64),
-            Numbering::Ids => self.inst.nodes[i].id.clone(),
-        }
-    }
-}
-
 /// Checks `plan` against `inst`, recomputing everything.
 pub fn check(inst: &Instance, plan: &SubmittedPlan) -> CheckReport {
     let mut v: Vec<Violation> = Vec::new();
-    let sites = Sites::new(inst, plan.numbering);
-    let n = inst.nodes.len();
+    let sites = coverage::Sites::new(inst, plan.numbering);
 
-    // Every site exactly once, or listed unassigned.
-    let mut visits: Vec<Vec<String>> = vec![Vec::new(); n];
-    let mut stops: Vec<Vec<usize>> = Vec::with_capacity(plan.routes.len());
-    let mut mentioned_excluded: Vec<&Id> = Vec::new();
-    for r in &plan.routes {
-        let mut here = Vec::with_capacity(r.sites.len());
-        let mut depot_seen = false;
-        for s in &r.sites {
-            match sites.resolve(s) {
-                Site::Node(i) => {
-                    visits[i].push(r.label.clone());
-                    here.push(i);
-                }
-                Site::Depot if !depot_seen => {
-                    depot_seen = true;
-                    v.push(Violation::DepotInRoute {
-                        route: r.label.clone(),
-                    });
-                }
-                Site::Depot => {}
-                Site::Excluded(reason) => {
-                    mentioned_excluded.push(s);
-                    v.push(Violation::ExcludedSite {
-                        route: r.label.clone(),
-                        site: s.clone(),
-                        reason,
-                    });
-                }
-                Site::Unknown => v.push(Violation::UnknownSite {
-                    route: r.label.clone(),
-                    site: s.clone(),
-                }),
-            }
-        }
-        stops.push(here);
-    }
-    let mut unassigned: Vec<(Id, String)> = Vec::new();
-    let mut listed = vec![false; n];
-    for (s, reason) in &plan.unassigned {
-        match sites.resolve(s) {
-            Site::Node(i) if listed[i] => v.push(Violation::UnassignedTwice { site: s.clone() }),
-            Site::Node(i) => {
-                listed[i] = true;
-                if let Some(route) = visits[i].first() {
-                    v.push(Violation::AssignedAndUnassigned {
-                        site: s.clone(),
-                        route: route.clone(),
-                    });
-                } else {
-                    unassigned.push((s.clone(), reason.clone()));
-                }
-            }
-            Site::Excluded(_) if mentioned_excluded.contains(&s) => {
-                v.push(Violation::UnassignedTwice { site: s.clone() })
-            }
-            Site::Excluded(_) => {
-                mentioned_excluded.push(s);
-                unassigned.push((s.clone(), reason.clone()));
-            }
-            Site::Depot | Site::Unknown => v.push(Violation::UnknownUnassigned { site: s.clone() }),
-        }
-    }
-    for i in 1..n {
-        if visits[i].len() > 1 {
-            v.push(Violation::VisitedTwice {
-                site: sites.name(i),
-                routes: visits[i].clone(),
-            });
-        } else if visits[i].is_empty() && !listed[i] {
-            v.push(Violation::Missing {
-                site: sites.name(i),
-            });
-        }
-    }
-    for x in &inst.excluded {
-        if plan.numbering == Numbering::Indices || !mentioned_excluded.contains(&&x.id) {
-            unassigned.push((x.id.clone(), x.reason.to_string()));
-        }
-    }
+    let (stops, unassigned) = coverage::coverage(inst, plan, &sites, &mut v);
 
     // Robots.
-    let robots = assign_robots(inst, plan, &mut v);
+    let robots = routes::assign_robots(inst, plan, &mut v);
 
     // Measures, limits and per-route claims.
     let mut routes = Vec::with_capacity(plan.routes.len());
     let mut energy_known = true;
     for ((r, here), robot) in plan.routes.iter().zip(&stops).zip(robots) {
-        let m = measure(inst, &sites, r, here, robot, &mut v);
+        let m = routes::measure(inst, &sites, r, here, robot, &mut v);
         energy_known &= m.robot.is_some() || m.sites.is_empty();
         routes.push(m);
     }
@@ -351,173 +212,6 @@ fn cost_agrees(claimed: f64, decimals: usize, actual: f64) -> bool {
     }
     let half_unit = 0.5 * 10f64.powi(-(decimals.min(300) as i32));
     same(claimed, actual) || (claimed - actual).abs() <= half_unit
-}
-
-/// The robot of each route: the one it names, else the next robot of a fixed fleet that no
-/// route names, else (unlimited fleet) a copy of the fleet's robot.
-fn assign_robots(
-    inst: &Instance,
-    plan: &SubmittedPlan,
-    v: &mut Vec<Violation>,
-) -> Vec<Option<Robot>> {
-    let fleet = &inst.fleet;
-    let listed = fleet.listed();
-    let mut named: HashMap<&Id, Vec<String>> = HashMap::new();
-    for r in plan.routes.iter().filter(|r| !r.sites.is_empty()) {
-        if let Some(id) = &r.robot {
-            named.entry(id).or_default().push(r.label.clone());
-        }
-    }
-    let mut reused: Vec<(&Id, &Vec<String>)> = named
-        .iter()
-        .filter(|(_, l)| l.len() > 1)
-        .map(|(i, l)| (*i, l))
-        .collect();
-    reused.sort();
-    for (robot, routes) in reused {
-        v.push(Violation::RobotReused {
-            robot: robot.clone(),
-            routes: routes.clone(),
-        });
-    }
-    let mut free = listed.iter().filter(|r| !named.contains_key(&r.id));
-    let nonempty = plan.routes.iter().filter(|r| !r.sites.is_empty()).count();
-    if let Some(m) = fleet.size()
-        && nonempty > m
-    {
-        v.push(Violation::TooManyRoutes {
-            routes: nonempty,
-            robots: m,
-        });
-    }
-    let mut k = 0;
-    plan.routes
-        .iter()
-        .map(|r| {
-            let robot = match (&r.robot, fleet.is_unlimited()) {
-                (Some(id), false) => {
-                    let found = listed.iter().find(|x| &x.id == id).cloned();
-                    if found.is_none() {
-                        v.push(Violation::UnknownRobot {
-                            route: r.label.clone(),
-                            robot: id.clone(),
-                        });
-                    }
-                    found
-                }
-                (Some(id), true) => fleet.robot(0).map(|x| Robot {
-                    id: id.clone(),
-                    ..x
-                }),
-                (None, _) if r.sites.is_empty() => None,
-                (None, false) => free.next().cloned(),
-                (None, true) => fleet.robot(k),
-            };
-            k += usize::from(!r.sites.is_empty());
-            robot
-        })
-        .collect()
-}
-
-/// Measures one route, checks its robot's limits and the figures the route states.
-fn measure(
-    inst: &Instance,
-    sites: &Sites,
-    r: &SubmittedRoute,
-    here: &[usize],
-    robot: Option<Robot>,
-    v: &mut Vec<Violation>,
-) -> CheckedRoute {
-    let mut distance = 0.0;
-    let mut prev = 0;
-    for &s in here
-        .iter()
-        .chain(if here.is_empty() { None } else { Some(&0) })
-    {
-        let d = inst.d(prev, s);
-        if !d.is_finite() {
-            let name = |i: usize| {
-                if i == 0 {
-                    "the depot".to_string()
-                } else {
-                    format!("site {}", sites.name(i))
-                }
-            };
-            v.push(Violation::NoPath {
-                route: r.label.clone(),
-                from: name(prev),
-                to: name(s),
-            });
-        }
-        distance += d;
-        prev = s;
-    }
-    let task_energy: f64 = here.iter().map(|&s| inst.nodes[s].task_energy).sum();
-    let alpha = robot.as_ref().map_or(0.0, |x| x.travel_energy_rate);
-    let travel_energy = if alpha == 0.0 { 0.0 } else { alpha * distance };
-    let energy = task_energy + travel_energy;
-    if let Some(robot) = &robot {
-        let broken = |limit| Violation::LimitBroken {
-            route: r.label.clone(),
-            robot: robot.id.clone(),
-            limit,
-        };
-        if !within(energy, robot.capacity - robot.reserve) {
-            v.push(broken(Limit::Energy {
-                energy,
-                capacity: robot.capacity,
-                reserve: robot.reserve,
-            }));
-        }
-        if let Some(max_sites) = robot.max_sites
-            && here.len() > max_sites
-        {
-            v.push(broken(Limit::Sites {
-                sites: here.len(),
-                max_sites,
-            }));
-        }
-        if let Some(max_distance) = robot.max_distance
-            && !within(distance, max_distance)
-        {
-            v.push(broken(Limit::Distance {
-                distance,
-                max_distance,
-            }));
-        }
-    }
-    let c = &r.claims;
-    let mut claim = |what: &str, claimed: Option<f64>, actual: Option<f64>| {
-        if let (Some(claimed), Some(actual)) = (claimed, actual)
-            && !same(claimed, actual)
-        {
-            let what = format!("{}.{what}", r.label);
-            v.push(Violation::Mismatch {
-                what,
-                claimed: Figure::Number(claimed),
-                actual: Figure::Number(actual),
-            });
-        }
-    };
-    let known = robot.is_some().then_some(());
-    claim("distance", c.distance, Some(distance));
-    claim("task_energy", c.task_energy, Some(task_energy));
-    claim(
-        "travel_energy",
-        c.travel_energy,
-        known.map(|_| travel_energy),
-    );
-    claim("energy", c.energy, known.map(|_| energy));
-    claim("capacity", c.capacity, robot.as_ref().map(|x| x.capacity));
-    CheckedRoute {
-        label: r.label.clone(),
-        robot,
-        sites: here.to_vec(),
-        distance,
-        task_energy,
-        travel_energy,
-        energy,
-    }
 }
 
 /// Crossings (and, on a network, shared nodes) of the plan's routes; checks the stated paths.

@@ -1,4 +1,5 @@
-//! Small fixtures, one or more per kind of violation, and round trips through the plan writers.
+//! Small fixtures, one or more per kind of violation, and round trips through the plan writers
+//! (network plans: `network_tests`).
 
 use super::*;
 use crate::formats::{Overrides, load_text, plan_json, sol};
@@ -18,18 +19,7 @@ const MISSION: &str = r#"{"name": "m", "depot": {"id": "D", "x": 0, "y": 0},
   "robots": [{"id": "r1", "capacity": 40, "reserve": 10, "max_sites": 2},
              {"id": "r2", "capacity": 100, "max_distance": 12}]}"#;
 
-/// A network: a one-way arc from a to b, and a node u that no arc reaches.
-const NETWORK: &str = r#"{"depot": {"id": "D"},
-  "sites": [{"id": "a", "task_energy": 1}, {"id": "b", "task_energy": 1}, {"id": "c", "task_energy": 1},
-            {"id": "u", "task_energy": 1}],
-  "robots": [{"id": 1, "capacity": 100}, {"id": 2, "capacity": 100}],
-  "network": {"nodes": [{"id": "D", "x": 0, "y": 0}, {"id": "m", "x": 5, "y": 0}, {"id": "a", "x": 10, "y": 0},
-                        {"id": "b", "x": 10, "y": 10}, {"id": "c", "x": 0, "y": 10}, {"id": "u", "x": 50, "y": 50}],
-              "arcs": [{"from": "D", "to": "m"}, {"from": "m", "to": "a"},
-                       {"from": "a", "to": "b", "status": "one-way"},
-                       {"from": "b", "to": "c"}, {"from": "c", "to": "D"}]}}"#;
-
-fn load(text: &str, file: &str) -> Instance {
+pub(super) fn load(text: &str, file: &str) -> Instance {
     load_text(text, file, None, &Overrides::default()).unwrap()
 }
 
@@ -37,7 +27,7 @@ fn sol_check(inst: &Instance, text: &str) -> CheckReport {
     check(inst, &sol::read(text, "p.sol").unwrap())
 }
 
-fn json_check(inst: &Instance, text: &str) -> CheckReport {
+pub(super) fn json_check(inst: &Instance, text: &str) -> CheckReport {
     check(inst, &plan_json::read(text, "p.json").unwrap())
 }
 
@@ -45,7 +35,7 @@ fn report_of(inst: &Instance, plan: &Plan) -> Report {
     Report::new(inst, plan)
 }
 
-fn texts(r: &CheckReport) -> Vec<String> {
+pub(super) fn texts(r: &CheckReport) -> Vec<String> {
     r.violations.iter().map(|v| v.to_string()).collect()
 }
 
@@ -386,115 +376,6 @@ fn no_path_between_stops() {
         vec!["line 1 (Route #1): no path from site 1 to site 2"]
     );
     assert!(sol_check(&inst, "Route #1: 2 1\n").is_valid());
-}
-
-#[test]
-fn network_plans_round_trip_and_paths_are_checked() {
-    let inst = load(NETWORK, "n.json");
-    assert_eq!(inst.n_sites(), 3); // u is unreachable
-    let report = Report::new(&inst, &Plan::from_routes(vec![vec![1, 2, 3]]));
-    let text = plan_json::write(&inst, &report, "test");
-    let r = json_check(&inst, &text);
-    assert!(r.is_valid(), "{:?}", texts(&r));
-    assert_eq!(
-        r.unassigned,
-        vec![(Id::Name("u".into()), "unreachable".into())]
-    );
-    assert_eq!(
-        (r.total_distance, r.shared_nodes, r.crossings),
-        (40.0, Some(0), Some(0))
-    );
-    let route = |sites: &str, path: &str| {
-        format!(
-            r#"{{"routes": [{{"sites": [{sites}], "path": [{path}], "path_length": 40}}], "unassigned": ["u"]}}"#
-        )
-    };
-    let bad = [
-        (
-            route(r#""a", "b", "c""#, r#""m", "a", "b", "c", "D""#),
-            "does not start and end at the depot's node D",
-        ),
-        (
-            route(r#""a", "b", "c""#, r#""D", "a", "b", "c", "D""#),
-            "no arc from D to a",
-        ),
-        (
-            route(r#""a", "b", "c""#, r#""D", "m", "a", "b", "c", "q""#),
-            "node q is not in the network",
-        ),
-        (
-            route(r#""a", "c""#, r#""D", "m", "a", "b", "D""#),
-            "no arc from b to D",
-        ),
-        (
-            route(r#""c", "a""#, r#""D", "m", "a", "b", "c", "D""#),
-            "does not pass through node a of the route's sites in order",
-        ),
-    ];
-    for (plan, problem) in bad {
-        let r = json_check(&inst, &plan);
-        assert!(
-            texts(&r).contains(&format!("routes[0]: path: {problem}")),
-            "{plan}: {:?}",
-            texts(&r)
-        );
-    }
-    // A valid path longer than the route's distance.
-    let long = route(
-        r#""a", "b", "c""#,
-        r#""D", "m", "a", "b", "c", "D", "c", "D""#,
-    );
-    let t = texts(&json_check(&inst, &long));
-    assert!(
-        t.contains(&"routes[0].path_length: the plan says 40, recomputed 60".to_string()),
-        "{t:?}"
-    );
-    assert!(
-        t.contains(
-            &"routes[0]: path: its length 60 differs from the route's distance 40".to_string()
-        ),
-        "{t:?}"
-    );
-}
-
-#[test]
-fn excluded_sites_routed_or_forgotten() {
-    let inst = load(NETWORK, "n.json");
-    let r = json_check(&inst, r#"{"routes": [{"sites": ["a", "b", "c", "u"]}]}"#);
-    assert_eq!(
-        texts(&r),
-        vec!["routes[0]: site u cannot be planned (unreachable) but is visited"]
-    );
-    // Not mentioned at all: the instance's own reason is reported, the plan is incomplete.
-    let r = json_check(&inst, r#"{"routes": [{"sites": ["a", "b", "c"]}]}"#);
-    assert!(r.is_valid() && !r.is_complete());
-}
-
-#[test]
-fn shared_nodes_and_crossings_on_a_network() {
-    let inst = load(NETWORK, "n.json");
-    // Robot 2 reaches b through m and a, on robot 1's lane: m and a are shared, and the lane's
-    // segments meet 10 times (overlaps and touches away from the depot).
-    let plan = r#"{"shared_nodes": 2, "crossings": 10, "unassigned": ["u", "c"], "routes": [
-        {"robot": 1, "sites": ["a"], "path": ["D", "m", "a", "m", "D"], "path_length": 20},
-        {"robot": 2, "sites": ["b"], "path": ["D", "m", "a", "b", "c", "D"], "path_length": 40}]}"#;
-    let r = json_check(&inst, plan);
-    assert!(r.is_valid(), "{:?}", texts(&r));
-    assert_eq!((r.shared_nodes, r.crossings), (Some(2), Some(10)));
-    // What the writer states, the checker finds.
-    let report = Report::new(&inst, &Plan::from_routes(vec![vec![1], vec![3, 2]]));
-    let text = plan_json::write(&inst, &report, "test");
-    assert!(
-        json_check(&inst, &text).is_valid(),
-        "{:?}",
-        texts(&json_check(&inst, &text))
-    );
-    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    v["shared_nodes"] = serde_json::Value::from(7);
-    assert_eq!(
-        texts(&json_check(&inst, &v.to_string())),
-        vec!["shared_nodes: the plan says 7, recomputed 0"]
-    );
 }
 
 #[test]
