@@ -27,6 +27,7 @@ pub mod geometry;
 pub mod graph;
 pub mod model;
 pub mod plan;
+pub mod reproduce;
 pub mod search;
 pub mod solve;
 

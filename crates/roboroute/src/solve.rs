@@ -69,6 +69,12 @@ pub fn solve_observed(
     opts: &Options,
     observer: &mut dyn FnMut(&Status),
 ) -> crate::Result<Plan> {
+    if matches!(opts.method, Method::Paper | Method::Sweep) && !inst.has_positions() {
+        return Err(crate::Error::Invalid(format!(
+            "method {:?} sweeps around the depot and needs site coordinates; {} has none (use savings or best)",
+            opts.method, inst.name
+        )));
+    }
     let (screened, dropped) = screen(inst);
     let keep: Vec<usize> = {
         let mut gone = vec![false; inst.nodes.len()];
@@ -101,7 +107,8 @@ pub fn solve_observed(
         r.sites.iter_mut().for_each(|s| *s = keep[*s]);
     }
     plan.unassigned.iter_mut().for_each(|(s, _)| *s = keep[*s]);
-    plan.unassigned.extend(screened.into_iter().zip(dropped).map(|(_, d)| d));
+    plan.unassigned
+        .extend(screened.into_iter().zip(dropped).map(|(_, d)| d));
     plan.unassigned.sort_by_key(|(s, _)| *s);
     Ok(plan)
 }

@@ -1,1 +1,133 @@
-pub fn sweep(inst: &crate::model::Instance) -> crate::plan::Plan { let _ = inst; todo!() }
+//! Gillett-Miller sweep (Gillett & Miller 1974): sites in polar-angle order around the depot are
+//! cut into clusters, one per robot, each as large as the robot's limits allow; each cluster's
+//! tour is built by cheapest insertion and improved by 2-opt and Or-opt (`tour`). As in
+//! Gillett-Miller, every starting site of the sweep (up to 64 evenly spaced ones on large
+//! instances) and both directions are tried, and the best plan wins: fewest unassigned sites,
+//! then least energy, then least distance, then the earliest trial. Trials run in parallel; the
+//! winner does not depend on the number of threads.
+
+use super::improve_tour;
+use super::paper::sweep_order;
+use crate::model::{Instance, Reason};
+use crate::plan::{Plan, Route};
+use rayon::prelude::*;
+
+/// Cheapest insertion of `c` into `tour`: (added length, position).
+fn cheapest(inst: &Instance, tour: &[usize], c: usize) -> (f64, usize) {
+    let mut best = (f64::INFINITY, 0);
+    for pos in 0..=tour.len() {
+        let a = if pos == 0 { 0 } else { tour[pos - 1] };
+        let b = if pos == tour.len() { 0 } else { tour[pos] };
+        let add = inst.d(a, c) + inst.d(c, b) - inst.d(a, b);
+        if add < best.0 {
+            best = (add, pos);
+        }
+    }
+    best
+}
+
+/// One sweep trial over `order`; returns the plan and its (unassigned, energy, distance).
+fn trial(inst: &Instance, order: &[usize], symmetric: bool) -> (Plan, (usize, f64, f64)) {
+    let mut plan = Plan::default();
+    let mut next = 0;
+    let mut k = 0;
+    let (mut energy, mut distance) = (0.0, 0.0);
+    while next < order.len() {
+        let Some(robot) = inst.fleet.robot(k) else {
+            plan.unassigned
+                .extend(order[next..].iter().map(|&s| (s, Reason::FleetFull)));
+            break;
+        };
+        let mut tour: Vec<usize> = Vec::new();
+        let (mut task, mut len) = (0.0, 0.0);
+        while next < order.len() {
+            let c = order[next];
+            let (add, pos) = cheapest(inst, &tour, c);
+            if !robot.fits(tour.len() + 1, task + inst.task(c), len + add) {
+                // Try a better tour for the cluster before giving up on `c`.
+                let mut t = tour.clone();
+                t.insert(pos, c);
+                improve_tour(&mut t, |i, j| inst.d(i, j), symmetric);
+                let l = inst.route_distance(&t);
+                if robot.fits(t.len(), task + inst.task(c), l) {
+                    tour = t;
+                    task += inst.task(c);
+                    len = l;
+                    next += 1;
+                    continue;
+                }
+                break;
+            }
+            tour.insert(pos, c);
+            task += inst.task(c);
+            len += add;
+            next += 1;
+        }
+        if tour.is_empty() {
+            if inst.fleet.is_unlimited() {
+                plan.unassigned.push((order[next], Reason::FleetFull));
+                next += 1;
+                continue;
+            }
+        } else {
+            improve_tour(&mut tour, |i, j| inst.d(i, j), symmetric);
+            let l = inst.route_distance(&tour);
+            energy += robot.energy(task, l);
+            distance += l;
+            plan.routes.push(Route {
+                robot: k,
+                sites: tour,
+            });
+        }
+        k += 1;
+    }
+    let score = (plan.unassigned.len(), energy, distance);
+    (plan, score)
+}
+
+/// Whether score `a` beats `b`: fewer unassigned, then less energy, then less distance (with a
+/// relative tolerance, so that summation order does not decide).
+fn better(a: (usize, f64, f64), b: (usize, f64, f64)) -> bool {
+    let less = |x: f64, y: f64| x < y - 1e-9 * y.abs().max(1.0);
+    a.0 < b.0 || (a.0 == b.0 && (less(a.1, b.1) || (!less(b.1, a.1) && less(a.2, b.2))))
+}
+
+/// Plans `inst` with the sweep baseline. Needs site positions.
+pub fn sweep(inst: &Instance) -> Plan {
+    let base = sweep_order(inst);
+    let n = base.len();
+    if n == 0 {
+        return Plan::default();
+    }
+    let symmetric = inst.dist.is_symmetric();
+    let starts: Vec<usize> = if n <= 64 {
+        (0..n).collect()
+    } else {
+        (0..64).map(|k| k * n / 64).collect()
+    };
+    let trials: Vec<(usize, bool)> = starts
+        .iter()
+        .flat_map(|&s| [(s, false), (s, true)])
+        .collect();
+    let results: Vec<(Plan, (usize, f64, f64))> = trials
+        .par_iter()
+        .map(|&(s, backward)| {
+            let mut order: Vec<usize> = base[s..].iter().chain(&base[..s]).copied().collect();
+            if backward {
+                order.reverse();
+            }
+            trial(inst, &order, symmetric)
+        })
+        .collect();
+    let mut best = 0;
+    for (k, r) in results.iter().enumerate() {
+        if better(r.1, results[best].1) {
+            best = k;
+        }
+    }
+    results
+        .into_iter()
+        .nth(best)
+        .map(|r| r.0)
+        .unwrap_or_default()
+}

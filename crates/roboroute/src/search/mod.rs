@@ -46,6 +46,13 @@ pub struct Status {
 }
 
 /// Runs the search on `inst`, from `initial` when given.
-pub fn run(inst: &Instance, _params: &Params, initial: Option<&Plan>, _observer: &mut dyn FnMut(&Status)) -> Plan {
-    initial.cloned().unwrap_or_else(|| crate::construct::savings(inst))
+pub fn run(
+    inst: &Instance,
+    _params: &Params,
+    initial: Option<&Plan>,
+    _observer: &mut dyn FnMut(&Status),
+) -> Plan {
+    initial
+        .cloned()
+        .unwrap_or_else(|| crate::construct::savings(inst))
 }
