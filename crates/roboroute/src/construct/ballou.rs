@@ -14,7 +14,7 @@
 //! ```
 //! use roboroute::construct::{ballou, ballou_reference};
 //! // Four sites on a line east of the depot and one north: d is any distance function.
-//! let pts = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (3.0, 0.0), (0.0, 2.0)];
+//! let pts: [(f64, f64); 5] = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (3.0, 0.0), (0.0, 2.0)];
 //! let d = |i: usize, j: usize| {
 //!     let (a, b) = (pts[i], pts[j]);
 //!     ((a.0 - b.0) * (a.0 - b.0) + (a.1 - b.1) * (a.1 - b.1)).sqrt()

@@ -4,7 +4,7 @@
 //!
 //! ```
 //! use roboroute::construct::improve_tour;
-//! let pts = [(0.0, 0.0), (1.0, 1.0), (1.0, -1.0), (2.0, 1.0), (2.0, -1.0)];
+//! let pts: [(f64, f64); 5] = [(0.0, 0.0), (1.0, 1.0), (1.0, -1.0), (2.0, 1.0), (2.0, -1.0)];
 //! let d = |i: usize, j: usize| (pts[i].0 - pts[j].0).hypot(pts[i].1 - pts[j].1);
 //! let mut tour = vec![1, 2, 3, 4]; // zig-zag: 0-1-2-3-4-0
 //! let gain = improve_tour(&mut tour, d, true);
