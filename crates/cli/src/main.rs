@@ -1,1 +1,45 @@
-fn main() {}
+//! `roboroute`: the command line over the roboroute library. Each subcommand is glue: parse the
+//! arguments, call the library, write the files, choose the exit code.
+//!
+//! Exit codes: 0 complete plan (or valid check); 3 plan written but some sites unassigned;
+//! 4 `check` found violations; 1 bad input (the message names the file, the line and what is
+//! wrong); 2 usage error.
+
+mod args;
+mod demo;
+mod progress;
+mod solve;
+
+use clap::{Parser, Subcommand};
+
+/// Route planning for teams of mobile robots: energy-capacitated routes from a depot, crossing-
+/// free, on the plane or on a network.
+#[derive(Parser)]
+#[command(name = "roboroute", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Plan routes for an instance (`.vrp` or JSON mission).
+    Solve(solve::SolveArgs),
+    /// Run the seed paper's Eil22 scenarios on the embedded instance and draw them.
+    Demo(demo::DemoArgs),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Solve(a) => solve::run(a),
+        Command::Demo(a) => demo::run(a),
+    };
+    match result {
+        Ok(code) => std::process::exit(code),
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::exit(1);
+        }
+    }
+}

@@ -1,0 +1,170 @@
+//! `roboroute solve`: plan an instance and write the plan (JSON, `.sol`, SVG, summary).
+
+use crate::args::InstanceArgs;
+use crate::progress::Progress;
+use anyhow::{Context, Result};
+use clap::{Args, ValueEnum};
+use roboroute::formats::{self, plan_json, sol, summary, svg};
+use roboroute::plan::Report;
+use roboroute::solve::{self as planner, Crossings, Method, Objective, Options};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum MethodArg {
+    /// The seed paper's sweep + Ballou insertion savings.
+    Paper,
+    /// Gillett-Miller sweep, then a good tour per cluster.
+    Sweep,
+    /// Clarke-Wright parallel savings.
+    Savings,
+    /// The improvement search (the best plans).
+    Best,
+}
+
+impl MethodArg {
+    pub fn method(self) -> Method {
+        match self {
+            MethodArg::Paper => Method::Paper,
+            MethodArg::Sweep => Method::Sweep,
+            MethodArg::Savings => Method::Savings,
+            MethodArg::Best => Method::Best,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            MethodArg::Paper => "paper",
+            MethodArg::Sweep => "sweep",
+            MethodArg::Savings => "savings",
+            MethodArg::Best => "best",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum CrossingsArg {
+    /// Return a crossing-free plan whenever one was found.
+    Avoid,
+    /// Ignore crossings (the pure CVRP optimum, for benchmarks).
+    Allow,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum ObjectiveArg {
+    /// Total energy.
+    Energy,
+    /// The longest route first, then total energy.
+    Makespan,
+}
+
+/// Search settings shared by `solve` and `bench`.
+#[derive(Args, Clone, Debug)]
+pub struct SearchArgs {
+    /// Planning method.
+    #[arg(long, value_enum, default_value = "best")]
+    pub method: MethodArg,
+    /// Stop the search after SECONDS (with the best plan so far).
+    #[arg(long = "time-limit", value_name = "SECONDS")]
+    pub time_limit: Option<f64>,
+    /// Stop the search after N iterations (same seed and N: same plan on every machine).
+    #[arg(long, value_name = "N")]
+    pub iterations: Option<u64>,
+    /// Seed of the search's random choices.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Crossings between robots' routes.
+    #[arg(long, value_enum, default_value = "avoid")]
+    pub crossings: CrossingsArg,
+    /// What the search minimises.
+    #[arg(long, value_enum, default_value = "energy")]
+    pub objective: ObjectiveArg,
+}
+
+impl SearchArgs {
+    pub fn options(&self) -> Result<Options> {
+        let mut o = Options::method(self.method.method());
+        o.seed = self.seed;
+        o.iterations = self.iterations;
+        if let Some(t) = self.time_limit {
+            anyhow::ensure!(t.is_finite() && t >= 0.0, "--time-limit must be a number of seconds >= 0");
+            o.time_limit = Some(Duration::from_secs_f64(t));
+        }
+        o.crossings = match self.crossings {
+            CrossingsArg::Avoid => Crossings::Avoid,
+            CrossingsArg::Allow => Crossings::Allow,
+        };
+        o.objective = match self.objective {
+            ObjectiveArg::Energy => Objective::Energy,
+            ObjectiveArg::Makespan => Objective::Makespan,
+        };
+        Ok(o)
+    }
+}
+
+#[derive(Args, Debug)]
+pub struct SolveArgs {
+    /// Instance: a CVRPLIB/TSPLIB `.vrp` file or a JSON mission.
+    pub instance: PathBuf,
+    #[command(flatten)]
+    pub inst: InstanceArgs,
+    #[command(flatten)]
+    pub search: SearchArgs,
+    /// Start the search from this plan (JSON plan or `.sol`).
+    #[arg(long, value_name = "PLAN")]
+    pub initial: Option<PathBuf>,
+    /// Write the JSON plan to FILE (`-`: standard output; the summary then goes to standard error).
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<String>,
+    /// Write the plan in CVRPLIB `.sol` format.
+    #[arg(long, value_name = "FILE")]
+    pub sol: Option<PathBuf>,
+    /// Draw the plan as an SVG picture.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// No summary and no progress.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+fn write(path: &Path, text: &str) -> Result<()> {
+    std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
+}
+
+pub fn run(a: &SolveArgs) -> Result<i32> {
+    let inst = formats::load(&a.instance, &a.inst.overrides())?;
+    let mut opts = a.search.options()?;
+    if let Some(p) = &a.initial {
+        opts.initial = Some(crate::check::read_plan_for(&inst, p)?);
+    }
+    let mut progress = Progress::new(a.quiet);
+    let plan = planner::solve_observed(&inst, &opts, &mut |s| progress.update(s))?;
+    progress.finish();
+    let report = Report::new(&inst, &plan);
+    let method = a.search.method.name();
+    let to_stdout = a.json.as_deref() == Some("-");
+    if let Some(j) = &a.json {
+        let text = plan_json::write(&inst, &report, method);
+        if to_stdout {
+            println!("{text}");
+        } else {
+            write(Path::new(j), &text)?;
+        }
+    }
+    if let Some(p) = &a.sol {
+        write(p, &sol::write(&inst, &report))?;
+    }
+    if let Some(p) = &a.svg {
+        let title = format!("{} - {method}", inst.name);
+        write(p, &svg::render(&inst, &report, &title)?)?;
+    }
+    if !a.quiet {
+        let table = summary::table(&inst, &report, method);
+        if to_stdout {
+            eprint!("{table}");
+        } else {
+            print!("{table}");
+        }
+    }
+    Ok(if report.unassigned.is_empty() { 0 } else { 3 })
+}
