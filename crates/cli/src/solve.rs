@@ -135,7 +135,7 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
     let inst = formats::load(&a.instance, &a.inst.overrides())?;
     let mut opts = a.search.options()?;
     if let Some(p) = &a.initial {
-        opts.initial = Some(crate::check::read_plan_for(&inst, p)?);
+        opts.initial = Some(formats::to_plan(&inst, &formats::read_plan(p)?)?);
     }
     let mut progress = Progress::new(a.quiet);
     let plan = planner::solve_observed(&inst, &opts, &mut |s| progress.update(s))?;

@@ -12,3 +12,6 @@ pub use paper::paper;
 pub use savings::savings;
 pub use sweep::sweep;
 pub use tour::improve_tour;
+
+#[cfg(test)]
+mod limit_tests;
