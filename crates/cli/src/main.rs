@@ -6,6 +6,7 @@
 //! wrong); 2 usage error.
 
 mod args;
+mod check;
 mod demo;
 mod progress;
 mod solve;
@@ -25,6 +26,8 @@ struct Cli {
 enum Command {
     /// Plan routes for an instance (`.vrp` or JSON mission).
     Solve(solve::SolveArgs),
+    /// Check a plan (JSON plan or `.sol`) against an instance, recomputing everything.
+    Check(check::CheckArgs),
     /// Run the seed paper's Eil22 scenarios on the embedded instance and draw them.
     Demo(demo::DemoArgs),
 }
@@ -33,6 +36,7 @@ fn main() {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Solve(a) => solve::run(a),
+        Command::Check(a) => check::run(a),
         Command::Demo(a) => demo::run(a),
     };
     match result {
