@@ -89,25 +89,66 @@ fn all_pairs(segs: &[Seg], depot: Point) -> usize {
     n
 }
 
-fn on_grid(segs: &[Seg], depot: Point) -> usize {
-    let (mut lo, mut hi) = (segs[0].lo, segs[0].hi);
-    for s in segs {
-        lo = Point::new(lo.x.min(s.lo.x), lo.y.min(s.lo.y));
-        hi = Point::new(hi.x.max(s.hi.x), hi.y.max(s.hi.y));
+/// The smallest box around every segment, and the cell of a point on a `side x side` grid of it.
+struct Grid {
+    lo: Point,
+    w: f64,
+    h: f64,
+    side: usize,
+}
+
+impl Grid {
+    fn new(segs: &[Seg], side: usize) -> Grid {
+        let (mut lo, mut hi) = (segs[0].lo, segs[0].hi);
+        for s in segs {
+            lo = Point::new(lo.x.min(s.lo.x), lo.y.min(s.lo.y));
+            hi = Point::new(hi.x.max(s.hi.x), hi.y.max(s.hi.y));
+        }
+        let (w, h) = (
+            (hi.x - lo.x).max(f64::MIN_POSITIVE),
+            (hi.y - lo.y).max(f64::MIN_POSITIVE),
+        );
+        Grid {
+            lo,
+            w,
+            h,
+            side: side.max(1),
+        }
     }
-    let side = ((segs.len() as f64).sqrt() as usize).clamp(1, 1024);
-    let (w, h) = (
-        (hi.x - lo.x).max(f64::MIN_POSITIVE),
-        (hi.y - lo.y).max(f64::MIN_POSITIVE),
-    );
-    let cell = |p: Point| -> (usize, usize) {
-        let cx = (((p.x - lo.x) / w) * side as f64) as usize;
-        let cy = (((p.y - lo.y) / h) * side as f64) as usize;
+
+    fn cell(&self, p: Point) -> (usize, usize) {
+        let side = self.side;
+        let cx = (((p.x - self.lo.x) / self.w) * side as f64) as usize;
+        let cy = (((p.y - self.lo.y) / self.h) * side as f64) as usize;
         (cx.min(side - 1), cy.min(side - 1))
-    };
+    }
+
+    /// Bucket entries of the segments (a segment is in every cell its box covers).
+    fn entries(&self, segs: &[Seg]) -> usize {
+        segs.iter()
+            .map(|s| {
+                let ((x0, y0), (x1, y1)) = (self.cell(s.lo), self.cell(s.hi));
+                (x1 - x0 + 1) * (y1 - y0 + 1)
+            })
+            .sum()
+    }
+}
+
+/// The finest grid (at most sqrt(n) cells a side) whose buckets hold at most 4n entries (long
+/// segments are in many cells); on 1 x 1 this is the all-pairs test.
+fn on_grid(segs: &[Seg], depot: Point) -> usize {
+    let mut grid = Grid::new(segs, ((segs.len() as f64).sqrt() as usize).clamp(1, 1024));
+    while grid.side > 1 && grid.entries(segs) > 4 * segs.len() {
+        grid.side /= 2;
+    }
+    in_cells(segs, depot, &grid)
+}
+
+fn in_cells(segs: &[Seg], depot: Point, grid: &Grid) -> usize {
+    let side = grid.side;
     let mut buckets: Vec<Vec<u32>> = vec![Vec::new(); side * side];
     for (i, s) in segs.iter().enumerate() {
-        let ((x0, y0), (x1, y1)) = (cell(s.lo), cell(s.hi));
+        let ((x0, y0), (x1, y1)) = (grid.cell(s.lo), grid.cell(s.hi));
         for cy in y0..=y1 {
             for cx in x0..=x1 {
                 buckets[cy * side + cx].push(i as u32);
@@ -123,8 +164,9 @@ fn on_grid(segs: &[Seg], depot: Point) -> usize {
                 if s.route == t.route || !s.boxes_meet(t) {
                     continue;
                 }
+                // Count the pair only in the cell of the lower-left corner of the boxes' overlap.
                 let corner = Point::new(s.lo.x.max(t.lo.x), s.lo.y.max(t.lo.y));
-                let (cx, cy) = cell(corner);
+                let (cx, cy) = grid.cell(corner);
                 if cy * side + cx == c && meet(s, t, depot) {
                     n += 1;
                 }
@@ -214,6 +256,35 @@ mod tests {
         all_pairs(&segments(routes), depot)
     }
 
+    #[test]
+    fn grid_counts_like_all_pairs_above_the_threshold() {
+        // 21 000 segments: 700 routes wandering in short steps from random starts, so that the
+        // grid is fine, plus their legs to and from the depot.
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut next = |m: u64| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x % m) as f64
+        };
+        let depot = p(500.0, 500.0);
+        let routes: Vec<Vec<Point>> = (0..700)
+            .map(|_| {
+                let mut at = p(next(1000), next(1000));
+                let mut r = vec![depot, at];
+                for _ in 0..28 {
+                    at = p(at.x + next(21) - 10.0, at.y + next(21) - 10.0);
+                    r.push(at);
+                }
+                r.push(depot);
+                r
+            })
+            .collect();
+        let segs = segments(&routes);
+        assert!(segs.len() > ALL_PAIRS);
+        assert_eq!(count(depot, &routes), all_pairs(&segs, depot));
+    }
+
     proptest! {
         #[test]
         fn grid_counts_like_all_pairs(
@@ -227,7 +298,11 @@ mod tests {
             }
             routes.iter_mut().for_each(|r| r.push(depot));
             let segs = segments(&routes);
-            prop_assert_eq!(on_grid(&segs, depot), brute(depot, &routes));
+            let want = brute(depot, &routes);
+            prop_assert_eq!(on_grid(&segs, depot), want);
+            for side in 2..8 {
+                prop_assert_eq!(in_cells(&segs, depot, &Grid::new(&segs, side)), want);
+            }
         }
     }
 }
