@@ -1,8 +1,9 @@
 //! Gillett-Miller sweep (Gillett & Miller 1974): sites in polar-angle order around the depot are
 //! cut into clusters, one per robot, each as large as the robot's limits allow; each cluster's
 //! tour is built by cheapest insertion and improved by 2-opt and Or-opt (`tour`). As in
-//! Gillett-Miller, every starting site of the sweep (up to 64 evenly spaced ones on large
-//! instances) and both directions are tried, and the best plan wins: fewest unassigned sites,
+//! Gillett-Miller, every starting site of the sweep (64 evenly spaced ones above 64 sites, 16
+//! above 1000) and both directions are tried; the tours of the most promising trials (all up to 1000
+//! sites, the best 4 above) are improved, and the best plan wins: fewest unassigned sites,
 //! then least energy, then least distance, then the earliest trial. Trials run in parallel; the
 //! winner does not depend on the number of threads.
 
@@ -40,11 +41,15 @@ fn trial(inst: &Instance, order: &[usize], symmetric: bool) -> (Plan, (usize, f6
         };
         let mut tour: Vec<usize> = Vec::new();
         let (mut task, mut len) = (0.0, 0.0);
+        let distance_bound = robot.travel_energy_rate > 0.0 || robot.max_distance.is_some();
         while next < order.len() {
             let c = order[next];
             let (add, pos) = cheapest(inst, &tour, c);
             if !robot.fits(tour.len() + 1, task + inst.task(c), len + add) {
-                // Try a better tour for the cluster before giving up on `c`.
+                if !distance_bound {
+                    break;
+                }
+                // The limit depends on the distance: try a better tour before giving up on `c`.
                 let mut t = tour.clone();
                 t.insert(pos, c);
                 improve_tour(&mut t, |i, j| inst.d(i, j), symmetric);
@@ -70,7 +75,6 @@ fn trial(inst: &Instance, order: &[usize], symmetric: bool) -> (Plan, (usize, f6
                 continue;
             }
         } else {
-            improve_tour(&mut tour, |i, j| inst.d(i, j), symmetric);
             let l = inst.route_distance(&tour);
             energy += robot.energy(task, l);
             distance += l;
@@ -119,15 +123,42 @@ pub fn sweep(inst: &Instance) -> Plan {
             trial(inst, &order, symmetric)
         })
         .collect();
+    // Tours are improved on the most promising trials only (all of them up to 1000 sites).
+    let mut rank: Vec<usize> = (0..results.len()).collect();
+    rank.sort_by(|&a, &b| {
+        if better(results[a].1, results[b].1) {
+            std::cmp::Ordering::Less
+        } else if better(results[b].1, results[a].1) {
+            std::cmp::Ordering::Greater
+        } else {
+            a.cmp(&b)
+        }
+    });
+    let keep = if n <= 1000 { rank.len() } else { 4 };
+    let improved: Vec<(Plan, (usize, f64, f64))> = rank[..keep]
+        .par_iter()
+        .map(|&k| improve_plan(inst, &results[k].0, symmetric))
+        .collect();
     let mut best = 0;
-    for (k, r) in results.iter().enumerate() {
-        if better(r.1, results[best].1) {
+    for (k, r) in improved.iter().enumerate() {
+        if better(r.1, improved[best].1) {
             best = k;
         }
     }
-    results
-        .into_iter()
-        .nth(best)
-        .map(|r| r.0)
-        .unwrap_or_default()
+    improved.into_iter().nth(best).map(|r| r.0).unwrap_or_default()
+}
+
+/// `plan` with every tour improved, and its new score.
+fn improve_plan(inst: &Instance, plan: &Plan, symmetric: bool) -> (Plan, (usize, f64, f64)) {
+    let mut plan = plan.clone();
+    let (mut energy, mut distance) = (0.0, 0.0);
+    for r in &mut plan.routes {
+        improve_tour(&mut r.sites, |i, j| inst.d(i, j), symmetric);
+        let l = inst.route_distance(&r.sites);
+        let alpha = inst.fleet.robot(r.robot).map_or(0.0, |rb| rb.travel_energy_rate);
+        energy += inst.route_task(&r.sites) + alpha * l;
+        distance += l;
+    }
+    let score = (plan.unassigned.len(), energy, distance);
+    (plan, score)
 }

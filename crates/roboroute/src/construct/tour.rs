@@ -39,8 +39,9 @@ pub fn improve_tour(
         improved = false;
         rounds += 1;
         let n = tour.len();
-        // 2-opt: reverse tour[i..=j] (positions 1-based in the extended tour 0, t.., 0).
-        'two: for i in 1..=n {
+        // 2-opt: reverse tour[i..=j] (positions 1-based in the extended tour 0, t.., 0). Moves
+        // are applied as found and the pass goes on; passes repeat until none gains.
+        for i in 1..=n {
             for j in i + 1..=n {
                 let (a, b, c, e) = (
                     node(tour, i - 1),
@@ -66,41 +67,30 @@ pub fn improve_tour(
                 if gain > EPS {
                     tour[i - 1..j].reverse();
                     improved = true;
-                    break 'two;
                 }
             }
         }
-        if improved {
-            continue;
-        }
-        // Or-opt: move the chain tour[i..i+len] between positions q-1 and q of the rest.
-        'or: for len in 1..=3.min(n.saturating_sub(1)) {
-            for i in 0..=n - len {
-                let (p, f, l, s) = (
-                    if i == 0 { 0 } else { tour[i - 1] },
-                    tour[i],
-                    tour[i + len - 1],
-                    if i + len == n { 0 } else { tour[i + len] },
-                );
+        // Or-opt: move the chain tour[i..i+len] into the edge (tour[q-1], tour[q]) of the tour
+        // (positions in the extended tour 0, t.., 0), keeping its direction; no allocation.
+        for len in 1..=3.min(n.saturating_sub(1)) {
+            'chain: for i in 0..=n - len {
+                let (p, f, l, s) = (node(tour, i), tour[i], tour[i + len - 1], node(tour, i + len + 1));
                 let removal = d(p, f) + d(l, s) - d(p, s);
-                let rest: Vec<usize> = tour[..i].iter().chain(&tour[i + len..]).copied().collect();
-                for q in 0..=rest.len() {
-                    if q == i {
+                for q in 0..=n {
+                    // Edge q joins extended positions q and q + 1; skip the chain's own edges.
+                    if q + 1 > i && q <= i + len {
                         continue;
                     }
-                    let (a, b) = (
-                        if q == 0 { 0 } else { rest[q - 1] },
-                        if q == rest.len() { 0 } else { rest[q] },
-                    );
+                    let (a, b) = (node(tour, q), node(tour, q + 1));
                     let gain = removal - (d(a, f) + d(l, b) - d(a, b));
                     if gain > EPS {
-                        let chain: Vec<usize> = tour[i..i + len].to_vec();
-                        let mut out = rest[..q].to_vec();
-                        out.extend(chain);
-                        out.extend(&rest[q..]);
-                        *tour = out;
+                        if q < i {
+                            tour[q..i + len].rotate_right(len);
+                        } else {
+                            tour[i..q].rotate_left(len);
+                        }
                         improved = true;
-                        break 'or;
+                        continue 'chain;
                     }
                 }
             }

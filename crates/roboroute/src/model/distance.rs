@@ -38,7 +38,9 @@ impl Distances {
                 let d = pos[i].dist(&pos[j]);
                 match convention {
                     Convention::Exact => d,
-                    Convention::Rounded => (d + 0.5).floor(),
+                    // nint of a non-negative number: truncation of d + 0.5 (a cast is much
+                    // faster than `floor`, which is a library call on baseline x86-64).
+                    Convention::Rounded => (d + 0.5) as u64 as f64,
                 }
             }
             Distances::Matrix { n, d } => d[i * n + j],
