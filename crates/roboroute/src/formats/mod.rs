@@ -2,6 +2,8 @@
 //! SVG picture, summary table) and plans back in for the checker.
 
 pub mod mission;
+pub mod summary;
+pub mod svg;
 pub mod vrp;
 
 use crate::error::{Error, Result};

@@ -1,0 +1,620 @@
+//! An SVG picture of a plan, like the seed paper's Figures 1-4 (Section 4.1): the depot, the sites
+//! as circles whose area is proportional to their task energy, each robot's route in its own
+//! colour and dash pattern with arrowheads for the direction of travel, the sites left unassigned
+//! as hollow grey circles, a title with the plan's totals and a legend with each robot's energy
+//! against its capacity (and the tightest other limit when that is not the energy).
+//!
+//! On a network the faint arcs are drawn (one-way arcs with an arrow; closed arcs are not part of
+//! the network and are left out) and every route follows its expanded path.
+//!
+//! The picture is self-contained (no external resources). Coordinates have y up, so they are
+//! flipped; the map is fitted to a fixed width with margins, aspect preserved. Above a few hundred
+//! sites the labels are dropped and strokes thinned, so that a 4000-site plan stays a file of a
+//! few hundred kilobytes.
+
+use crate::error::{Error, Result};
+use crate::formats::summary::{Limit, has_limits, limit_text, num, tightest};
+use crate::model::{Id, Instance, Point};
+use crate::plan::Report;
+use std::collections::{HashMap, HashSet};
+use std::fmt::Write;
+
+/// Width of the map area, in pixels.
+const MAP: f64 = 800.0;
+/// Height of the title band.
+const TOP: f64 = 64.0;
+/// Width of the legend panel.
+const PANEL: f64 = 440.0;
+/// Height of one legend row.
+const ROW: f64 = 17.0;
+/// Legend rows at most (the rest is summed up in one row).
+const MAX_ROWS: usize = 80;
+/// Sites are labelled with their ids up to this many sites.
+const LABELS_UP_TO: usize = 300;
+/// Unassigned sites listed by name in the legend.
+const LISTED: usize = 8;
+
+/// The Okabe-Ito colours (distinguishable with the common colour-vision deficiencies) without
+/// their black and pale yellow, completed with three dark colours of Paul Tol's "muted" palette;
+/// all dark enough for thin lines on white.
+const PALETTE: [&str; 9] = [
+    "#0072B2", "#E69F00", "#009E73", "#CC79A7", "#56B4E9", "#D55E00", "#332288", "#999933",
+    "#882255",
+];
+/// Dash patterns, in multiples of the stroke width; combined with the palette they give 36
+/// distinct styles before one repeats.
+const DASHES: [&str; 4] = ["", "4 2", "1 1.6", "5 2 1 2"];
+const GREY: &str = "#8a8a8a";
+
+/// Colour and dash pattern (in multiples of the stroke width) of route `k`.
+pub fn route_style(k: usize) -> (&'static str, &'static str) {
+    (
+        PALETTE[k % PALETTE.len()],
+        DASHES[(k / PALETTE.len()) % DASHES.len()],
+    )
+}
+
+/// Escapes text for XML content and attribute values.
+fn esc(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c if (c as u32) < 0x20 && c != '\t' && c != '\n' => out.push(' '),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Maps plane coordinates (y up) to picture pixels (y down).
+struct Frame {
+    minx: f64,
+    maxy: f64,
+    s: f64,
+    ox: f64,
+    oy: f64,
+    /// Width and height of the map area.
+    width: f64,
+    height: f64,
+}
+
+impl Frame {
+    fn new(points: impl Iterator<Item = Point>, pad: f64) -> Frame {
+        let (mut minx, mut miny, mut maxx, mut maxy) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+        for p in points {
+            minx = minx.min(p.x);
+            miny = miny.min(p.y);
+            maxx = maxx.max(p.x);
+            maxy = maxy.max(p.y);
+        }
+        if minx > maxx {
+            (minx, miny, maxx, maxy) = (0.0, 0.0, 0.0, 0.0);
+        }
+        let (dx, dy) = (maxx - minx, maxy - miny);
+        let inner = MAP - 2.0 * pad;
+        let s = match (dx > 0.0, dy > 0.0) {
+            (true, true) => (inner / dx).min(inner / dy),
+            (true, false) => inner / dx,
+            (false, true) => inner / dy,
+            (false, false) => 1.0,
+        };
+        // A wide instance gets a lower map (at least 320 px), a tall one a narrower one (at
+        // least 480 px), so that the legend sits beside the picture.
+        let height = (dy * s + 2.0 * pad).max(320.0);
+        let width = (dx * s + 2.0 * pad).max(480.0);
+        Frame {
+            minx,
+            maxy,
+            s,
+            ox: (width - dx * s) / 2.0,
+            oy: TOP + (height - dy * s) / 2.0,
+            width,
+            height,
+        }
+    }
+
+    fn map(&self, p: Point) -> (f64, f64) {
+        (
+            self.ox + (p.x - self.minx) * self.s,
+            self.oy + (self.maxy - p.y) * self.s,
+        )
+    }
+}
+
+/// Sizes that depend on the number of sites.
+struct Scale {
+    route: f64,
+    outline: f64,
+    r_max: f64,
+    r_min: f64,
+    font: f64,
+    labels: bool,
+}
+
+impl Scale {
+    fn new(n: usize) -> Scale {
+        let spacing = (MAP * MAP / n.max(1) as f64).sqrt();
+        let r_max = (0.28 * spacing).clamp(2.5, 13.0);
+        let (route, outline) = match n {
+            0..=100 => (2.2, 1.0),
+            101..=1000 => (1.3, 0.7),
+            _ => (0.8, 0.4),
+        };
+        Scale {
+            route,
+            outline,
+            r_max,
+            r_min: (0.3 * r_max).clamp(1.0, 3.0),
+            font: if n <= 60 { 11.0 } else { 8.0 },
+            labels: n <= LABELS_UP_TO,
+        }
+    }
+}
+
+/// Renders `report`, a plan of `inst`, as an SVG picture titled `title`.
+///
+/// Fails with [`Error::Invalid`] when the instance has no positions (explicit distance matrix).
+pub fn render(inst: &Instance, report: &Report, title: &str) -> Result<String> {
+    if !inst.has_positions() {
+        return Err(Error::Invalid(format!(
+            "cannot draw {}: the instance has no coordinates (its distances are an explicit matrix)",
+            inst.name
+        )));
+    }
+    let pos = |i: usize| inst.nodes[i].pos.unwrap_or(Point::new(0.0, 0.0));
+    let n = inst.n_sites();
+    let sc = Scale::new(n);
+    let net_pts = inst
+        .network
+        .iter()
+        .flat_map(|e| (0..e.network.len() as u32).map(|v| e.network.pos(v)));
+    let frame = Frame::new(
+        (0..inst.nodes.len()).map(pos).chain(net_pts),
+        24.0 + sc.r_max,
+    );
+    let xy = |p: Point| frame.map(p);
+
+    let rows = report.routes.len().min(MAX_ROWS);
+    let notes = if report.unassigned.is_empty() {
+        1
+    } else {
+        2 + report.unassigned.len().min(LISTED + 1)
+    };
+    let legend_end = TOP + 30.0 + (rows + 1 + notes) as f64 * ROW + 10.0;
+    let (w, h) = (frame.width + PANEL, (TOP + frame.height).max(legend_end));
+
+    let mut o = String::with_capacity(4096 + 120 * n);
+    let _ = writeln!(o, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        o,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" font-family="Helvetica, Arial, sans-serif">"#
+    );
+    let _ = writeln!(o, "<title>{}</title>", esc(title));
+    let _ = writeln!(o, r#"<rect width="100%" height="100%" fill="white"/>"#);
+
+    if let Some(e) = &inst.network {
+        network(&mut o, &e.network, &xy);
+    }
+
+    // Routes: one polyline each, then one path of arrowheads each.
+    let mut on_route = vec![None; inst.nodes.len()];
+    for (k, r) in report.routes.iter().enumerate() {
+        let (colour, dash) = route_style(k);
+        let stops: Vec<usize> = std::iter::once(0)
+            .chain(r.sites.iter().copied())
+            .chain([0])
+            .collect();
+        for &s in &r.sites {
+            on_route[s] = Some(k);
+        }
+        let legs: Vec<Vec<(f64, f64)>> = stops
+            .windows(2)
+            .enumerate()
+            .map(
+                |(j, w)| match (&inst.network, r.legs.as_ref().and_then(|l| l.get(j))) {
+                    (Some(e), Some(leg)) if leg.len() >= 2 => {
+                        leg.iter().map(|&v| xy(e.network.pos(v))).collect()
+                    }
+                    _ => vec![xy(pos(w[0])), xy(pos(w[1]))],
+                },
+            )
+            .collect();
+        let mut pts = String::new();
+        for (j, leg) in legs.iter().enumerate() {
+            for (i, (x, y)) in leg.iter().enumerate() {
+                if i > 0 || j == 0 {
+                    let _ = write!(pts, "{x:.1},{y:.1} ");
+                }
+            }
+        }
+        let dasharray = if dash.is_empty() {
+            String::new()
+        } else {
+            let d: Vec<String> = dash
+                .split(' ')
+                .map(|v| format!("{:.1}", v.parse::<f64>().unwrap_or(1.0) * sc.route))
+                .collect();
+            format!(r#" stroke-dasharray="{}""#, d.join(" "))
+        };
+        let _ = writeln!(
+            o,
+            r#"<polyline class="route" data-robot="{}" points="{}" fill="none" stroke="{colour}" stroke-width="{}"{dasharray} stroke-linejoin="round" stroke-opacity="0.9"/>"#,
+            esc(&r.robot.id.to_string()),
+            pts.trim_end(),
+            sc.route
+        );
+        let size = (sc.route * 4.0).clamp(4.0, 9.0);
+        let arrows: String = legs.iter().filter_map(|l| arrowhead(l, size)).collect();
+        if !arrows.is_empty() {
+            let _ = writeln!(
+                o,
+                r#"<path class="arrows" d="{}" fill="{colour}" stroke="none"/>"#,
+                arrows.trim_end()
+            );
+        }
+    }
+
+    sites(&mut o, inst, &on_route, &sc, &xy);
+    excluded_sites(&mut o, inst, &sc, &xy);
+    depot(&mut o, inst, &sc, xy(pos(0)));
+    heading(&mut o, inst, report, title);
+    legend(&mut o, inst, report, frame.width + 8.0);
+    o.push_str("</svg>\n");
+    Ok(o)
+}
+
+/// A small arrowhead at the middle (by length) of polyline `leg`, pointing along it; `None`
+/// when the leg is too short for one.
+fn arrowhead(leg: &[(f64, f64)], size: f64) -> Option<String> {
+    let seg = |i: usize| {
+        let ((x0, y0), (x1, y1)) = (leg[i], leg[i + 1]);
+        ((x1 - x0).hypot(y1 - y0), x0, y0, x1, y1)
+    };
+    let total: f64 = (0..leg.len().saturating_sub(1)).map(|i| seg(i).0).sum();
+    if total < 3.0 * size {
+        return None;
+    }
+    let mut left = total / 2.0;
+    for i in 0..leg.len() - 1 {
+        let (l, x0, y0, x1, y1) = seg(i);
+        if l > 0.0 && left <= l {
+            let (ux, uy) = ((x1 - x0) / l, (y1 - y0) / l);
+            let t = left / l;
+            let (cx, cy) = (x0 + t * (x1 - x0), y0 + t * (y1 - y0));
+            let (tx, ty) = (cx + ux * size * 0.6, cy + uy * size * 0.6);
+            let (bx, by) = (cx - ux * size * 0.4, cy - uy * size * 0.4);
+            let (px, py) = (-uy * size * 0.45, ux * size * 0.45);
+            return Some(format!(
+                "M{tx:.1} {ty:.1}L{:.1} {:.1}L{:.1} {:.1}Z ",
+                bx + px,
+                by + py,
+                bx - px,
+                by - py
+            ));
+        }
+        left -= l;
+    }
+    None
+}
+
+/// The network's arcs, faint; two-way arcs once, one-way arcs with an arrowhead.
+fn network(o: &mut String, net: &crate::graph::Network, xy: &dyn Fn(Point) -> (f64, f64)) {
+    let directed: HashSet<(u32, u32)> = net.arcs().map(|(u, v, _)| (u, v)).collect();
+    let (mut lines, mut arrows) = (String::new(), String::new());
+    for (u, v, _) in net.arcs() {
+        let two_way = directed.contains(&(v, u));
+        if two_way && u > v {
+            continue;
+        }
+        let (a, b) = (xy(net.pos(u)), xy(net.pos(v)));
+        let _ = write!(lines, "M{:.1} {:.1}L{:.1} {:.1}", a.0, a.1, b.0, b.1);
+        if !two_way && let Some(head) = arrowhead(&[a, b], 5.0) {
+            arrows.push_str(&head);
+        }
+    }
+    let _ = writeln!(
+        o,
+        "<!-- network: arcs faint, one-way arcs with an arrowhead, closed arcs left out -->"
+    );
+    if !lines.is_empty() {
+        let _ = writeln!(
+            o,
+            r##"<path class="arcs" d="{lines}" fill="none" stroke="#c8c8c8" stroke-width="0.8"/>"##
+        );
+    }
+    if !arrows.is_empty() {
+        let _ = writeln!(
+            o,
+            r##"<path class="one-way" d="{}" fill="#a0a0a0"/>"##,
+            arrows.trim_end()
+        );
+    }
+}
+
+/// Radius of a site circle: area proportional to the task energy, with a floor for visibility.
+fn radius(task: f64, max_task: f64, sc: &Scale) -> f64 {
+    if max_task <= 0.0 {
+        sc.r_max * 0.5
+    } else {
+        (sc.r_max * (task / max_task).sqrt()).max(sc.r_min)
+    }
+}
+
+fn max_task(inst: &Instance) -> f64 {
+    (1..inst.nodes.len())
+        .map(|i| inst.task(i))
+        .fold(0.0, f64::max)
+}
+
+/// One circle per site, filled in its robot's colour, hollow grey when unassigned; labels.
+fn sites(
+    o: &mut String,
+    inst: &Instance,
+    on_route: &[Option<usize>],
+    sc: &Scale,
+    xy: &dyn Fn(Point) -> (f64, f64),
+) {
+    let top = max_task(inst);
+    let mut labels = String::new();
+    for (i, node) in inst.nodes.iter().enumerate().skip(1) {
+        let (x, y) = xy(node.pos.unwrap_or(Point::new(0.0, 0.0)));
+        let r = radius(node.task_energy, top, sc);
+        let id = esc(&node.id.to_string());
+        match on_route[i] {
+            Some(k) => {
+                let c = route_style(k).0;
+                let _ = writeln!(
+                    o,
+                    r#"<circle class="site" data-id="{id}" cx="{x:.1}" cy="{y:.1}" r="{r:.1}" fill="{c}" fill-opacity="0.45" stroke="{c}" stroke-width="{}"/>"#,
+                    sc.outline
+                );
+            }
+            None => {
+                let _ = writeln!(
+                    o,
+                    r#"<circle class="site unassigned" data-id="{id}" cx="{x:.1}" cy="{y:.1}" r="{r:.1}" fill="white" stroke="{GREY}" stroke-width="{:.1}" stroke-dasharray="2 1.5"/>"#,
+                    sc.outline * 1.5
+                );
+            }
+        }
+        if sc.labels {
+            let d = r * 0.72 + 1.5;
+            let _ = writeln!(
+                labels,
+                r#"<text x="{:.1}" y="{:.1}">{id}</text>"#,
+                x + d,
+                y - d
+            );
+        }
+    }
+    if !labels.is_empty() {
+        let _ = writeln!(
+            o,
+            r##"<g class="labels" font-size="{}" fill="#222" stroke="white" stroke-width="2.5" paint-order="stroke">"##,
+            sc.font
+        );
+        o.push_str(&labels);
+        o.push_str("</g>\n");
+    }
+}
+
+/// Sites excluded before planning (unreachable on the network), drawn hollow grey where their
+/// network node lies.
+fn excluded_sites(o: &mut String, inst: &Instance, sc: &Scale, xy: &dyn Fn(Point) -> (f64, f64)) {
+    let Some(e) = &inst.network else { return };
+    if inst.excluded.is_empty() {
+        return;
+    }
+    let by_id: HashMap<&Id, u32> = (0..e.network.len() as u32)
+        .map(|v| (e.network.id(v), v))
+        .collect();
+    for ex in &inst.excluded {
+        if let Some(&v) = by_id.get(&ex.id) {
+            let (x, y) = xy(e.network.pos(v));
+            let r = sc.r_max * 0.5;
+            let id = esc(&ex.id.to_string());
+            let _ = writeln!(
+                o,
+                r#"<circle class="site unassigned" data-id="{id}" cx="{x:.1}" cy="{y:.1}" r="{r:.1}" fill="white" stroke="{GREY}" stroke-width="{:.1}" stroke-dasharray="2 1.5"/>"#,
+                sc.outline * 1.5
+            );
+            if sc.labels {
+                let _ = writeln!(
+                    o,
+                    r#"<text x="{:.1}" y="{:.1}" font-size="{}" fill="{GREY}">{id}</text>"#,
+                    x + r + 1.5,
+                    y - r - 1.5,
+                    sc.font
+                );
+            }
+        }
+    }
+}
+
+/// The depot: a black square, larger than any site, labelled.
+fn depot(o: &mut String, inst: &Instance, sc: &Scale, (x, y): (f64, f64)) {
+    let a = (sc.r_max * 1.1).clamp(5.0, 8.0);
+    let _ = writeln!(
+        o,
+        r#"<rect class="depot" x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="black" stroke="white" stroke-width="1.5"/>"#,
+        x - a,
+        y - a,
+        2.0 * a,
+        2.0 * a
+    );
+    let _ = writeln!(
+        o,
+        r#"<text x="{:.1}" y="{:.1}" font-size="12" font-weight="bold" stroke="white" stroke-width="3" paint-order="stroke">depot {}</text>"#,
+        x + a + 3.0,
+        y + a + 11.0,
+        esc(&inst.nodes[0].id.to_string())
+    );
+}
+
+/// The title and the plan's totals.
+fn heading(o: &mut String, inst: &Instance, report: &Report, title: &str) {
+    let _ = writeln!(
+        o,
+        r#"<text x="16" y="26" font-size="18" font-weight="bold">{}</text>"#,
+        esc(title)
+    );
+    let crossings = report.crossings.map_or("n/a".into(), |c| c.to_string());
+    let mut line = format!(
+        "{} · total energy {} · total distance {} · max route {} · crossings {}",
+        inst.name,
+        num(report.total_energy, 2),
+        num(report.total_distance, 4),
+        num(report.max_route_distance, 4),
+        crossings
+    );
+    if !report.feasible {
+        line.push_str(" · NOT FEASIBLE");
+    }
+    let _ = writeln!(
+        o,
+        r##"<text x="16" y="48" font-size="13" fill="#333">{}</text>"##,
+        esc(&line)
+    );
+}
+
+/// The legend: one row per robot (colour, id, energy / capacity, use, sites, distance, the
+/// tightest limit when it is not the energy), then notes on circle sizes and unassigned sites.
+fn legend(o: &mut String, inst: &Instance, report: &Report, x0: f64) {
+    let mut y = TOP + 30.0;
+    let _ = writeln!(o, r#"<g class="legend" font-size="11">"#);
+    let _ = writeln!(
+        o,
+        r##"<rect x="{:.0}" y="{:.0}" width="{:.0}" height="1" fill="#999"/>"##,
+        x0,
+        y + 4.0,
+        PANEL - 100.0
+    );
+    let cols = [
+        (x0 + 34.0, "start", "robot"),
+        (x0 + 196.0, "end", "energy / capacity"),
+        (x0 + 234.0, "end", "use"),
+        (x0 + 270.0, "end", "sites"),
+        (x0 + 330.0, "end", "distance"),
+        (x0 + 340.0, "start", "limit"),
+    ];
+    let limits = report.routes.iter().any(|r| has_limits(&r.robot));
+    for (x, anchor, head) in cols.iter().take(if limits { 6 } else { 5 }) {
+        let _ = writeln!(
+            o,
+            r##"<text x="{x:.0}" y="{y:.0}" text-anchor="{anchor}" font-weight="bold" fill="#333">{head}</text>"##
+        );
+    }
+    let shown = if report.routes.len() > MAX_ROWS {
+        MAX_ROWS - 1
+    } else {
+        report.routes.len()
+    };
+    for (k, r) in report.routes.iter().enumerate().take(shown) {
+        y += ROW;
+        let (colour, dash) = route_style(k);
+        let dasharray = if dash.is_empty() {
+            String::new()
+        } else {
+            let d: Vec<String> = dash
+                .split(' ')
+                .map(|v| format!("{:.1}", v.parse::<f64>().unwrap_or(1.0) * 2.5))
+                .collect();
+            format!(r#" stroke-dasharray="{}""#, d.join(" "))
+        };
+        let _ = writeln!(
+            o,
+            r#"<line x1="{x0:.0}" y1="{:.1}" x2="{:.0}" y2="{:.1}" stroke="{colour}" stroke-width="2.5"{dasharray}/>"#,
+            y - 4.0,
+            x0 + 28.0,
+            y - 4.0
+        );
+        let mut id = r.robot.id.to_string();
+        if id.chars().count() > 14 {
+            id = id.chars().take(13).collect::<String>() + "…";
+        }
+        let use_pct = if r.robot.capacity > 0.0 {
+            format!("{:.0}%", 100.0 * r.energy / r.robot.capacity)
+        } else {
+            "-".into()
+        };
+        let cells = [
+            esc(&id),
+            format!("{} / {}", num(r.energy, 1), num(r.robot.capacity, 1)),
+            use_pct,
+            r.sites.len().to_string(),
+            num(r.distance, 2),
+        ];
+        for ((x, anchor, _), cell) in cols.iter().zip(cells) {
+            let _ = writeln!(
+                o,
+                r#"<text x="{x:.0}" y="{y:.0}" text-anchor="{anchor}">{cell}</text>"#
+            );
+        }
+        if tightest(r).0 != Limit::Energy {
+            let _ = writeln!(
+                o,
+                r#"<text x="{:.0}" y="{y:.0}" font-weight="bold">{}</text>"#,
+                cols[5].0,
+                esc(&limit_text(r))
+            );
+        }
+    }
+    if shown < report.routes.len() {
+        y += ROW;
+        let _ = writeln!(
+            o,
+            r##"<text x="{:.0}" y="{y:.0}" fill="#555">… and {} more routes (see the summary)</text>"##,
+            x0 + 34.0,
+            report.routes.len() - shown
+        );
+    }
+    y += ROW * 1.5;
+    let _ = writeln!(
+        o,
+        r##"<text x="{x0:.0}" y="{y:.0}" fill="#555">circle area proportional to task energy (largest {})</text>"##,
+        num(max_task(inst), 1)
+    );
+    if !report.unassigned.is_empty() {
+        y += ROW;
+        let _ = writeln!(
+            o,
+            r#"<circle cx="{:.0}" cy="{:.0}" r="5" fill="white" stroke="{GREY}" stroke-width="1.5" stroke-dasharray="2 1.5"/>"#,
+            x0 + 14.0,
+            y - 4.0
+        );
+        let _ = writeln!(
+            o,
+            r#"<text x="{:.0}" y="{y:.0}" font-weight="bold" fill="{GREY}">{} unassigned sites (hollow grey):</text>"#,
+            x0 + 34.0,
+            report.unassigned.len()
+        );
+        for e in report.unassigned.iter().take(LISTED) {
+            y += ROW;
+            let _ = writeln!(
+                o,
+                r##"<text x="{:.0}" y="{y:.0}" fill="#555">{}: {}</text>"##,
+                x0 + 34.0,
+                esc(&e.id.to_string()),
+                esc(&e.reason.to_string())
+            );
+        }
+        if report.unassigned.len() > LISTED {
+            y += ROW;
+            let _ = writeln!(
+                o,
+                r##"<text x="{:.0}" y="{y:.0}" fill="#555">… and {} more</text>"##,
+                x0 + 34.0,
+                report.unassigned.len() - LISTED
+            );
+        }
+    }
+    o.push_str("</g>\n");
+}
+
+#[cfg(test)]
+mod tests;
