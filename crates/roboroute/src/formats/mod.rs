@@ -2,6 +2,8 @@
 //! SVG picture, summary table) and plans back in for the checker.
 
 pub mod mission;
+pub mod plan_json;
+pub mod sol;
 pub mod summary;
 pub mod svg;
 pub mod vrp;
@@ -49,7 +51,9 @@ impl Overrides {
 
     /// Checks the values a user can get wrong.
     pub fn validate(&self) -> Result<()> {
-        let bad = |what: &str, v: f64| Error::Invalid(format!("{what} must be a finite number >= 0, not {v}"));
+        let bad = |what: &str, v: f64| {
+            Error::Invalid(format!("{what} must be a finite number >= 0, not {v}"))
+        };
         for (what, v) in [
             ("capacity", self.capacity),
             ("travel-energy", self.travel_energy_rate),
@@ -72,15 +76,30 @@ impl Overrides {
 /// Reads the instance at `path`: a JSON mission when the text starts with `{`, else a `.vrp`.
 pub fn load(path: &std::path::Path, o: &Overrides) -> Result<Instance> {
     let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|source| Error::Io { file: file.clone(), source })?;
-    let text = String::from_utf8(bytes)
-        .map_err(|e| Error::input(&file, format!("not a text file (invalid UTF-8 at byte {})", e.utf8_error().valid_up_to())))?;
+    let bytes = std::fs::read(path).map_err(|source| Error::Io {
+        file: file.clone(),
+        source,
+    })?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        Error::input(
+            &file,
+            format!(
+                "not a text file (invalid UTF-8 at byte {})",
+                e.utf8_error().valid_up_to()
+            ),
+        )
+    })?;
     load_text(&text, &file, path.parent(), o)
 }
 
 /// Reads an instance from `text`; `file` names it in messages and `dir` resolves relative files
 /// a mission refers to.
-pub fn load_text(text: &str, file: &str, dir: Option<&std::path::Path>, o: &Overrides) -> Result<Instance> {
+pub fn load_text(
+    text: &str,
+    file: &str,
+    dir: Option<&std::path::Path>,
+    o: &Overrides,
+) -> Result<Instance> {
     o.validate()?;
     if text.trim_start().starts_with('{') {
         mission::parse(text, file)?.instance(file, dir, o)
@@ -92,18 +111,27 @@ pub fn load_text(text: &str, file: &str, dir: Option<&std::path::Path>, o: &Over
 /// Builds an instance from a parsed `.vrp`: identical robots with the file's CAPACITY (or the
 /// override), an unlimited fleet unless `robots` fixes it, rounded distances unless `exact`.
 pub fn from_vrp(v: vrp::VrpFile, file: &str, o: &Overrides) -> Result<Instance> {
-    let capacity = o.capacity.or(v.capacity).ok_or_else(|| {
-        Error::input(file, "no CAPACITY in the file; give one with --capacity")
-    })?;
+    let capacity = o
+        .capacity
+        .or(v.capacity)
+        .ok_or_else(|| Error::input(file, "no CAPACITY in the file; give one with --capacity"))?;
     if capacity <= 0.0 {
-        return Err(Error::input(file, format!("capacity is {capacity}; it must be positive")));
+        return Err(Error::input(
+            file,
+            format!("capacity is {capacity}; it must be positive"),
+        ));
     }
     let mut robot = Robot::new(Id::Num(1), capacity, 0.0);
     o.apply(&mut robot);
     robot.capacity = capacity;
     let fleet = match o.robots {
         Some(m) => Fleet::fixed(
-            (1..=m as u64).map(|k| Robot { id: Id::Num(k), ..robot.clone() }).collect(),
+            (1..=m as u64)
+                .map(|k| Robot {
+                    id: Id::Num(k),
+                    ..robot.clone()
+                })
+                .collect(),
         ),
         None => Fleet::unlimited(robot),
     };
@@ -121,5 +149,63 @@ pub fn from_vrp(v: vrp::VrpFile, file: &str, o: &Overrides) -> Result<Instance> 
             task_energy: if i == 0 { 0.0 } else { v.demand[i] },
         })
         .collect();
-    Ok(Instance { name: v.name, nodes, fleet, dist, excluded: Vec::new(), network: None })
+    Ok(Instance {
+        name: v.name,
+        nodes,
+        fleet,
+        dist,
+        excluded: Vec::new(),
+        network: None,
+    })
+}
+
+/// Reads a plan file: a JSON plan when the text starts with `{`, else a CVRPLIB `.sol`.
+pub fn read_plan(path: &std::path::Path) -> Result<crate::check::SubmittedPlan> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| Error::Io { file: file.clone(), source })?;
+    if text.trim_start().starts_with('{') { plan_json::read(&text, &file) } else { sol::read(&text, &file) }
+}
+
+/// The plan a file states, on `inst`'s node indices (for `--initial`): every site reference must
+/// be a site of the instance, each at most once; robots are matched by id on a fixed fleet.
+pub fn to_plan(inst: &Instance, sub: &crate::check::SubmittedPlan) -> Result<crate::plan::Plan> {
+    use crate::check::Numbering;
+    let mut seen = vec![false; inst.nodes.len()];
+    let mut plan = crate::plan::Plan::default();
+    let mut used = vec![false; inst.fleet.listed().len()];
+    for (k, r) in sub.routes.iter().enumerate() {
+        let mut sites = Vec::with_capacity(r.sites.len());
+        for s in &r.sites {
+            let i = match (sub.numbering, s) {
+                (Numbering::Indices, Id::Num(n)) if (*n as usize) < inst.nodes.len() => Some(*n as usize),
+                (Numbering::Ids, id) => inst.index_of(id),
+                _ => None,
+            };
+            let i = i.filter(|&i| i > 0).ok_or_else(|| {
+                Error::input(&sub.file, format!("route {}: `{s}` is not a site of {}", r.label, inst.name))
+            })?;
+            if std::mem::replace(&mut seen[i], true) {
+                return Err(Error::input(&sub.file, format!("route {}: site `{s}` is visited twice", r.label)));
+            }
+            sites.push(i);
+        }
+        let robot = if inst.fleet.is_unlimited() {
+            k
+        } else {
+            let pick = r
+                .robot
+                .as_ref()
+                .and_then(|id| inst.fleet.listed().iter().position(|rb| &rb.id == id))
+                .or_else(|| used.iter().position(|u| !u));
+            match pick {
+                Some(p) if !used[p] => p,
+                _ => return Err(Error::input(&sub.file, format!("route {}: no free robot of the fleet for it", r.label))),
+            }
+        };
+        if robot < used.len() {
+            used[robot] = true;
+        }
+        plan.routes.push(crate::plan::Route { robot, sites });
+    }
+    Ok(plan)
 }
