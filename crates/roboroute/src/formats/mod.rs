@@ -4,6 +4,8 @@
 pub mod mission;
 pub mod plan_json;
 pub mod sol;
+pub mod summary;
+pub mod svg;
 pub mod vrp;
 
 use crate::error::{Error, Result};
