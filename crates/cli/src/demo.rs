@@ -53,7 +53,7 @@ pub fn run(a: &DemoArgs) -> Result<i32> {
             );
         }
         let file = a.out.join(format!("{:02}-eil22-{}x{}-alpha{}.svg", k + 1, sc.robots, sc.capacity, sc.alpha));
-        let title = format!("Eil22, {} - paper method", sc.label());
+        let title = format!("{} - paper method", sc.label());
         std::fs::write(&file, svg::render(&inst, &report, &title)?)
             .with_context(|| format!("cannot write {}", file.display()))?;
     }
