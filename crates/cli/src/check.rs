@@ -35,13 +35,22 @@ pub fn run(a: &CheckArgs) -> Result<i32> {
 }
 
 fn fig(v: f64) -> String {
-    if v.fract() == 0.0 && v.abs() < 1e15 { format!("{v:.0}") } else { format!("{v:.4}") }
+    if v.fract() == 0.0 && v.abs() < 1e15 {
+        format!("{v:.0}")
+    } else {
+        format!("{v:.4}")
+    }
 }
 
 /// The readable verdict: the routes as recomputed, the totals, then valid or every violation.
 pub fn verdict(inst: &Instance, file: &str, r: &CheckReport) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "check {file} against {} ({} sites)", inst.name, inst.n_sites() + inst.excluded.len());
+    let _ = writeln!(
+        s,
+        "check {file} against {} ({} sites)",
+        inst.name,
+        inst.n_sites() + inst.excluded.len()
+    );
     let _ = writeln!(
         s,
         "{:<28} {:>8} {:>6} {:>12} {:>12} {:>12}",
@@ -63,7 +72,9 @@ pub fn verdict(inst: &Instance, file: &str, r: &CheckReport) -> String {
             bound
         );
     }
-    let crossings = r.crossings.map_or("n/a (no coordinates)".into(), |c| c.to_string());
+    let crossings = r
+        .crossings
+        .map_or("n/a (no coordinates)".into(), |c| c.to_string());
     let _ = writeln!(
         s,
         "robots used {}, total distance {}, total energy {}, longest route {}, crossings {crossings}",
@@ -76,7 +87,11 @@ pub fn verdict(inst: &Instance, file: &str, r: &CheckReport) -> String {
         let _ = writeln!(s, "network nodes shared by several robots: {n}");
     }
     for (site, reason) in &r.unassigned {
-        let reason = if reason.is_empty() { "no reason given" } else { reason };
+        let reason = if reason.is_empty() {
+            "no reason given"
+        } else {
+            reason
+        };
         let _ = writeln!(s, "unassigned: site {site} ({reason})");
     }
     if r.is_valid() {

@@ -17,7 +17,8 @@ pub struct DemoArgs {
 }
 
 pub fn run(a: &DemoArgs) -> Result<i32> {
-    std::fs::create_dir_all(&a.out).with_context(|| format!("cannot create {}", a.out.display()))?;
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("cannot create {}", a.out.display()))?;
     println!("The seed paper's method on Eil22 (CVRPLIB E-n22-k4), exact distances");
     println!();
     println!(
@@ -25,7 +26,11 @@ pub fn run(a: &DemoArgs) -> Result<i32> {
         "source", "scenario", "figure", "paper prints", "roboroute", "match", "crossings"
     );
     let mut all = true;
-    for (k, sc) in scenarios().into_iter().filter(|s| s.instance == EIL22).enumerate() {
+    for (k, sc) in scenarios()
+        .into_iter()
+        .filter(|s| s.instance == EIL22)
+        .enumerate()
+    {
         let inst = sc.instance();
         let plan = solve(&inst, &Options::method(Method::Paper))?;
         let report = Report::new(&inst, &plan);
@@ -52,12 +57,26 @@ pub fn run(a: &DemoArgs) -> Result<i32> {
                 report.crossings.map_or("-".into(), |c| c.to_string())
             );
         }
-        let file = a.out.join(format!("{:02}-eil22-{}x{}-alpha{}.svg", k + 1, sc.robots, sc.capacity, sc.alpha));
+        let file = a.out.join(format!(
+            "{:02}-eil22-{}x{}-alpha{}.svg",
+            k + 1,
+            sc.robots,
+            sc.capacity,
+            sc.alpha
+        ));
         let title = format!("{} - paper method", sc.label());
         std::fs::write(&file, svg::render(&inst, &report, &title)?)
             .with_context(|| format!("cannot write {}", file.display()))?;
     }
     println!();
-    println!("{} Pictures in {}.", if all { "Every figure matches." } else { "Some figures differ." }, a.out.display());
+    println!(
+        "{} Pictures in {}.",
+        if all {
+            "Every figure matches."
+        } else {
+            "Some figures differ."
+        },
+        a.out.display()
+    );
     Ok(if all { 0 } else { 1 })
 }

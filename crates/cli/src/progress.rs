@@ -16,7 +16,12 @@ pub struct Progress {
 
 impl Progress {
     pub fn new(quiet: bool) -> Self {
-        Progress { bar: None, terminal: std::io::stderr().is_terminal(), quiet, last_line: Instant::now() }
+        Progress {
+            bar: None,
+            terminal: std::io::stderr().is_terminal(),
+            quiet,
+            last_line: Instant::now(),
+        }
     }
 
     /// Takes one status report of the search.
@@ -24,7 +29,9 @@ impl Progress {
         if self.quiet || s.elapsed < Duration::from_secs(1) {
             return;
         }
-        let best = s.best.map_or_else(|| "none yet".to_string(), |b| format!("{b:.2}"));
+        let best = s
+            .best
+            .map_or_else(|| "none yet".to_string(), |b| format!("{b:.2}"));
         if self.terminal {
             let bar = self.bar.get_or_insert_with(|| {
                 let b = ProgressBar::new(1000);

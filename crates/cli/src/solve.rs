@@ -87,7 +87,10 @@ impl SearchArgs {
         o.seed = self.seed;
         o.iterations = self.iterations;
         if let Some(t) = self.time_limit {
-            anyhow::ensure!(t.is_finite() && t >= 0.0, "--time-limit must be a number of seconds >= 0");
+            anyhow::ensure!(
+                t.is_finite() && t >= 0.0,
+                "--time-limit must be a number of seconds >= 0"
+            );
             o.time_limit = Some(Duration::from_secs_f64(t));
         }
         o.crossings = match self.crossings {

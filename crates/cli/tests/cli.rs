@@ -5,7 +5,10 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn rr(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_roboroute")).args(args).output().expect("runs")
+    Command::new(env!("CARGO_BIN_EXE_roboroute"))
+        .args(args)
+        .output()
+        .expect("runs")
 }
 
 fn root() -> PathBuf {
@@ -13,7 +16,11 @@ fn root() -> PathBuf {
 }
 
 fn fixture(name: &str) -> String {
-    root().join("crates/roboroute/fixtures").join(name).display().to_string()
+    root()
+        .join("crates/roboroute/fixtures")
+        .join(name)
+        .display()
+        .to_string()
 }
 
 fn example(name: &str) -> String {
@@ -22,7 +29,11 @@ fn example(name: &str) -> String {
 
 fn json(out: &Output) -> serde_json::Value {
     serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
-        panic!("not JSON ({e}): {}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr))
+        panic!(
+            "not JSON ({e}): {}\n{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        )
     })
 }
 
@@ -35,21 +46,55 @@ fn tmp(name: &str) -> PathBuf {
 #[test]
 fn paper_method_reproduces_eil22_with_four_robots() {
     let e22 = fixture("E-n22-k4.vrp");
-    let out = rr(&["solve", &e22, "--method", "paper", "--robots", "4", "--capacity", "7000",
-        "--travel-energy", "10", "--distance", "exact", "--json", "-"]);
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = rr(&[
+        "solve",
+        &e22,
+        "--method",
+        "paper",
+        "--robots",
+        "4",
+        "--capacity",
+        "7000",
+        "--travel-energy",
+        "10",
+        "--distance",
+        "exact",
+        "--json",
+        "-",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let p = json(&out);
     assert!((p["total_energy"].as_f64().unwrap() - 26504.045229).abs() < 1e-3);
     assert!((p["max_route_distance"].as_f64().unwrap() - 123.659089).abs() < 1e-3);
     assert_eq!(p["crossings"], 0);
-    assert_eq!(p["routes"][0]["sites"], serde_json::json!([13, 10, 8, 6, 3]));
+    assert_eq!(
+        p["routes"][0]["sites"],
+        serde_json::json!([13, 10, 8, 6, 3])
+    );
 }
 
 #[test]
 fn unassigned_sites_exit_3() {
     let e33 = fixture("E-n33-k4.vrp");
-    let out = rr(&["solve", &e33, "--method", "paper", "--robots", "4", "--capacity", "8500",
-        "--distance", "exact", "--json", "-"]);
+    let out = rr(&[
+        "solve",
+        &e33,
+        "--method",
+        "paper",
+        "--robots",
+        "4",
+        "--capacity",
+        "8500",
+        "--distance",
+        "exact",
+        "--json",
+        "-",
+    ]);
     assert_eq!(out.status.code(), Some(3));
     let p = json(&out);
     assert_eq!(p["unassigned"][0]["site"], 5);
@@ -60,23 +105,55 @@ fn unassigned_sites_exit_3() {
 fn every_method_plans_every_example_and_writes_every_format() {
     for ex in ["inspection-plane.json", "network-aisles.json"] {
         for m in ["paper", "sweep", "savings", "best"] {
-            let (j, s, v) = (tmp(&format!("{ex}-{m}.json")), tmp(&format!("{ex}-{m}.sol")), tmp(&format!("{ex}-{m}.svg")));
-            let out = rr(&["solve", &example(ex), "--method", m, "--iterations", "200", "--json",
-                j.to_str().unwrap(), "--sol", s.to_str().unwrap(), "--svg", v.to_str().unwrap()]);
+            let (j, s, v) = (
+                tmp(&format!("{ex}-{m}.json")),
+                tmp(&format!("{ex}-{m}.sol")),
+                tmp(&format!("{ex}-{m}.svg")),
+            );
+            let out = rr(&[
+                "solve",
+                &example(ex),
+                "--method",
+                m,
+                "--iterations",
+                "200",
+                "--json",
+                j.to_str().unwrap(),
+                "--sol",
+                s.to_str().unwrap(),
+                "--svg",
+                v.to_str().unwrap(),
+            ]);
             let code = out.status.code();
-            assert!(code == Some(0) || code == Some(3), "{ex} {m}: {code:?} {}", String::from_utf8_lossy(&out.stderr));
-            let plan: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
+            assert!(
+                code == Some(0) || code == Some(3),
+                "{ex} {m}: {code:?} {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            let plan: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
             assert!(!plan["routes"].as_array().unwrap().is_empty());
             assert!(std::fs::read_to_string(&v).unwrap().contains("<svg"));
-            assert!(String::from_utf8_lossy(&out.stdout).contains("total"), "summary on stdout");
+            assert!(
+                String::from_utf8_lossy(&out.stdout).contains("total"),
+                "summary on stdout"
+            );
             if ex.starts_with("network") {
                 // The island site has no arc: unreachable, reported, the rest planned.
                 assert_eq!(code, Some(3));
                 assert_eq!(plan["unassigned"][0]["reason"], "unreachable");
-                assert!(plan["routes"][0]["path"].as_array().unwrap().len() > plan["routes"][0]["sites"].as_array().unwrap().len());
+                assert!(
+                    plan["routes"][0]["path"].as_array().unwrap().len()
+                        > plan["routes"][0]["sites"].as_array().unwrap().len()
+                );
             }
             let chk = rr(&["check", &example(ex), j.to_str().unwrap()]);
-            assert_eq!(chk.status.code(), Some(0), "{ex} {m}: {}", String::from_utf8_lossy(&chk.stdout));
+            assert_eq!(
+                chk.status.code(),
+                Some(0),
+                "{ex} {m}: {}",
+                String::from_utf8_lossy(&chk.stdout)
+            );
         }
     }
 }
@@ -105,7 +182,10 @@ fn bad_input_exits_1_with_a_message_naming_the_problem() {
         let out = rr(&["solve", f.to_str().unwrap(), "--json", "-"]);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{name}: {err}");
-        assert!(err.contains(needle), "{name}: message `{err}` lacks `{needle}`");
+        assert!(
+            err.contains(needle),
+            "{name}: message `{err}` lacks `{needle}`"
+        );
         assert!(!err.contains("panicked"), "{name}: {err}");
         assert!(out.stdout.is_empty(), "{name}: a plan was written");
     }
@@ -117,20 +197,41 @@ fn bad_input_exits_1_with_a_message_naming_the_problem() {
 #[test]
 fn usage_errors_exit_2() {
     assert_eq!(rr(&["solve"]).status.code(), Some(2));
-    assert_eq!(rr(&["solve", "x.vrp", "--method", "magic"]).status.code(), Some(2));
+    assert_eq!(
+        rr(&["solve", "x.vrp", "--method", "magic"]).status.code(),
+        Some(2)
+    );
 }
 
 #[test]
 fn a_site_heavier_than_every_robot_is_unassigned_with_that_reason() {
-    let src = std::fs::read_to_string(fixture("E-n22-k4.vrp")).unwrap().replace("\n5 1400\n", "\n5 7000\n");
+    let src = std::fs::read_to_string(fixture("E-n22-k4.vrp"))
+        .unwrap()
+        .replace("\n5 1400\n", "\n5 7000\n");
     let f = tmp("heavy.vrp");
     std::fs::write(&f, src).unwrap();
     for m in ["paper", "sweep", "savings", "best"] {
-        let out = rr(&["solve", f.to_str().unwrap(), "--method", m, "--iterations", "100", "--json", "-"]);
+        let out = rr(&[
+            "solve",
+            f.to_str().unwrap(),
+            "--method",
+            m,
+            "--iterations",
+            "100",
+            "--json",
+            "-",
+        ]);
         assert_eq!(out.status.code(), Some(3), "{m}");
         let p = json(&out);
         assert_eq!(p["unassigned"][0]["site"], 5, "{m}");
-        assert!(p["unassigned"][0]["reason"].as_str().unwrap().contains("capacity"), "{m}: {}", p["unassigned"][0]);
+        assert!(
+            p["unassigned"][0]["reason"]
+                .as_str()
+                .unwrap()
+                .contains("capacity"),
+            "{m}: {}",
+            p["unassigned"][0]
+        );
     }
 }
 
@@ -138,10 +239,24 @@ fn a_site_heavier_than_every_robot_is_unassigned_with_that_reason() {
 fn demo_writes_a_picture_per_scenario_and_the_paper_figures() {
     let out_dir = tmp("demo");
     let out = rr(&["demo", "--out", out_dir.to_str().unwrap()]);
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("288.2088") && text.contains("25382"));
     assert!(!text.contains(" NO "));
-    let svgs = std::fs::read_dir(&out_dir).unwrap().filter(|e| e.as_ref().unwrap().path().extension().is_some_and(|x| x == "svg")).count();
+    let svgs = std::fs::read_dir(&out_dir)
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .path()
+                .extension()
+                .is_some_and(|x| x == "svg")
+        })
+        .count();
     assert!(svgs >= 8, "{svgs} pictures");
 }

@@ -30,11 +30,19 @@ fn benches(c: &mut Criterion) {
         let name = path.file_stem().unwrap().to_string_lossy().to_string();
         let text = std::fs::read_to_string(&path).unwrap();
         let mut g = c.benchmark_group(name.clone());
-        g.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3));
+        g.sample_size(10)
+            .warm_up_time(Duration::from_millis(500))
+            .measurement_time(Duration::from_secs(3));
         g.bench_function("parse", |b| b.iter(|| vrp::parse(&text, &name).unwrap()));
         let inst = formats::load(&path, &Overrides::default()).unwrap();
-        for (label, m) in [("paper", Method::Paper), ("sweep", Method::Sweep), ("savings", Method::Savings)] {
-            g.bench_function(label, |b| b.iter(|| solve(&inst, &Options::method(m)).unwrap()));
+        for (label, m) in [
+            ("paper", Method::Paper),
+            ("sweep", Method::Sweep),
+            ("savings", Method::Savings),
+        ] {
+            g.bench_function(label, |b| {
+                b.iter(|| solve(&inst, &Options::method(m)).unwrap())
+            });
         }
         g.finish();
     }

@@ -24,7 +24,12 @@ fn mission(robots: &str) -> Instance {
 fn routes(inst: &Instance, m: Method) -> (Vec<String>, Report) {
     let r = Report::new(inst, &solve(inst, &Options::method(m)).unwrap());
     let names = (0..r.routes.len())
-        .map(|k| r.site_ids(inst, k).map(|i| i.to_string()).collect::<Vec<_>>().join(""))
+        .map(|k| {
+            r.site_ids(inst, k)
+                .map(|i| i.to_string())
+                .collect::<Vec<_>>()
+                .join("")
+        })
         .collect();
     (names, r)
 }
@@ -45,7 +50,10 @@ fn max_sites_closes_the_robot() {
     assert!((r.total_distance - (20.0 + 10.0 * SQRT2 + 20.0)).abs() < 1e-9);
     for m in [Method::Sweep, Method::Savings] {
         let (names, _) = routes(&inst, m);
-        assert!(names.iter().all(|n| n.len() <= 2) && names.len() == 2, "{m:?}: {names:?}");
+        assert!(
+            names.iter().all(|n| n.len() <= 2) && names.len() == 2,
+            "{m:?}: {names:?}"
+        );
     }
 }
 
@@ -68,20 +76,29 @@ fn max_distance_closes_the_robot() {
 #[test]
 fn per_robot_travel_energy_rate() {
     // alpha 2: 3 + 2 * 48.284 = 99.57 < 100, one robot serves all.
-    let inst = mission(r#"[{"capacity": 100, "travel_energy_rate": 2}, {"capacity": 100, "travel_energy_rate": 0}]"#);
+    let inst = mission(
+        r#"[{"capacity": 100, "travel_energy_rate": 2}, {"capacity": 100, "travel_energy_rate": 0}]"#,
+    );
     assert_eq!(routes(&inst, Method::Paper).0, ["abc"]);
     // alpha 2.1: 3 + 2.1 * 48.284 = 104.4 > 100; the free robot takes c.
-    let inst = mission(r#"[{"capacity": 100, "travel_energy_rate": 2.1}, {"capacity": 100, "travel_energy_rate": 0}]"#);
+    let inst = mission(
+        r#"[{"capacity": 100, "travel_energy_rate": 2.1}, {"capacity": 100, "travel_energy_rate": 0}]"#,
+    );
     let (names, r) = routes(&inst, Method::Paper);
     assert_eq!(names, ["ab", "c"]);
     let want = 2.0 + 2.1 * (20.0 + 10.0 * SQRT2) + 1.0;
-    assert!((r.total_energy - want).abs() < 1e-9, "{} vs {want}", r.total_energy);
+    assert!(
+        (r.total_energy - want).abs() < 1e-9,
+        "{} vs {want}",
+        r.total_energy
+    );
 }
 
 #[test]
 fn reserve_lowers_the_usable_energy() {
     // 99.57 fits 100 but not 100 - 1.
-    let inst = mission(r#"[{"capacity": 100, "travel_energy_rate": 2, "reserve": 1}, {"capacity": 100}]"#);
+    let inst =
+        mission(r#"[{"capacity": 100, "travel_energy_rate": 2, "reserve": 1}, {"capacity": 100}]"#);
     assert_eq!(routes(&inst, Method::Paper).0, ["ab", "c"]);
 }
 
@@ -91,6 +108,9 @@ fn a_site_beyond_half_the_max_distance_is_unassigned_naming_the_limit() {
     for m in [Method::Paper, Method::Sweep, Method::Savings] {
         let (_, r) = routes(&inst, m);
         assert_eq!(r.unassigned.len(), 3, "{m:?}");
-        assert!(r.unassigned[0].reason.to_string().contains("max_distance"), "{m:?}");
+        assert!(
+            r.unassigned[0].reason.to_string().contains("max_distance"),
+            "{m:?}"
+        );
     }
 }

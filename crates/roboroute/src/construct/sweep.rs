@@ -145,7 +145,11 @@ pub fn sweep(inst: &Instance) -> Plan {
             best = k;
         }
     }
-    improved.into_iter().nth(best).map(|r| r.0).unwrap_or_default()
+    improved
+        .into_iter()
+        .nth(best)
+        .map(|r| r.0)
+        .unwrap_or_default()
 }
 
 /// `plan` with every tour improved, and its new score.
@@ -155,7 +159,10 @@ fn improve_plan(inst: &Instance, plan: &Plan, symmetric: bool) -> (Plan, (usize,
     for r in &mut plan.routes {
         improve_tour(&mut r.sites, |i, j| inst.d(i, j), symmetric);
         let l = inst.route_distance(&r.sites);
-        let alpha = inst.fleet.robot(r.robot).map_or(0.0, |rb| rb.travel_energy_rate);
+        let alpha = inst
+            .fleet
+            .robot(r.robot)
+            .map_or(0.0, |rb| rb.travel_energy_rate);
         energy += inst.route_task(&r.sites) + alpha * l;
         distance += l;
     }

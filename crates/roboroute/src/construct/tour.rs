@@ -26,11 +26,7 @@ fn length(tour: &[usize], d: &impl Fn(usize, usize) -> f64) -> f64 {
 
 /// Improves `tour` (depot excluded, the depot at both ends implied) in place; returns the gain.
 /// With `symmetric = false`, 2-opt moves are evaluated on the reversed segment's real cost.
-pub fn improve_tour(
-    tour: &mut Vec<usize>,
-    d: impl Fn(usize, usize) -> f64,
-    symmetric: bool,
-) -> f64 {
+pub fn improve_tour(tour: &mut [usize], d: impl Fn(usize, usize) -> f64, symmetric: bool) -> f64 {
     let before = length(tour, &d);
     let node = |t: &[usize], k: usize| if k == 0 || k > t.len() { 0 } else { t[k - 1] };
     let mut improved = true;
@@ -74,7 +70,12 @@ pub fn improve_tour(
         // (positions in the extended tour 0, t.., 0), keeping its direction; no allocation.
         for len in 1..=3.min(n.saturating_sub(1)) {
             'chain: for i in 0..=n - len {
-                let (p, f, l, s) = (node(tour, i), tour[i], tour[i + len - 1], node(tour, i + len + 1));
+                let (p, f, l, s) = (
+                    node(tour, i),
+                    tour[i],
+                    tour[i + len - 1],
+                    node(tour, i + len + 1),
+                );
                 let removal = d(p, f) + d(l, s) - d(p, s);
                 for q in 0..=n {
                     // Edge q joins extended positions q and q + 1; skip the chain's own edges.

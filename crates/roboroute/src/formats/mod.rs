@@ -162,8 +162,15 @@ pub fn from_vrp(v: vrp::VrpFile, file: &str, o: &Overrides) -> Result<Instance> 
 /// Reads a plan file: a JSON plan when the text starts with `{`, else a CVRPLIB `.sol`.
 pub fn read_plan(path: &std::path::Path) -> Result<crate::check::SubmittedPlan> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Io { file: file.clone(), source })?;
-    if text.trim_start().starts_with('{') { plan_json::read(&text, &file) } else { sol::read(&text, &file) }
+    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+        file: file.clone(),
+        source,
+    })?;
+    if text.trim_start().starts_with('{') {
+        plan_json::read(&text, &file)
+    } else {
+        sol::read(&text, &file)
+    }
 }
 
 /// The plan a file states, on `inst`'s node indices (for `--initial`): every site reference must
@@ -177,15 +184,23 @@ pub fn to_plan(inst: &Instance, sub: &crate::check::SubmittedPlan) -> Result<cra
         let mut sites = Vec::with_capacity(r.sites.len());
         for s in &r.sites {
             let i = match (sub.numbering, s) {
-                (Numbering::Indices, Id::Num(n)) if (*n as usize) < inst.nodes.len() => Some(*n as usize),
+                (Numbering::Indices, Id::Num(n)) if (*n as usize) < inst.nodes.len() => {
+                    Some(*n as usize)
+                }
                 (Numbering::Ids, id) => inst.index_of(id),
                 _ => None,
             };
             let i = i.filter(|&i| i > 0).ok_or_else(|| {
-                Error::input(&sub.file, format!("route {}: `{s}` is not a site of {}", r.label, inst.name))
+                Error::input(
+                    &sub.file,
+                    format!("route {}: `{s}` is not a site of {}", r.label, inst.name),
+                )
             })?;
             if std::mem::replace(&mut seen[i], true) {
-                return Err(Error::input(&sub.file, format!("route {}: site `{s}` is visited twice", r.label)));
+                return Err(Error::input(
+                    &sub.file,
+                    format!("route {}: site `{s}` is visited twice", r.label),
+                ));
             }
             sites.push(i);
         }
@@ -199,7 +214,12 @@ pub fn to_plan(inst: &Instance, sub: &crate::check::SubmittedPlan) -> Result<cra
                 .or_else(|| used.iter().position(|u| !u));
             match pick {
                 Some(p) if !used[p] => p,
-                _ => return Err(Error::input(&sub.file, format!("route {}: no free robot of the fleet for it", r.label))),
+                _ => {
+                    return Err(Error::input(
+                        &sub.file,
+                        format!("route {}: no free robot of the fleet for it", r.label),
+                    ));
+                }
             }
         };
         if robot < used.len() {

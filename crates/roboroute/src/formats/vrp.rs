@@ -126,8 +126,10 @@ pub fn parse(text: &str, file: &str) -> Result<VrpFile> {
             };
             continue;
         }
-        if let Some((k, v)) = header(t) {
-            if section == Section::Header || !k.chars().next().is_some_and(|c| c.is_ascii_digit()) {
+        if let Some((k, v)) = header(t)
+            && (section == Section::Header || !k.chars().next().is_some_and(|c| c.is_ascii_digit()))
+        {
+            {
                 let v = v.trim().trim_matches('"').to_string();
                 match k.as_str() {
                     "NAME" => name = v,
