@@ -32,3 +32,6 @@ pub mod search;
 pub mod solve;
 
 pub use error::{Error, Result};
+
+#[cfg(test)]
+mod testdata;

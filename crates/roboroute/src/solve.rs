@@ -147,3 +147,77 @@ fn restrict(plan: &Plan, keep: &[usize]) -> Plan {
     out.unassigned.clear();
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::formats::{Overrides, load_text, plan_json};
+    use crate::plan::Report;
+    use proptest::prelude::*;
+
+    /// A random mission: sites on a grid, robots that differ in every limit.
+    fn mission(
+        sites: &[(i32, i32, u32)],
+        robots: &[(u32, u32, Option<usize>, Option<u32>, u32)],
+    ) -> String {
+        let s: Vec<String> = sites
+            .iter()
+            .enumerate()
+            .map(|(k, (x, y, e))| {
+                format!(
+                    r#"{{"id": {}, "x": {x}, "y": {y}, "task_energy": {e}}}"#,
+                    k + 1
+                )
+            })
+            .collect();
+        let r: Vec<String> = robots
+            .iter()
+            .map(|(cap, alpha, ms, md, reserve)| {
+                let mut f = vec![
+                    format!(r#""capacity": {cap}"#),
+                    format!(r#""travel_energy_rate": {}"#, *alpha as f64 / 4.0),
+                ];
+                if let Some(m) = ms {
+                    f.push(format!(r#""max_sites": {m}"#));
+                }
+                if let Some(d) = md {
+                    f.push(format!(r#""max_distance": {d}"#));
+                }
+                f.push(format!(r#""reserve": {reserve}"#));
+                format!("{{{}}}", f.join(", "))
+            })
+            .collect();
+        format!(
+            r#"{{"depot": {{"id": 0, "x": 50, "y": 50}}, "sites": [{}], "robots": [{}]}}"#,
+            s.join(", "),
+            r.join(", ")
+        )
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+        #[test]
+        fn every_method_passes_the_checker_under_random_limits(
+            sites in prop::collection::vec((0i32..100, 0i32..100, 0u32..30), 1..25),
+            robots in prop::collection::vec((40u32..300, 0u32..4, prop::option::of(1usize..8), prop::option::of(60u32..300), 0u32..20), 1..5),
+        ) {
+            let text = mission(&sites, &robots);
+            let inst = load_text(&text, "random.json", None, &Overrides::default()).unwrap();
+            for m in [Method::Paper, Method::Sweep, Method::Savings, Method::Best] {
+                let mut o = Options::method(m);
+                o.iterations = Some(50);
+                let plan = solve(&inst, &o).unwrap();
+                let report = Report::new(&inst, &plan);
+                let written = plan_json::write(&inst, &report, "test");
+                let sub = plan_json::read(&written, "plan.json").unwrap();
+                let verdict = crate::check::check(&inst, &sub);
+                prop_assert!(verdict.is_valid(), "{m:?}: {:?}\n{text}", verdict.violations);
+                // Every site is on a route or unassigned with a reason.
+                let served: usize = report.routes.iter().map(|r| r.sites.len()).sum();
+                prop_assert_eq!(served + report.unassigned.len(), sites.len());
+                // Same input, same routes.
+                prop_assert_eq!(solve(&inst, &o).unwrap(), plan);
+            }
+        }
+    }
+}

@@ -5,15 +5,8 @@
 
 use super::*;
 use crate::formats::{Overrides, load, sol};
-use std::path::PathBuf;
 
-/// `shared/data/cvrplib`, in the first ancestor of the crate directory that has it.
-fn cvrplib() -> Option<PathBuf> {
-    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    here.ancestors()
-        .map(|a| a.join("shared/data/cvrplib"))
-        .find(|p| p.is_dir())
-}
+use crate::testdata::cvrplib;
 
 fn check_one(dir: &std::path::Path, set: &str, name: &str) -> CheckReport {
     let inst = load(

@@ -1,0 +1,36 @@
+//! Test support: where the CVRPLIB data lives (`shared/data/cvrplib`, in the first ancestor of
+//! the crate directory that has it; CI lays `shared/` beside the repository).
+
+use std::path::PathBuf;
+
+/// `shared/data/cvrplib`, if present.
+pub fn cvrplib() -> Option<PathBuf> {
+    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    here.ancestors()
+        .map(|a| a.join("shared/data/cvrplib"))
+        .find(|p| p.is_dir())
+}
+
+#[test]
+fn every_cvrplib_instance_loads() {
+    let Some(dir) = cvrplib() else {
+        eprintln!(
+            "skipped: no shared/data/cvrplib above {}",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        return;
+    };
+    let mut n = 0;
+    for set in ["A", "B", "E", "P", "X", "XXL"] {
+        for e in std::fs::read_dir(dir.join(set).join("Instances")).unwrap() {
+            let path = e.unwrap().path();
+            if path.extension().is_some_and(|x| x == "vrp") {
+                let inst = crate::formats::load(&path, &Default::default())
+                    .unwrap_or_else(|e| panic!("{e}"));
+                assert!(inst.n_sites() > 0, "{}", path.display());
+                n += 1;
+            }
+        }
+    }
+    assert_eq!(n, 27 + 23 + 13 + 24 + 100 + 10);
+}
