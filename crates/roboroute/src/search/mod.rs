@@ -1,8 +1,38 @@
-//! The improvement search behind `--method best`.
-//! (Under construction: a placeholder that returns the savings construction.)
+//! The improvement search behind `--method best`: a hybrid genetic search in the family of
+//! HGS-CVRP (Vidal 2022) on the seed paper's energy model.
+//!
+//! The search minimises `sum_k alpha_k * d_k` (total energy less the constant task energy; pure
+//! distance when every robot has the same rate), or under `Objective::Makespan` the longest route
+//! first. Every robot's limits (energy with reserve, sites, distance) are penalised during the
+//! search with adaptive weights, and the returned plan keeps them whenever a plan that keeps them
+//! was found; a fixed fleet that cannot serve every site leaves the rest unassigned
+//! (`Reason::FleetFull`). With `Crossings::Avoid` the cheapest crossing-free plan found is
+//! returned whenever one was found (see `uncross`).
+//!
+//! Modules: `data` (fixed-point distances, neighbours, slots), `split`, `individual`, `ls` with
+//! `moves` and `swapstar` (the local search), `population`, `hgs` (the genetic loop), `uncross`
+//! (crossing-free plans), `repair` (limits on exact measures), `clock` (budget and status).
+//!
+//! Budget: `time_limit` and/or `iterations` (offspring after the initial population); with
+//! neither, `default_time_limit` (one second per 50 sites, between 1 and 60 seconds).
 
-use crate::model::Instance;
-use crate::plan::Plan;
+mod clock;
+mod data;
+mod grid;
+mod hgs;
+mod individual;
+mod ls;
+mod moves;
+mod population;
+mod repair;
+mod rng;
+mod split;
+mod swapstar;
+mod uncross;
+
+use crate::model::{Instance, Point};
+use crate::plan::{Plan, Route};
+use individual::Indiv;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
@@ -41,11 +71,229 @@ pub struct Status {
     pub iterations: u64,
     /// Fraction of the budget (time or iterations) spent, in `[0, 1]`.
     pub fraction: f64,
-    /// Cost of the best feasible plan so far.
+    /// Cost of the best feasible plan so far (total energy; total distance when no robot spends
+    /// travel energy).
     pub best: Option<f64>,
 }
 
+/// Number of granular neighbours of each site.
+const GRANULAR: usize = 20;
+
+/// The time limit used when neither a time nor an iteration limit is given: one second per 50
+/// sites, at least 1 and at most 60 seconds.
+pub fn default_time_limit(sites: usize) -> Duration {
+    Duration::from_secs_f64((sites as f64 / 50.0).clamp(1.0, 60.0))
+}
+
 /// Runs the search on `inst`, from `initial` when given.
-pub fn run(inst: &Instance, _params: &Params, initial: Option<&Plan>, _observer: &mut dyn FnMut(&Status)) -> Plan {
-    initial.cloned().unwrap_or_else(|| crate::construct::savings(inst))
+///
+/// ```
+/// use roboroute::{formats, search};
+/// let text = r#"{"depot": {"id": 0, "x": 0, "y": 0},
+///   "sites": [{"id": 1, "x": 3, "y": 4, "task_energy": 5}, {"id": 2, "x": -3, "y": 4, "task_energy": 5},
+///             {"id": 3, "x": 3, "y": -4, "task_energy": 5}],
+///   "robots": [{"capacity": 100}]}"#;
+/// let inst = formats::load_text(text, "m.json", None, &Default::default()).unwrap();
+/// let params = search::Params { seed: 1, time_limit: None, iterations: Some(50),
+///     crossings: search::Crossings::Avoid, objective: search::Objective::Energy, stop: None };
+/// let plan = search::run(&inst, &params, None, &mut |_| {});
+/// assert!(roboroute::plan::Report::new(&inst, &plan).feasible);
+/// ```
+pub fn run(inst: &Instance, params: &Params, initial: Option<&Plan>, observer: &mut dyn FnMut(&Status)) -> Plan {
+    let n = inst.n_sites();
+    if n == 0 {
+        return Plan::default();
+    }
+    let limit = match (params.time_limit, params.iterations) {
+        (None, None) => Some(default_time_limit(n)),
+        (t, _) => t,
+    };
+    let mut clock = clock::Clock::new(limit, params.iterations, params.stop.clone(), observer);
+    let probe = data::Data::new(inst, 1, 0);
+    let polar = polar_tour(inst);
+    let slots = slot_count(inst, &probe, &polar);
+    let data = data::Data::new(inst, slots, GRANULAR);
+    let makespan = params.objective == Objective::Makespan;
+    let pen = data.initial_penalty();
+    let mut seeds = Vec::new();
+    if let Some(p) = initial {
+        seeds.push(from_plan(&data, p));
+    }
+    let sweep = split::split(&data, &pen, &polar, slots);
+    seeds.push(sweep.clone());
+    let avoid = params.crossings == Crossings::Avoid && inst.has_positions();
+    let mut keep = Keeper::new(inst, &data, avoid, makespan);
+    use hgs::Sink;
+    keep.offer(&Indiv::new(&data, &pen, sweep, makespan));
+    let settings = hgs::Settings { sizes: Default::default(), makespan };
+    hgs::run(&data, &settings, &seeds, &mut clock, &mut keep, params.seed);
+    let chosen = if avoid { uncross::finish(inst, &data, &mut keep, &mut clock) } else { keep.best.clone() };
+    let chosen = chosen.or_else(|| keep.best.clone()).or_else(|| keep.any.clone());
+    clock.report(true);
+    to_plan(inst, &data, chosen)
+}
+
+/// Sites in polar order around the depot, starting after the widest empty angle (index order
+/// without positions).
+fn polar_tour(inst: &Instance) -> Vec<u32> {
+    let n = inst.n_sites();
+    if !inst.has_positions() {
+        return (1..=n as u32).collect();
+    }
+    let o = inst.nodes[0].pos.unwrap_or(Point::new(0.0, 0.0));
+    let mut a: Vec<(f64, f64, u32)> = (1..=n)
+        .map(|i| {
+            let p = inst.nodes[i].pos.unwrap_or(o);
+            (crate::geometry::polar_angle(o, p), o.dist(&p), i as u32)
+        })
+        .collect();
+    a.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)).then(x.2.cmp(&y.2)));
+    let mut start = 0;
+    let mut widest = -1.0;
+    for i in 0..n {
+        let prev = if i == 0 { a[n - 1].0 - std::f64::consts::TAU } else { a[i - 1].0 };
+        if a[i].0 - prev > widest {
+            widest = a[i].0 - prev;
+            start = i;
+        }
+    }
+    a.rotate_left(start);
+    a.into_iter().map(|x| x.2).collect()
+}
+
+/// Route slots: the fleet's size, or for an unlimited fleet enough for any sensible plan.
+fn slot_count(inst: &Instance, probe: &data::Data, polar: &[u32]) -> usize {
+    let n = inst.n_sites();
+    if let Some(m) = inst.fleet.size() {
+        return m.max(1);
+    }
+    let r = &inst.fleet.listed()[0];
+    let total: f64 = (1..=n).map(|i| inst.task(i)).sum();
+    let by_energy = if r.usable() > 0.0 { (total / r.usable()).ceil() as usize } else { n };
+    let by_sites = r.max_sites.map_or(1, |m| n.div_ceil(m.max(1)));
+    let lb = by_energy.max(by_sites).max(1);
+    let greedy = split::split(probe, &probe.initial_penalty(), polar, n).iter().filter(|r| !r.is_empty()).count();
+    (lb * 13 / 10 + 3).max(greedy + 2).min(n)
+}
+
+/// A plan's routes as one site list per slot (robot `k` in slot `k` for a fixed fleet); sites it
+/// leaves out go to the cheapest position.
+fn from_plan(data: &data::Data, plan: &Plan) -> Vec<Vec<u32>> {
+    let slots = data.slots.len();
+    let mut routes = vec![Vec::new(); slots];
+    let mut seen = vec![false; data.nodes];
+    let mut next_free = 0;
+    for r in &plan.routes {
+        let mut k = if data.unlimited { usize::MAX } else { r.robot };
+        if k >= slots || !routes[k].is_empty() {
+            while next_free < slots && !routes[next_free].is_empty() {
+                next_free += 1;
+            }
+            k = next_free.min(slots - 1);
+        }
+        for &s in &r.sites {
+            if s > 0 && s < data.nodes && !seen[s] {
+                seen[s] = true;
+                routes[k].push(s as u32);
+            }
+        }
+    }
+    for s in 1..data.nodes {
+        if !seen[s] {
+            let (mut best, mut at) = (i64::MAX, (0, 0));
+            for (k, r) in routes.iter().enumerate() {
+                for i in 0..=r.len() {
+                    let a = if i == 0 { 0 } else { r[i - 1] as usize };
+                    let b = r.get(i).map_or(0, |&x| x as usize);
+                    let g = data.d(a, s) + data.d(s, b) - data.d(a, b);
+                    if g < best {
+                        (best, at) = (g, (k, i));
+                    }
+                }
+            }
+            routes[at.0].insert(at.1, s as u32);
+        }
+    }
+    routes
+}
+
+/// The plan of a solution, made to keep every limit on exact measures.
+fn to_plan(inst: &Instance, data: &data::Data, indiv: Option<Indiv>) -> Plan {
+    let Some(indiv) = indiv else {
+        return Plan::default();
+    };
+    let mut routes: Vec<(usize, Vec<usize>)> = indiv
+        .routes
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| !r.is_empty())
+        .map(|(k, r)| (data.slots[k].robot, r.iter().map(|&s| s as usize).collect()))
+        .collect();
+    let unassigned = repair::repair(inst, &mut routes);
+    Plan { routes: routes.into_iter().map(|(robot, sites)| Route { robot, sites }).collect(), unassigned }
+}
+
+/// Keeps the best solutions the search produces.
+pub(crate) struct Keeper<'a> {
+    inst: &'a Instance,
+    data: &'a data::Data,
+    /// Cheapest feasible solution.
+    pub best: Option<Indiv>,
+    /// Least penalised infeasible solution (a fallback when nothing feasible is found).
+    pub any: Option<Indiv>,
+    /// Cheapest feasible solution without crossings (with `Crossings::Avoid`).
+    pub crossfree: Option<Indiv>,
+    avoid: bool,
+    makespan: bool,
+}
+
+impl<'a> Keeper<'a> {
+    fn new(inst: &'a Instance, data: &'a data::Data, avoid: bool, makespan: bool) -> Self {
+        Keeper { inst, data, best: None, any: None, crossfree: None, avoid, makespan }
+    }
+
+    /// Number of crossings between the routes of `routes`.
+    pub(crate) fn crossings(&self, routes: &[Vec<u32>]) -> usize {
+        uncross::count(self.inst, routes)
+    }
+}
+
+impl hgs::Sink for Keeper<'_> {
+    fn offer(&mut self, indiv: &Indiv) -> bool {
+        let _ = self.makespan;
+        if !indiv.cost.feasible {
+            if self.best.is_none() && self.any.as_ref().is_none_or(|a| indiv.cost.penalised < a.cost.penalised) {
+                self.any = Some(indiv.clone());
+            }
+            return false;
+        }
+        if self.avoid
+            && self.crossfree.as_ref().is_none_or(|c| indiv.cost.objective < c.cost.objective)
+            && self.crossings(&indiv.routes) == 0
+        {
+            self.crossfree = Some(indiv.clone());
+        }
+        if self.best.as_ref().is_none_or(|b| indiv.cost.objective < b.cost.objective) {
+            self.best = Some(indiv.clone());
+            return true;
+        }
+        false
+    }
+
+    fn best_cost(&self) -> Option<f64> {
+        let b = self.best.as_ref()?;
+        let energy: f64 = b
+            .routes
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| !r.is_empty())
+            .map(|(k, r)| {
+                let task: f64 = r.iter().map(|&s| self.data.task[s as usize]).sum();
+                let dist = self.inst.route_distance(&r.iter().map(|&s| s as usize).collect::<Vec<_>>());
+                let alpha = self.data.slots[k].alpha * self.data.scale;
+                if alpha > 0.0 { task + alpha * dist } else { dist }
+            })
+            .sum();
+        Some(energy)
+    }
 }

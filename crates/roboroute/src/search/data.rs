@@ -1,0 +1,262 @@
+//! The search's view of an instance: fixed-point integer distances, task energies, the robots
+//! behind the route slots, granular neighbour lists (Toth and Vigo's granular search, as in
+//! HGS-CVRP: each site's `k` nearest sites) and polar angles for SWAP*'s sector test.
+//!
+//! Distances are integers in the hot loop: rounded (TSPLIB) distances as they are, exact or
+//! fractional ones scaled to fixed point by a power of ten. A dense matrix is built when the
+//! instance is small enough (`DENSE_MAX` nodes); larger Euclidean instances compute distances on
+//! the fly, which keeps memory linear. The plan returned is re-measured in `f64` by the caller.
+
+use crate::model::{Convention, Distances, Instance, Point};
+
+/// Largest number of nodes for which a dense fixed-point matrix is built from coordinates.
+pub(crate) const DENSE_MAX: usize = 3000;
+
+/// Relative slack on the energy bound: half the model's tolerance, so that what the search
+/// calls feasible also passes `Robot::fits` on the exact measures.
+const TOLERANCE: f64 = 0.5e-9;
+
+/// Fixed-point distances.
+#[derive(Clone, Debug)]
+pub(crate) enum Dist {
+    Dense { n: usize, d: Vec<i64> },
+    Coords { pos: Vec<Point>, scale: f64, rounded: bool },
+}
+
+impl Dist {
+    /// Distance from node `i` to node `j` in fixed point.
+    #[inline(always)]
+    pub(crate) fn get(&self, i: usize, j: usize) -> i64 {
+        match self {
+            Dist::Dense { n, d } => d[i * n + j],
+            Dist::Coords { pos, scale, rounded } => coord_dist(pos[i], pos[j], *scale, *rounded),
+        }
+    }
+}
+
+#[inline(always)]
+fn coord_dist(a: Point, b: Point, scale: f64, rounded: bool) -> i64 {
+    let d = ((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)).sqrt();
+    if rounded { (d + 0.5).floor() as i64 } else { (d * scale).round() as i64 }
+}
+
+/// The robot behind one route slot, with its limits in the search's units.
+#[derive(Clone, Debug)]
+pub(crate) struct Slot {
+    /// Index of the robot in the fleet (`plan::Route::robot`).
+    pub robot: usize,
+    /// Cost per fixed-point distance unit (1 for a fleet with one travel-energy rate).
+    pub weight: i64,
+    /// Travel energy per fixed-point distance unit.
+    pub alpha: f64,
+    /// Energy the route may spend (capacity less reserve), with the model's tolerance.
+    pub usable: f64,
+    pub max_sites: usize,
+    /// Largest feasible route length in fixed point.
+    pub max_dist: i64,
+}
+
+/// Penalty weights of the three limits (per unit of excess energy, distance, site).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Penalty {
+    pub energy: f64,
+    pub dist: f64,
+    pub sites: f64,
+}
+
+impl Penalty {
+    /// The same penalties multiplied by `f`.
+    pub(crate) fn times(&self, f: f64) -> Penalty {
+        Penalty { energy: self.energy * f, dist: self.dist * f, sites: self.sites * f }
+    }
+}
+
+/// Excess of a route over each limit of its slot.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Excess {
+    pub energy: f64,
+    pub dist: i64,
+    pub sites: usize,
+}
+
+impl Excess {
+    pub(crate) fn none(&self) -> bool {
+        self.energy <= 0.0 && self.dist <= 0 && self.sites == 0
+    }
+}
+
+impl Slot {
+    /// How far a route of length `dist`, task energy `task` and `sites` sites is over the limits.
+    #[inline(always)]
+    pub(crate) fn excess(&self, dist: i64, task: f64, sites: usize) -> Excess {
+        Excess {
+            energy: (task + self.alpha * dist as f64 - self.usable).max(0.0),
+            dist: (dist - self.max_dist).max(0),
+            sites: sites.saturating_sub(self.max_sites),
+        }
+    }
+
+    /// Penalised cost of such a route (0 for an empty route).
+    #[inline(always)]
+    pub(crate) fn cost(&self, pen: &Penalty, dist: i64, task: f64, sites: usize) -> f64 {
+        if sites == 0 {
+            return 0.0;
+        }
+        let mut c = (self.weight * dist) as f64;
+        let e = task + self.alpha * dist as f64 - self.usable;
+        if e > 0.0 {
+            c += pen.energy * e;
+        }
+        if dist > self.max_dist {
+            c += pen.dist * (dist - self.max_dist) as f64;
+        }
+        if sites > self.max_sites {
+            c += pen.sites * (sites - self.max_sites) as f64;
+        }
+        c
+    }
+}
+
+/// Everything the search reads about the instance.
+#[derive(Clone, Debug)]
+pub(crate) struct Data {
+    /// Number of nodes, the depot included.
+    pub nodes: usize,
+    pub dist: Dist,
+    /// Fixed-point units per distance unit.
+    pub scale: f64,
+    pub task: Vec<f64>,
+    /// For each node, its nearest sites (granular neighbourhood; empty for the depot).
+    pub near: Vec<Vec<u32>>,
+    /// Polar angle of each node around the depot in `[0, 65536)`, when positions exist.
+    pub angle: Option<Vec<i32>>,
+    pub symmetric: bool,
+    pub slots: Vec<Slot>,
+    /// Whether slots are copies of one robot (the fleet is unlimited).
+    pub unlimited: bool,
+    /// A typical distance (the largest from the depot), for initial penalties.
+    pub big_dist: i64,
+}
+
+/// Fixed-point scale for values up to `max`: 1 when every value is integral, else the largest
+/// power of ten (at most 10^6) that keeps `max * scale` below 10^12.
+fn scale_for(max: f64, integral: bool) -> f64 {
+    if integral {
+        return 1.0;
+    }
+    let mut s = 1.0;
+    while s < 1e6 && max * s * 10.0 <= 1e12 {
+        s *= 10.0;
+    }
+    s
+}
+
+impl Data {
+    /// Builds the search data with `slots` route slots (see `slots_for`) and `k` neighbours.
+    pub(crate) fn new(inst: &Instance, slots: usize, k: usize) -> Data {
+        let nodes = inst.nodes.len();
+        let (dist, scale, symmetric) = match &inst.dist {
+            Distances::Euclidean { pos, convention } => {
+                let rounded = *convention == Convention::Rounded;
+                let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+                for p in pos {
+                    lo = lo.min(p.x.min(p.y));
+                    hi = hi.max(p.x.max(p.y));
+                }
+                let scale = if rounded { 1.0 } else { scale_for(2.0 * (hi - lo).max(1.0), false) };
+                let c = Dist::Coords { pos: pos.clone(), scale, rounded };
+                let d = if nodes <= DENSE_MAX { densify(&c, nodes) } else { c };
+                (d, scale, true)
+            }
+            Distances::Matrix { n, d } => {
+                let max = d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let scale = scale_for(max.max(1.0), d.iter().all(|v| v.fract() == 0.0));
+                let m = Dist::Dense { n: *n, d: d.iter().map(|v| (v * scale).round() as i64).collect() };
+                (m, scale, inst.dist.is_symmetric())
+            }
+        };
+        let task: Vec<f64> = (0..nodes).map(|i| inst.task(i)).collect();
+        let angle = inst.has_positions().then(|| {
+            let o = inst.nodes[0].pos.unwrap_or(Point::new(0.0, 0.0));
+            (0..nodes)
+                .map(|i| {
+                    let p = inst.nodes[i].pos.unwrap_or(o);
+                    let a = crate::geometry::polar_angle(o, p);
+                    ((a / std::f64::consts::TAU * 65536.0) as i32).clamp(0, 65535)
+                })
+                .collect()
+        });
+        let near = neighbours(&dist, inst, nodes, k);
+        let big_dist = (1..nodes).map(|i| dist.get(0, i).max(dist.get(i, 0))).max().unwrap_or(1).max(1);
+        let robots = inst.fleet.listed();
+        let amax = robots.iter().map(|r| r.travel_energy_rate).fold(0.0, f64::max);
+        let uniform = robots.iter().all(|r| r.travel_energy_rate == robots[0].travel_energy_rate);
+        let slot = |robot: usize| {
+            let r = inst.fleet.robot(robot).expect("slot within the fleet");
+            let u = r.usable();
+            Slot {
+                robot,
+                weight: if uniform { 1 } else { 1 + (1000.0 * r.travel_energy_rate / amax).round() as i64 },
+                alpha: r.travel_energy_rate / scale,
+                usable: u + TOLERANCE * u.abs().max(1.0),
+                max_sites: r.max_sites.unwrap_or(usize::MAX),
+                max_dist: r.max_distance.map_or(i64::MAX, |m| (m * scale * (1.0 + 1e-12)).floor() as i64),
+            }
+        };
+        let slots = (0..slots).map(slot).collect();
+        Data { nodes, dist, scale, task, near, angle, symmetric, slots, unlimited: inst.fleet.is_unlimited(), big_dist }
+    }
+
+    /// Distance from node `i` to node `j` in fixed point.
+    #[inline(always)]
+    pub(crate) fn d(&self, i: usize, j: usize) -> i64 {
+        self.dist.get(i, j)
+    }
+
+    /// Number of sites.
+    pub(crate) fn sites(&self) -> usize {
+        self.nodes - 1
+    }
+
+    /// Starting penalties: a unit of excess costs about a long edge.
+    pub(crate) fn initial_penalty(&self) -> Penalty {
+        let max_task = self.task.iter().fold(0.0f64, |m, &t| m.max(t));
+        let amax = self.slots.iter().map(|s| s.alpha).fold(0.0f64, f64::max);
+        let unit = max_task.max(amax * self.big_dist as f64).max(1e-9);
+        let b = self.big_dist as f64;
+        Penalty { energy: (b / unit).clamp(0.1, 1e6), dist: 1.0, sites: b.max(1.0) }
+    }
+}
+
+fn densify(c: &Dist, nodes: usize) -> Dist {
+    let mut d = vec![0i64; nodes * nodes];
+    for i in 0..nodes {
+        for j in 0..nodes {
+            d[i * nodes + j] = c.get(i, j);
+        }
+    }
+    Dist::Dense { n: nodes, d }
+}
+
+/// The `k` nearest sites of every site (by the shorter direction), from a grid over the
+/// positions when the instance is large and Euclidean, else by scanning all pairs.
+fn neighbours(dist: &Dist, inst: &Instance, nodes: usize, k: usize) -> Vec<Vec<u32>> {
+    let k = k.min(nodes.saturating_sub(2));
+    let mut near = vec![Vec::new(); nodes];
+    if k == 0 {
+        return near;
+    }
+    if nodes > DENSE_MAX && inst.has_positions() {
+        return super::grid::neighbours(inst, k);
+    }
+    let mut cand: Vec<(i64, u32)> = Vec::with_capacity(nodes);
+    for (i, out) in near.iter_mut().enumerate().skip(1) {
+        cand.clear();
+        cand.extend((1..nodes).filter(|&j| j != i).map(|j| (dist.get(i, j).min(dist.get(j, i)), j as u32)));
+        cand.select_nth_unstable(k - 1);
+        cand.truncate(k);
+        cand.sort_unstable();
+        *out = cand.iter().map(|c| c.1).collect();
+    }
+    near
+}

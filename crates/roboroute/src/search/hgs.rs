@@ -1,0 +1,214 @@
+//! Hybrid genetic search (Vidal 2022, "Hybrid genetic search for the CVRP: open-source
+//! implementation and SWAP* neighborhood", Algorithm 1): parents by binary tournament, ordered
+//! crossover (OX) of their giant tours, Split, local search under penalties, repair of half the
+//! infeasible offspring with tenfold penalties, penalties adapted every 100 offspring towards 20%
+//! feasible offspring, and a restart after 20000 offspring without improvement.
+
+use super::clock::Clock;
+use super::data::{Data, Penalty};
+use super::individual::Indiv;
+use super::ls::Ls;
+use super::population::{Population, Sizes};
+use super::rng::Rng;
+use super::split::split;
+
+/// Offspring between penalty updates.
+const PENALTY_EVERY: u64 = 100;
+/// Target fraction of feasible offspring.
+const TARGET_FEASIBLE: f64 = 0.2;
+/// Offspring without improvement before a restart.
+const RESTART_AFTER: u64 = 20_000;
+
+/// Receives every solution the search produces (to keep the best ones).
+pub(crate) trait Sink {
+    /// Offers a solution; returns true when it improves the best feasible one.
+    fn offer(&mut self, indiv: &Indiv) -> bool;
+    /// Cost of the best feasible solution, for the status.
+    fn best_cost(&self) -> Option<f64>;
+}
+
+/// The genetic search's settings.
+pub(crate) struct Settings {
+    pub sizes: Sizes,
+    pub makespan: bool,
+}
+
+struct Run<'a, 'c, 'o> {
+    data: &'a Data,
+    ls: Ls<'a>,
+    pen: Penalty,
+    pop: Population,
+    rng: Rng,
+    clock: &'c mut Clock<'o>,
+    makespan: bool,
+    /// Feasibility (energy, distance, sites) of the last offspring.
+    hist: Vec<[bool; 3]>,
+}
+
+/// Runs the genetic search from the `seeds` (site lists per slot) until the clock says stop.
+pub(crate) fn run(data: &Data, settings: &Settings, seeds: &[Vec<Vec<u32>>], clock: &mut Clock, sink: &mut dyn Sink, seed: u64) {
+    let mut r = Run {
+        data,
+        ls: Ls::new(data, settings.makespan),
+        pen: data.initial_penalty(),
+        pop: Population::new(settings.sizes),
+        rng: Rng::new(seed),
+        clock,
+        makespan: settings.makespan,
+        hist: Vec::with_capacity(PENALTY_EVERY as usize),
+    };
+    let n = data.sites();
+    if n == 0 {
+        return;
+    }
+    for s in seeds {
+        if r.clock.out_of_time() {
+            return;
+        }
+        r.educate(s, sink);
+    }
+    r.initial(sink);
+    let mut since = 0u64;
+    while !r.clock.done() {
+        r.clock.iteration += 1;
+        let child = {
+            let a = r.pop.tournament(&mut r.rng).tour.clone();
+            let b = r.pop.tournament(&mut r.rng).tour.clone();
+            ox(&a, &b, &mut r.rng)
+        };
+        let routes = split(data, &r.pen, &child, data.slots.len());
+        since = if r.educate(&routes, sink) { 0 } else { since + 1 };
+        if r.clock.iteration % PENALTY_EVERY == 0 {
+            r.manage_penalties();
+        }
+        if since >= RESTART_AFTER {
+            r.pop.clear();
+            r.initial(sink);
+            since = 0;
+        }
+        r.clock.report(false);
+    }
+}
+
+impl Run<'_, '_, '_> {
+    /// 4 mu random giant tours, split and improved.
+    fn initial(&mut self, sink: &mut dyn Sink) {
+        let n = self.data.sites();
+        let mut tour: Vec<u32> = (1..=n as u32).collect();
+        for _ in 0..4 * self.pop.sizes.mu {
+            if self.clock.done() {
+                return;
+            }
+            self.rng.shuffle(&mut tour);
+            let routes = split(self.data, &self.pen, &tour, self.data.slots.len());
+            self.educate(&routes, sink);
+            self.clock.report(false);
+        }
+    }
+
+    /// Local search, population insertion and repair of `routes`; true when the best feasible
+    /// solution improved.
+    fn educate(&mut self, routes: &[Vec<u32>], sink: &mut dyn Sink) -> bool {
+        self.ls.load(routes);
+        let clock = &mut *self.clock;
+        self.ls.run(&mut self.rng, self.pen, &mut || {
+            clock.report(false);
+            clock.out_of_time()
+        });
+        let indiv = Indiv::new(self.data, &self.pen, self.ls.export(), self.makespan);
+        if self.hist.len() < PENALTY_EVERY as usize {
+            self.hist.push(indiv.cost.kept);
+        }
+        let mut better = sink.offer(&indiv);
+        let feasible = indiv.cost.feasible;
+        self.pop.add(indiv);
+        if !feasible && self.rng.below(2) == 0 && !self.clock.out_of_time() {
+            let clock = &mut *self.clock;
+            self.ls.run(&mut self.rng, self.pen.times(10.0), &mut || {
+                clock.report(false);
+                clock.out_of_time()
+            });
+            let fixed = Indiv::new(self.data, &self.pen, self.ls.export(), self.makespan);
+            if fixed.cost.feasible {
+                better |= sink.offer(&fixed);
+                self.pop.add(fixed);
+            }
+        }
+        if better {
+            self.clock.best = sink.best_cost();
+        }
+        better
+    }
+
+    /// Moves each penalty towards `TARGET_FEASIBLE` feasible offspring.
+    fn manage_penalties(&mut self) {
+        let n = self.hist.len().max(1) as f64;
+        let mut pen = self.pen;
+        let slots = [&mut pen.energy, &mut pen.dist, &mut pen.sites];
+        for (k, p) in slots.into_iter().enumerate() {
+            let frac = self.hist.iter().filter(|h| h[k]).count() as f64 / n;
+            if frac < TARGET_FEASIBLE - 0.05 {
+                *p = (*p * 1.2).min(1e6);
+            } else if frac > TARGET_FEASIBLE + 0.05 {
+                *p = (*p * 0.85).max(0.1);
+            }
+        }
+        if std::env::var_os("RR_DEBUG").is_some() {
+            let f = self.hist.iter().filter(|h| h[0]).count();
+            eprintln!("it {} pen {:?} feas {} pop {}", self.clock.iteration, self.pen, f, self.pop.len());
+        }
+        self.hist.clear();
+        if pen != self.pen {
+            self.pen = pen;
+            self.pop.reprice(self.data, &self.pen, self.makespan);
+        }
+    }
+}
+
+/// Ordered crossover: a random slice of `a`, then the other sites in `b`'s order.
+pub(crate) fn ox(a: &[u32], b: &[u32], rng: &mut Rng) -> Vec<u32> {
+    let n = a.len();
+    if n < 2 {
+        return a.to_vec();
+    }
+    let start = rng.below(n);
+    let mut end = rng.below(n);
+    while end == start {
+        end = rng.below(n);
+    }
+    let mut taken = vec![false; n + 1];
+    let mut out = vec![0u32; n];
+    let mut j = start;
+    while j % n != (end + 1) % n {
+        out[j % n] = a[j % n];
+        taken[a[j % n] as usize] = true;
+        j += 1;
+    }
+    for i in 1..=n {
+        let s = b[(end + i) % n];
+        if !taken[s as usize] {
+            out[j % n] = s;
+            j += 1;
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ox_gives_a_permutation_keeping_a_slice_of_the_first_parent() {
+        let mut rng = Rng::new(3);
+        let a: Vec<u32> = (1..=9).collect();
+        let b: Vec<u32> = (1..=9).rev().collect();
+        for _ in 0..50 {
+            let c = ox(&a, &b, &mut rng);
+            let mut s = c.clone();
+            s.sort();
+            assert_eq!(s, a);
+            assert!(c.iter().zip(&a).filter(|(x, y)| x == y).count() >= 2);
+        }
+    }
+}

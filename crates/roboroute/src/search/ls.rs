@@ -1,0 +1,484 @@
+//! The local search of HGS-CVRP (Vidal 2022, Section 4): granular neighbourhoods over each site's
+//! nearest sites, first-improvement moves (relocate of one or two sites, also reversed; swaps
+//! 1-1, 2-1, 2-2; 2-opt; 2-opt* in both forms; SWAP* between routes of overlapping polar sectors),
+//! evaluated in O(1) from cached prefix data of each route (distance, task energy, reversal
+//! cost, position), on the penalised cost of `Slot::cost`.
+//!
+//! Routes are doubly linked lists of nodes: sites keep their instance index, route `r` has a
+//! start depot node `n + r` and an end depot node `n + R + r`. An applied move rewrites the one
+//! or two routes it touches from scratch buffers (linear in their length, like the route update
+//! that follows every move in HGS-CVRP), and `debug_assert`s that the predicted change of cost
+//! equals the recomputed one.
+
+use super::data::{Data, Penalty};
+use super::individual::MAKESPAN_WEIGHT;
+use super::rng::Rng;
+
+/// Moves must gain more than this to be applied (costs are integers or fixed point).
+pub(crate) const EPS: f64 = 1e-5;
+
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Node {
+    /// Instance node (0 for a depot).
+    pub site: u32,
+    pub next: u32,
+    pub prev: u32,
+    pub route: u32,
+    /// Number of sites up to and including this node (0 at the start depot).
+    pub pos: u32,
+    pub cum_task: f64,
+    pub cum_dist: i64,
+    /// Extra cost of driving the path from the start depot to this node backwards.
+    pub cum_rev: i64,
+    /// Value of the move counter when the node was last tested as `u`.
+    pub tested: u64,
+    /// Distance change of removing this node (SWAP*).
+    pub removal: i64,
+}
+
+/// A polar sector [start, end] of angles in [0, 65536) (HGS-CVRP's `CircleSector`).
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Sector {
+    pub start: i32,
+    pub end: i32,
+}
+
+#[inline]
+fn pmod(i: i32) -> i32 {
+    i.rem_euclid(65536)
+}
+
+impl Sector {
+    fn enclosed(&self, a: i32) -> bool {
+        pmod(a - self.start) <= pmod(self.end - self.start)
+    }
+    fn extend(&mut self, a: i32) {
+        if !self.enclosed(a) {
+            if pmod(a - self.end) <= pmod(self.start - a) {
+                self.end = a;
+            } else {
+                self.start = a;
+            }
+        }
+    }
+    pub(crate) fn overlap(&self, o: &Sector) -> bool {
+        pmod(o.start - self.start) <= pmod(self.end - self.start) || pmod(self.start - o.start) <= pmod(o.end - o.start)
+    }
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Route {
+    pub start: u32,
+    pub end: u32,
+    pub sites: usize,
+    pub dist: i64,
+    pub task: f64,
+    /// Penalised cost of the route.
+    pub pcost: f64,
+    /// Penalty part of `pcost` (what the route would save by becoming feasible).
+    pub penalty: f64,
+    pub modified: u64,
+    pub tested_swapstar: u64,
+    pub sector: Sector,
+}
+
+/// The local search's state, reused across calls (no allocation inside a call once warm).
+pub(crate) struct Ls<'a> {
+    pub d: &'a Data,
+    pub pen: Penalty,
+    pub makespan: bool,
+    pub nodes: Vec<Node>,
+    pub routes: Vec<Route>,
+    near: Vec<Vec<u32>>,
+    order: Vec<u32>,
+    route_order: Vec<u32>,
+    pub moves: u64,
+    pub(crate) improved: bool,
+    empty_hint: usize,
+    pub ba: Vec<u32>,
+    pub bb: Vec<u32>,
+    pub bc: Vec<u32>,
+    pub swap_star: bool,
+    /// Largest three route objectives (objective, route), for the makespan objective.
+    top: [(f64, u32); 3],
+    /// SWAP*'s three best insertion positions of each site into the other route.
+    pub(crate) ins: Vec<[(i64, u32); 3]>,
+    /// Applied moves (for tests and benchmarks).
+    pub applied: u64,
+    /// Evaluated (u, v) pairs.
+    pub evaluated: u64,
+}
+
+impl<'a> Ls<'a> {
+    /// A local search over `d`'s slots.
+    pub(crate) fn new(d: &'a Data, makespan: bool) -> Self {
+        let (n, r) = (d.nodes, d.slots.len());
+        let mut nodes = vec![Node::default(); n + 2 * r];
+        for k in 0..r {
+            nodes[n + k].route = k as u32;
+            nodes[n + r + k].route = k as u32;
+        }
+        let near = symmetric_near(d);
+        Ls {
+            d,
+            pen: d.initial_penalty(),
+            makespan,
+            nodes,
+            routes: vec![Route::default(); r],
+            near,
+            order: (1..n as u32).collect(),
+            route_order: (0..r as u32).collect(),
+            moves: 1,
+            improved: false,
+            empty_hint: 0,
+            ba: Vec::with_capacity(n),
+            bb: Vec::with_capacity(n),
+            bc: Vec::with_capacity(n),
+            swap_star: d.angle.is_some(),
+            top: [(0.0, u32::MAX); 3],
+            ins: vec![[(0, 0); 3]; n],
+            applied: 0,
+            evaluated: 0,
+        }
+    }
+
+    /// Instance node of LS node `a` (depot nodes are 0).
+    #[inline(always)]
+    pub(crate) fn site(&self, a: u32) -> usize {
+        if (a as usize) < self.d.nodes { a as usize } else { 0 }
+    }
+
+    /// Distance between LS nodes.
+    #[inline(always)]
+    pub(crate) fn dd(&self, a: u32, b: u32) -> i64 {
+        self.d.d(self.site(a), self.site(b))
+    }
+
+    /// Whether LS node `a` is a depot.
+    #[inline(always)]
+    pub(crate) fn is_depot(&self, a: u32) -> bool {
+        a as usize >= self.d.nodes
+    }
+
+    /// Loads `routes` (one per slot).
+    pub(crate) fn load(&mut self, routes: &[Vec<u32>]) {
+        self.moves = 1;
+        self.empty_hint = 0;
+        let n = self.d.nodes;
+        for (k, r) in self.routes.iter_mut().enumerate() {
+            r.start = (n + k) as u32;
+            r.end = (n + self.d.slots.len() + k) as u32;
+        }
+        for k in 0..self.routes.len() {
+            let seq = routes.get(k).map(|v| v.as_slice()).unwrap_or(&[]);
+            self.rewrite(k, seq);
+            self.routes[k].tested_swapstar = 0;
+        }
+        for nd in self.nodes.iter_mut() {
+            nd.tested = 0;
+        }
+        self.update_top();
+    }
+
+    /// Routes as site lists, one per slot.
+    pub(crate) fn export(&self) -> Vec<Vec<u32>> {
+        (0..self.routes.len()).map(|k| self.route_sites(k)).collect()
+    }
+
+    /// Sites of route `k` in order.
+    pub(crate) fn route_sites(&self, k: usize) -> Vec<u32> {
+        let mut out = Vec::with_capacity(self.routes[k].sites);
+        let mut v = self.nodes[self.routes[k].start as usize].next;
+        while v != self.routes[k].end {
+            out.push(v);
+            v = self.nodes[v as usize].next;
+        }
+        out
+    }
+
+    /// Copies the sites of route `k` into `buf`.
+    pub(crate) fn collect(&self, k: usize, buf: &mut Vec<u32>) {
+        buf.clear();
+        let mut v = self.nodes[self.routes[k].start as usize].next;
+        while v != self.routes[k].end {
+            buf.push(v);
+            v = self.nodes[v as usize].next;
+        }
+    }
+
+    /// Makes route `k` visit `seq` and recomputes its cached data.
+    pub(crate) fn rewrite(&mut self, k: usize, seq: &[u32]) {
+        let (start, end) = (self.routes[k].start, self.routes[k].end);
+        let mut prev = start;
+        let (mut dist, mut task, mut rev) = (0i64, 0.0f64, 0i64);
+        let mut sector = Sector::default();
+        self.nodes[start as usize] = Node { site: 0, route: k as u32, tested: self.nodes[start as usize].tested, ..Default::default() };
+        for (i, &s) in seq.iter().enumerate() {
+            let (a, b) = (self.nodes[prev as usize].site as usize, s as usize);
+            dist += self.d.d(a, b);
+            rev += self.d.d(b, a) - self.d.d(a, b);
+            task += self.d.task[b];
+            let nd = &mut self.nodes[s as usize];
+            nd.site = s;
+            nd.prev = prev;
+            nd.route = k as u32;
+            nd.pos = i as u32 + 1;
+            nd.cum_dist = dist;
+            nd.cum_task = task;
+            nd.cum_rev = rev;
+            self.nodes[prev as usize].next = s;
+            if let Some(ang) = &self.d.angle {
+                if i == 0 {
+                    sector = Sector { start: ang[b], end: ang[b] };
+                } else {
+                    sector.extend(ang[b]);
+                }
+            }
+            prev = s;
+        }
+        let last = self.nodes[prev as usize].site as usize;
+        dist += self.d.d(last, 0);
+        rev += self.d.d(0, last) - self.d.d(last, 0);
+        self.nodes[prev as usize].next = end;
+        let e = &mut self.nodes[end as usize];
+        *e = Node { site: 0, prev, route: k as u32, pos: seq.len() as u32 + 1, cum_dist: dist, cum_task: task, cum_rev: rev, ..Default::default() };
+        if seq.is_empty() {
+            self.nodes[start as usize].next = end;
+            self.nodes[end as usize] = Node { prev: start, route: k as u32, pos: 1, ..Default::default() };
+            dist = 0;
+            self.empty_hint = self.empty_hint.min(k);
+        }
+        let slot = &self.d.slots[k];
+        let pcost = slot.cost(&self.pen, dist, task, seq.len());
+        let r = &mut self.routes[k];
+        r.sites = seq.len();
+        r.dist = dist;
+        r.task = task;
+        r.pcost = pcost;
+        r.penalty = pcost - (slot.weight * dist) as f64;
+        r.modified = self.moves;
+        r.sector = sector;
+    }
+
+    /// The first empty route, if any.
+    pub(crate) fn first_empty(&mut self) -> Option<usize> {
+        while self.empty_hint < self.routes.len() {
+            if self.routes[self.empty_hint].sites == 0 {
+                return Some(self.empty_hint);
+            }
+            self.empty_hint += 1;
+        }
+        None
+    }
+
+    fn update_top(&mut self) {
+        if !self.makespan {
+            return;
+        }
+        self.top = [(0.0, u32::MAX); 3];
+        for (k, r) in self.routes.iter().enumerate() {
+            let obj = (self.d.slots[k].weight * r.dist) as f64;
+            let mut item = (obj, k as u32);
+            for t in self.top.iter_mut() {
+                if item.0 > t.0 {
+                    std::mem::swap(&mut item, t);
+                }
+            }
+        }
+    }
+
+    /// Change of the objective term of the longest route when routes `a` and `b` get objective
+    /// values `oa` and `ob` (`b == a` for a move within one route).
+    #[inline]
+    fn makespan_delta(&self, a: usize, oa: f64, b: usize, ob: f64) -> f64 {
+        let other = self.top.iter().find(|t| t.1 as usize != a && t.1 as usize != b).map_or(0.0, |t| t.0);
+        MAKESPAN_WEIGHT * (other.max(oa).max(ob) - self.top[0].0)
+    }
+
+    /// Cost change when route `a` becomes (dist, task, sites) `na` and route `b` becomes `nb`.
+    #[inline(always)]
+    pub(crate) fn delta2(&self, a: usize, na: (i64, f64, usize), b: usize, nb: (i64, f64, usize)) -> f64 {
+        let (sa, sb) = (&self.d.slots[a], &self.d.slots[b]);
+        let ca = sa.cost(&self.pen, na.0, na.1, na.2);
+        let cb = sb.cost(&self.pen, nb.0, nb.1, nb.2);
+        let mut delta = ca - self.routes[a].pcost + cb - self.routes[b].pcost;
+        if self.makespan {
+            let oa = if na.2 == 0 { 0.0 } else { (sa.weight * na.0) as f64 };
+            let ob = if nb.2 == 0 { 0.0 } else { (sb.weight * nb.0) as f64 };
+            delta += self.makespan_delta(a, oa, b, ob);
+        }
+        delta
+    }
+
+    /// Cost change when route `a` alone becomes `na`.
+    #[inline(always)]
+    pub(crate) fn delta1(&self, a: usize, na: (i64, f64, usize)) -> f64 {
+        let sa = &self.d.slots[a];
+        let mut delta = sa.cost(&self.pen, na.0, na.1, na.2) - self.routes[a].pcost;
+        if self.makespan {
+            delta += self.makespan_delta(a, (sa.weight * na.0) as f64, a, (sa.weight * na.0) as f64);
+        }
+        delta
+    }
+
+    /// Whether a move changing route distances by `dda` and `ddb` surely does not improve
+    /// (penalties can at most vanish); never prunes under the makespan objective.
+    #[inline(always)]
+    pub(crate) fn hopeless(&self, a: usize, dda: i64, b: usize, ddb: i64) -> bool {
+        if self.makespan {
+            return false;
+        }
+        let w = (self.d.slots[a].weight * dda + self.d.slots[b].weight * ddb) as f64;
+        let pens = if a == b { self.routes[a].penalty } else { self.routes[a].penalty + self.routes[b].penalty };
+        w - pens > -EPS
+    }
+
+    /// Total penalised cost of the current routes (with the makespan term).
+    pub(crate) fn total(&self) -> f64 {
+        let sum: f64 = self.routes.iter().map(|r| r.pcost).sum();
+        if self.makespan { sum + MAKESPAN_WEIGHT * self.top[0].0 } else { sum }
+    }
+
+    /// Rewrites routes `a` (from `ba`) and `b` (from `bb`, when `b != a`) and checks the
+    /// predicted change `delta`.
+    pub(crate) fn commit(&mut self, a: usize, b: usize, delta: f64, what: &str) {
+        let before = if cfg!(debug_assertions) { self.total() } else { 0.0 };
+        self.moves += 1;
+        self.applied += 1;
+        self.improved = true;
+        let ba = std::mem::take(&mut self.ba);
+        self.rewrite(a, &ba);
+        self.ba = ba;
+        if b != a {
+            let bb = std::mem::take(&mut self.bb);
+            self.rewrite(b, &bb);
+            self.bb = bb;
+        }
+        self.update_top();
+        if cfg!(debug_assertions) {
+            self.check();
+            let after = self.total();
+            let tol = 1e-6 * before.abs().max(1.0);
+            debug_assert!((after - before - delta).abs() <= tol, "{what}: delta {delta} but cost went {before} -> {after}");
+        }
+        let _ = (delta, what);
+    }
+
+    /// Checks every route's cached data against a recomputation (debug builds, tests).
+    pub(crate) fn check(&self) {
+        for (k, r) in self.routes.iter().enumerate() {
+            let seq = self.route_sites(k);
+            assert_eq!(seq.len(), r.sites, "route {k} length");
+            let mut prev = 0usize;
+            let mut dist = 0;
+            for &s in &seq {
+                assert_eq!(self.nodes[s as usize].route as usize, k, "site {s} route");
+                dist += self.d.d(prev, s as usize);
+                prev = s as usize;
+            }
+            if !seq.is_empty() {
+                dist += self.d.d(prev, 0);
+            }
+            assert_eq!(dist, r.dist, "route {k} distance");
+        }
+    }
+
+    /// Runs the local search to a local optimum (or until `stop` says so) under `pen`.
+    pub(crate) fn run(&mut self, rng: &mut Rng, pen: Penalty, stop: &mut dyn FnMut() -> bool) {
+        if self.pen != pen {
+            self.pen = pen;
+            for k in 0..self.routes.len() {
+                let r = self.routes[k];
+                let slot = &self.d.slots[k];
+                let pc = slot.cost(&pen, r.dist, r.task, r.sites);
+                self.routes[k].pcost = pc;
+                self.routes[k].penalty = pc - (slot.weight * r.dist) as f64;
+            }
+        }
+        rng.shuffle(&mut self.order);
+        rng.shuffle(&mut self.route_order);
+        let k = self.near.len();
+        for i in 1..k {
+            if rng.below(20) == 0 {
+                let mut l = std::mem::take(&mut self.near[i]);
+                rng.shuffle(&mut l);
+                self.near[i] = l;
+            }
+        }
+        let mut loop_id = 0;
+        let mut done = false;
+        let mut ticks = 0u32;
+        while !done {
+            done = loop_id > 1;
+            self.improved = false;
+            for oi in 0..self.order.len() {
+                ticks += 1;
+                if ticks % 64 == 0 && stop() {
+                    return;
+                }
+                let u = self.order[oi];
+                let last = self.nodes[u as usize].tested;
+                self.nodes[u as usize].tested = self.moves;
+                let nl = self.near[u as usize].len();
+                for vi in 0..nl {
+                    let v = self.near[u as usize][vi];
+                    let (ru, rv) = (self.nodes[u as usize].route as usize, self.nodes[v as usize].route as usize);
+                    if loop_id == 0 || self.routes[ru].modified.max(self.routes[rv].modified) > last {
+                        self.evaluated += 1;
+                        if self.pair_moves(u, v) {
+                            continue;
+                        }
+                        let pv = self.nodes[v as usize].prev;
+                        if pv == self.routes[rv].start && self.depot_moves(u, pv) {
+                            continue;
+                        }
+                    }
+                }
+                if loop_id > 0
+                    && let Some(e) = self.first_empty()
+                {
+                    let depot = self.routes[e].start;
+                    self.empty_moves(u, depot);
+                }
+            }
+            if self.swap_star {
+                for ri in 0..self.route_order.len() {
+                    let a = self.route_order[ri] as usize;
+                    let last = self.routes[a].tested_swapstar;
+                    self.routes[a].tested_swapstar = self.moves;
+                    for rj in 0..self.route_order.len() {
+                        let b = self.route_order[rj] as usize;
+                        let (ra, rb) = (&self.routes[a], &self.routes[b]);
+                        if ra.sites > 0
+                            && rb.sites > 0
+                            && a < b
+                            && (loop_id == 0 || ra.modified.max(rb.modified) > last)
+                            && ra.sector.overlap(&rb.sector)
+                        {
+                            self.swap_star(a, b);
+                        }
+                    }
+                }
+            }
+            if self.improved {
+                done = false;
+            }
+            loop_id += 1;
+        }
+    }
+}
+
+/// Each site's neighbours, made symmetric (if `j` is near `i`, `i` is near `j`), as HGS-CVRP.
+fn symmetric_near(d: &Data) -> Vec<Vec<u32>> {
+    let mut out: Vec<Vec<u32>> = d.near.clone();
+    for (i, l) in d.near.iter().enumerate() {
+        for &j in l {
+            out[j as usize].push(i as u32);
+        }
+    }
+    for l in out.iter_mut() {
+        l.sort_unstable();
+        l.dedup();
+    }
+    out
+}

@@ -1,0 +1,353 @@
+//! The moves of the granular local search (HGS-CVRP's `move1` to `move9`), each evaluated in
+//! O(1) from the routes' prefix data and applied by rewriting the routes it touches. With
+//! `u` a site, `x` its successor, `v` a site or a start depot and `y` its successor:
+//! relocate `u` (1), `(u, x)` (2) or `(x, u)` (3) after `v`; swap `u` and `v` (4), `(u, x)` and
+//! `v` (5), `(u, x)` and `(v, y)` (6); 2-opt within a route (7); 2-opt* joining `u` to `v` with
+//! both pieces reversed (8) or `u` to `y` and `v` to `x` (9). Reversals are priced with the
+//! cached reversal cost, so the moves stay exact on asymmetric distances.
+
+use super::ls::{EPS, Ls};
+
+impl Ls<'_> {
+    /// Moves between site `u` and its neighbour site `v`; true when one was applied.
+    pub(crate) fn pair_moves(&mut self, u: u32, v: u32) -> bool {
+        let intra = self.nodes[u as usize].route == self.nodes[v as usize].route;
+        self.relocate(u, v, 1)
+            || self.relocate(u, v, 2)
+            || self.relocate(u, v, 3)
+            || (u <= v && self.swap11(u, v))
+            || self.swap21(u, v)
+            || (u <= v && self.swap22(u, v))
+            || (intra && self.two_opt(u, v))
+            || (!intra && (self.two_opt_star_rev(u, v) || self.two_opt_star(u, v)))
+    }
+
+    /// Moves that put `u` right after the start depot `depot` of a neighbour's route.
+    pub(crate) fn depot_moves(&mut self, u: u32, depot: u32) -> bool {
+        let intra = self.nodes[u as usize].route == self.nodes[depot as usize].route;
+        self.relocate(u, depot, 1)
+            || self.relocate(u, depot, 2)
+            || self.relocate(u, depot, 3)
+            || (!intra && self.two_opt_star_rev(u, depot))
+    }
+
+    /// Moves of `u` into the empty route starting at `depot`.
+    pub(crate) fn empty_moves(&mut self, u: u32, depot: u32) -> bool {
+        self.relocate(u, depot, 1)
+            || self.relocate(u, depot, 2)
+            || self.relocate(u, depot, 3)
+            || self.two_opt_star(u, depot)
+    }
+
+    #[inline(always)]
+    fn t(&self, a: u32) -> f64 {
+        self.d.task[self.site(a)]
+    }
+
+    /// Relocates `u` (kind 1), `(u, x)` (2) or `(x, u)` (3) after `v`.
+    fn relocate(&mut self, u: u32, v: u32, kind: u8) -> bool {
+        let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
+        let (x, y, pu) = (nu.next, nv.next, nu.prev);
+        if u == y {
+            return false;
+        }
+        let (ru, rv) = (nu.route as usize, nv.route as usize);
+        let (len, rem, ins, tseg) = if kind == 1 {
+            let rem = self.dd(pu, x) - self.dd(pu, u) - self.dd(u, x);
+            (1, rem, self.dd(v, u) + self.dd(u, y) - self.dd(v, y), self.t(u))
+        } else {
+            if self.is_depot(x) || v == x {
+                return false;
+            }
+            let nx = self.nodes[x as usize].next;
+            let base = self.dd(pu, nx) - self.dd(pu, u) - self.dd(x, nx);
+            if kind == 2 {
+                let ux = self.dd(u, x);
+                (2, base - ux, self.dd(v, u) + ux + self.dd(x, y) - self.dd(v, y), self.t(u) + self.t(x))
+            } else {
+                let ins = self.dd(v, x) + self.dd(x, u) + self.dd(u, y) - self.dd(v, y);
+                (2, base - self.dd(u, x), ins, self.t(u) + self.t(x))
+            }
+        };
+        if self.hopeless(ru, rem, rv, ins) {
+            return false;
+        }
+        let (a, b) = (&self.routes[ru], &self.routes[rv]);
+        let delta = if ru != rv {
+            self.delta2(ru, (a.dist + rem, a.task - tseg, a.sites - len), rv, (b.dist + ins, b.task + tseg, b.sites + len))
+        } else {
+            self.delta1(ru, (a.dist + rem + ins, a.task, a.sites))
+        };
+        if delta > -EPS {
+            return false;
+        }
+        let iu = nu.pos as usize - 1;
+        let seg: [u32; 2] = if kind == 3 { [x, u] } else { [u, x] };
+        let mut ba = std::mem::take(&mut self.ba);
+        self.collect(ru, &mut ba);
+        ba.drain(iu..iu + len);
+        if ru != rv {
+            let mut bb = std::mem::take(&mut self.bb);
+            self.collect(rv, &mut bb);
+            let at = nv.pos as usize;
+            for (k, &s) in seg[..len].iter().enumerate() {
+                bb.insert(at + k, s);
+            }
+            self.bb = bb;
+        } else {
+            let mut at = nv.pos as usize;
+            if nv.pos > nu.pos {
+                at -= len;
+            }
+            for (k, &s) in seg[..len].iter().enumerate() {
+                ba.insert(at + k, s);
+            }
+        }
+        self.ba = ba;
+        self.commit(ru, rv, delta, "relocate");
+        true
+    }
+
+    /// Swaps sites `u` and `v`.
+    fn swap11(&mut self, u: u32, v: u32) -> bool {
+        let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
+        let (x, y, pu, pv) = (nu.next, nv.next, nu.prev, nv.prev);
+        if u == pv || u == y {
+            return false;
+        }
+        let (ru, rv) = (nu.route as usize, nv.route as usize);
+        let ddu = self.dd(pu, v) + self.dd(v, x) - self.dd(pu, u) - self.dd(u, x);
+        let ddv = self.dd(pv, u) + self.dd(u, y) - self.dd(pv, v) - self.dd(v, y);
+        if self.hopeless(ru, ddu, rv, ddv) {
+            return false;
+        }
+        let (a, b) = (&self.routes[ru], &self.routes[rv]);
+        let (tu, tv) = (self.t(u), self.t(v));
+        let delta = if ru != rv {
+            self.delta2(ru, (a.dist + ddu, a.task - tu + tv, a.sites), rv, (b.dist + ddv, b.task - tv + tu, b.sites))
+        } else {
+            self.delta1(ru, (a.dist + ddu + ddv, a.task, a.sites))
+        };
+        if delta > -EPS {
+            return false;
+        }
+        let (iu, iv) = (nu.pos as usize - 1, nv.pos as usize - 1);
+        let mut ba = std::mem::take(&mut self.ba);
+        self.collect(ru, &mut ba);
+        if ru != rv {
+            let mut bb = std::mem::take(&mut self.bb);
+            self.collect(rv, &mut bb);
+            ba[iu] = v;
+            bb[iv] = u;
+            self.bb = bb;
+        } else {
+            ba.swap(iu, iv);
+        }
+        self.ba = ba;
+        self.commit(ru, rv, delta, "swap11");
+        true
+    }
+
+    /// Swaps `(u, x)` with `v`.
+    fn swap21(&mut self, u: u32, v: u32) -> bool {
+        let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
+        let (x, y, pu, pv) = (nu.next, nv.next, nu.prev, nv.prev);
+        if self.is_depot(x) || u == pv || x == pv || u == y {
+            return false;
+        }
+        let nx = self.nodes[x as usize].next;
+        let (ru, rv) = (nu.route as usize, nv.route as usize);
+        let ux = self.dd(u, x);
+        let ddu = self.dd(pu, v) + self.dd(v, nx) - self.dd(pu, u) - ux - self.dd(x, nx);
+        let ddv = self.dd(pv, u) + ux + self.dd(x, y) - self.dd(pv, v) - self.dd(v, y);
+        if self.hopeless(ru, ddu, rv, ddv) {
+            return false;
+        }
+        let (a, b) = (&self.routes[ru], &self.routes[rv]);
+        let (tp, tv) = (self.t(u) + self.t(x), self.t(v));
+        let delta = if ru != rv {
+            self.delta2(ru, (a.dist + ddu, a.task - tp + tv, a.sites - 1), rv, (b.dist + ddv, b.task - tv + tp, b.sites + 1))
+        } else {
+            self.delta1(ru, (a.dist + ddu + ddv, a.task, a.sites))
+        };
+        if delta > -EPS {
+            return false;
+        }
+        let mut ba = std::mem::take(&mut self.ba);
+        if ru != rv {
+            self.collect(ru, &mut ba);
+            let mut bb = std::mem::take(&mut self.bb);
+            self.collect(rv, &mut bb);
+            let (iu, iv) = (nu.pos as usize - 1, nv.pos as usize - 1);
+            ba[iu] = v;
+            ba.remove(iu + 1);
+            bb[iv] = u;
+            bb.insert(iv + 1, x);
+            self.bb = bb;
+        } else {
+            let mut bc = std::mem::take(&mut self.bc);
+            self.collect(ru, &mut bc);
+            ba.clear();
+            for &e in &bc {
+                if e == u {
+                    ba.push(v);
+                } else if e == x {
+                } else if e == v {
+                    ba.push(u);
+                    ba.push(x);
+                } else {
+                    ba.push(e);
+                }
+            }
+            self.bc = bc;
+        }
+        self.ba = ba;
+        self.commit(ru, rv, delta, "swap21");
+        true
+    }
+
+    /// Swaps `(u, x)` with `(v, y)`.
+    fn swap22(&mut self, u: u32, v: u32) -> bool {
+        let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
+        let (x, y, pu, pv) = (nu.next, nv.next, nu.prev, nv.prev);
+        if self.is_depot(x) || self.is_depot(y) || y == pu || u == y || x == v {
+            return false;
+        }
+        let (nx, ny) = (self.nodes[x as usize].next, self.nodes[y as usize].next);
+        if v == nx {
+            return false;
+        }
+        let (ru, rv) = (nu.route as usize, nv.route as usize);
+        let (ux, vy) = (self.dd(u, x), self.dd(v, y));
+        let ddu = self.dd(pu, v) + vy + self.dd(y, nx) - self.dd(pu, u) - ux - self.dd(x, nx);
+        let ddv = self.dd(pv, u) + ux + self.dd(x, ny) - self.dd(pv, v) - vy - self.dd(y, ny);
+        if self.hopeless(ru, ddu, rv, ddv) {
+            return false;
+        }
+        let (a, b) = (&self.routes[ru], &self.routes[rv]);
+        let (tp, tq) = (self.t(u) + self.t(x), self.t(v) + self.t(y));
+        let delta = if ru != rv {
+            self.delta2(ru, (a.dist + ddu, a.task - tp + tq, a.sites), rv, (b.dist + ddv, b.task - tq + tp, b.sites))
+        } else {
+            self.delta1(ru, (a.dist + ddu + ddv, a.task, a.sites))
+        };
+        if delta > -EPS {
+            return false;
+        }
+        let (iu, iv) = (nu.pos as usize - 1, nv.pos as usize - 1);
+        let mut ba = std::mem::take(&mut self.ba);
+        self.collect(ru, &mut ba);
+        if ru != rv {
+            let mut bb = std::mem::take(&mut self.bb);
+            self.collect(rv, &mut bb);
+            (ba[iu], ba[iu + 1], bb[iv], bb[iv + 1]) = (v, y, u, x);
+            self.bb = bb;
+        } else {
+            ba.swap(iu, iv);
+            ba.swap(iu + 1, iv + 1);
+        }
+        self.ba = ba;
+        self.commit(ru, rv, delta, "swap22");
+        true
+    }
+
+    /// 2-opt within one route: reverses the path from `x` to `v`.
+    fn two_opt(&mut self, u: u32, v: u32) -> bool {
+        let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
+        let (x, y) = (nu.next, nv.next);
+        if nu.pos > nv.pos || x == v {
+            return false;
+        }
+        let r = nu.route as usize;
+        let rev = nv.cum_rev - self.nodes[x as usize].cum_rev;
+        let dd = self.dd(u, v) + self.dd(x, y) - self.dd(u, x) - self.dd(v, y) + rev;
+        if self.hopeless(r, dd, r, 0) {
+            return false;
+        }
+        let a = &self.routes[r];
+        let delta = self.delta1(r, (a.dist + dd, a.task, a.sites));
+        if delta > -EPS {
+            return false;
+        }
+        let mut ba = std::mem::take(&mut self.ba);
+        self.collect(r, &mut ba);
+        ba[nu.pos as usize..nv.pos as usize].reverse();
+        self.ba = ba;
+        self.commit(r, r, delta, "two_opt");
+        true
+    }
+
+    /// 2-opt* joining `u` to `v`: routes become `start..u, v..start` reversed and
+    /// `end..x` reversed then `y..end`.
+    fn two_opt_star_rev(&mut self, u: u32, v: u32) -> bool {
+        let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
+        let (x, y) = (nu.next, nv.next);
+        let (nx, ny) = (self.nodes[x as usize], self.nodes[y as usize]);
+        let (ru, rv) = (nu.route as usize, nv.route as usize);
+        let (a, b) = (&self.routes[ru], &self.routes[rv]);
+        let rev_u = self.nodes[a.end as usize].cum_rev;
+        let da = nu.cum_dist + self.dd(u, v) + nv.cum_dist + nv.cum_rev;
+        let db = (a.dist - nx.cum_dist) + (rev_u - nx.cum_rev) + self.dd(x, y) + (b.dist - ny.cum_dist);
+        let sa = (nu.pos + nv.pos) as usize;
+        let sb = a.sites + b.sites - sa;
+        let db = if sb == 0 { 0 } else { db };
+        if self.hopeless(ru, da - a.dist, rv, db - b.dist) {
+            return false;
+        }
+        let ta = nu.cum_task + nv.cum_task;
+        let delta = self.delta2(ru, (da, ta, sa), rv, (db, a.task + b.task - ta, sb));
+        if delta > -EPS {
+            return false;
+        }
+        let mut ba = std::mem::take(&mut self.ba);
+        let mut bb = std::mem::take(&mut self.bb);
+        let mut bc = std::mem::take(&mut self.bc);
+        self.collect(ru, &mut bc);
+        self.collect(rv, &mut bb);
+        ba.clear();
+        ba.extend_from_slice(&bc[..nu.pos as usize]);
+        ba.extend(bb[..nv.pos as usize].iter().rev());
+        bb.drain(..nv.pos as usize);
+        let tail = &bc[nu.pos as usize..];
+        for (k, &s) in tail.iter().rev().enumerate() {
+            bb.insert(k, s);
+        }
+        (self.ba, self.bb, self.bc) = (ba, bb, bc);
+        self.commit(ru, rv, delta, "two_opt_star_rev");
+        true
+    }
+
+    /// 2-opt* joining `u` to `y` and `v` to `x`.
+    fn two_opt_star(&mut self, u: u32, v: u32) -> bool {
+        let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
+        let (x, y) = (nu.next, nv.next);
+        let (nx, ny) = (self.nodes[x as usize], self.nodes[y as usize]);
+        let (ru, rv) = (nu.route as usize, nv.route as usize);
+        let (a, b) = (&self.routes[ru], &self.routes[rv]);
+        let sa = nu.pos as usize + b.sites - nv.pos as usize;
+        let sb = nv.pos as usize + a.sites - nu.pos as usize;
+        let da = nu.cum_dist + self.dd(u, y) + b.dist - ny.cum_dist;
+        let db = if sb == 0 { 0 } else { nv.cum_dist + self.dd(v, x) + a.dist - nx.cum_dist };
+        if self.hopeless(ru, da - a.dist, rv, db - b.dist) {
+            return false;
+        }
+        let ta = nu.cum_task + b.task - nv.cum_task;
+        let delta = self.delta2(ru, (da, ta, sa), rv, (db, a.task + b.task - ta, sb));
+        if delta > -EPS {
+            return false;
+        }
+        let mut ba = std::mem::take(&mut self.ba);
+        let mut bb = std::mem::take(&mut self.bb);
+        let mut bc = std::mem::take(&mut self.bc);
+        self.collect(ru, &mut bc);
+        self.collect(rv, &mut bb);
+        ba.clear();
+        ba.extend_from_slice(&bc[..nu.pos as usize]);
+        ba.extend_from_slice(&bb[nv.pos as usize..]);
+        bb.truncate(nv.pos as usize);
+        bb.extend_from_slice(&bc[nu.pos as usize..]);
+        (self.ba, self.bb, self.bc) = (ba, bb, bc);
+        self.commit(ru, rv, delta, "two_opt_star");
+        true
+    }
+}

@@ -1,0 +1,146 @@
+//! SWAP* (Vidal 2022, Section 5): exchanges a site `u` of route `a` with a site `v` of route
+//! `b`, each inserted at its best position in the other route rather than in the other's place.
+//! Each site's three best insertion positions into the other route are computed once per pair of
+//! routes; the best position with the partner removed is then among those three or the partner's
+//! place (Vidal's Theorem 1). Relocations of one site between the two routes are evaluated on the
+//! way, as in HGS-CVRP.
+
+use super::ls::{EPS, Ls};
+
+/// The best move found for a pair of routes: exchange (u, v, where v goes in a, where u goes
+/// in b) or relocation (v or u = 0).
+#[derive(Clone, Copy)]
+struct Best {
+    delta: f64,
+    u: u32,
+    v: u32,
+    pos_v: u32,
+    pos_u: u32,
+}
+
+impl Ls<'_> {
+    /// Removal gains of route `a`'s sites and their three best insertions into route `b`.
+    fn preprocess(&mut self, a: usize, b: usize) {
+        let (ra, rb) = (self.routes[a], self.routes[b]);
+        let mut u = self.nodes[ra.start as usize].next;
+        while u != ra.end {
+            let nu = self.nodes[u as usize];
+            self.nodes[u as usize].removal = self.dd(nu.prev, nu.next) - self.dd(nu.prev, u) - self.dd(u, nu.next);
+            let mut best = [(i64::MAX, 0u32); 3];
+            let mut p = rb.start;
+            while p != rb.end {
+                let q = self.nodes[p as usize].next;
+                let c = self.dd(p, u) + self.dd(u, q) - self.dd(p, q);
+                if c < best[2].0 {
+                    best[2] = (c, p);
+                    if best[2].0 < best[1].0 {
+                        best.swap(1, 2);
+                        if best[1].0 < best[0].0 {
+                            best.swap(0, 1);
+                        }
+                    }
+                }
+                p = q;
+            }
+            self.ins[u as usize] = best;
+            u = nu.next;
+        }
+    }
+
+    /// Cheapest insertion of `v` (of the other route) into `u`'s route once `u` is removed:
+    /// (distance change, node to insert after).
+    #[inline]
+    fn insert_without(&self, v: u32, u: u32) -> (i64, u32) {
+        let nu = self.nodes[u as usize];
+        let mut best = (i64::MAX, 0);
+        for &(c, p) in &self.ins[v as usize] {
+            if c != i64::MAX && p != u && self.nodes[p as usize].next != u {
+                best = (c, p);
+                break;
+            }
+        }
+        let place = self.dd(nu.prev, v) + self.dd(v, nu.next) - self.dd(nu.prev, nu.next);
+        if place < best.0 {
+            best = (place, nu.prev);
+        }
+        best
+    }
+
+    /// Applies the best SWAP* (or relocation) between routes `a` and `b`; true when one was.
+    pub(crate) fn swap_star(&mut self, a: usize, b: usize) -> bool {
+        self.preprocess(a, b);
+        self.preprocess(b, a);
+        let (ra, rb) = (self.routes[a], self.routes[b]);
+        let mut best = Best { delta: -EPS, u: 0, v: 0, pos_v: 0, pos_u: 0 };
+        let mut u = self.nodes[ra.start as usize].next;
+        while u != ra.end {
+            let (nu, tu) = (self.nodes[u as usize], self.d.task[u as usize]);
+            let mut v = self.nodes[rb.start as usize].next;
+            while v != rb.end {
+                let (nv, tv) = (self.nodes[v as usize], self.d.task[v as usize]);
+                let (ta, tb) = (ra.task - tu + tv, rb.task - tv + tu);
+                let lb = self.delta2(a, (ra.dist + nu.removal, ta, ra.sites), b, (rb.dist + nv.removal, tb, rb.sites));
+                if lb < best.delta {
+                    let (cv, pv) = self.insert_without(v, u);
+                    let (cu, pu) = self.insert_without(u, v);
+                    let delta = self.delta2(a, (ra.dist + nu.removal + cv, ta, ra.sites), b, (rb.dist + nv.removal + cu, tb, rb.sites));
+                    if delta < best.delta {
+                        best = Best { delta, u, v, pos_v: pv, pos_u: pu };
+                    }
+                }
+                v = nv.next;
+            }
+            // Relocation of u into b.
+            let (c, p) = self.ins[u as usize][0];
+            if c != i64::MAX {
+                let delta = self.delta2(a, (ra.dist + nu.removal, ra.task - tu, ra.sites - 1), b, (rb.dist + c, rb.task + tu, rb.sites + 1));
+                if delta < best.delta {
+                    best = Best { delta, u, v: 0, pos_v: 0, pos_u: p };
+                }
+            }
+            u = nu.next;
+        }
+        let mut v = self.nodes[rb.start as usize].next;
+        while v != rb.end {
+            let nv = self.nodes[v as usize];
+            let tv = self.d.task[v as usize];
+            let (c, p) = self.ins[v as usize][0];
+            if c != i64::MAX {
+                let delta = self.delta2(a, (ra.dist + c, ra.task + tv, ra.sites + 1), b, (rb.dist + nv.removal, rb.task - tv, rb.sites - 1));
+                if delta < best.delta {
+                    best = Best { delta, u: 0, v, pos_v: p, pos_u: 0 };
+                }
+            }
+            v = nv.next;
+        }
+        if best.u == 0 && best.v == 0 {
+            return false;
+        }
+        let mut ba = std::mem::take(&mut self.ba);
+        let mut bb = std::mem::take(&mut self.bb);
+        self.splice(a, best.u, best.v, best.pos_v, &mut ba);
+        self.splice(b, best.v, best.u, best.pos_u, &mut bb);
+        (self.ba, self.bb) = (ba, bb);
+        self.commit(a, b, best.delta, "swap_star");
+        true
+    }
+
+    /// Route `r` without `out` (0: none) and with `add` (0: none) after node `after`.
+    fn splice(&self, r: usize, out: u32, add: u32, after: u32, buf: &mut Vec<u32>) {
+        buf.clear();
+        let route = self.routes[r];
+        if add != 0 && after == route.start {
+            buf.push(add);
+        }
+        let mut e = self.nodes[route.start as usize].next;
+        while e != route.end {
+            if e != out {
+                buf.push(e);
+            }
+            if add != 0 && e == after {
+                buf.push(add);
+            }
+            e = self.nodes[e as usize].next;
+        }
+    }
+}
