@@ -5,7 +5,10 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn rr(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_roboroute")).args(args).output().expect("runs")
+    Command::new(env!("CARGO_BIN_EXE_roboroute"))
+        .args(args)
+        .output()
+        .expect("runs")
 }
 
 fn fixture(name: &str) -> String {
@@ -37,17 +40,33 @@ fn a_valid_sol_exits_0_and_a_defective_one_4() {
     let e22 = fixture("E-n22-k4.vrp");
     let out = rr(&["check", &e22, &tmp("opt.sol", OPTIMUM)]);
     assert_eq!(out.status.code(), Some(0), "{}", stdout(&out));
-    assert!(stdout(&out).contains("VALID (complete)"), "{}", stdout(&out));
-    assert!(stdout(&out).contains("total distance 375"), "{}", stdout(&out));
-    let bad = OPTIMUM.replace("Route #2: 16 19 21 14", "Route #2: 16 19 21 13").replace("375", "370");
+    assert!(
+        stdout(&out).contains("VALID (complete)"),
+        "{}",
+        stdout(&out)
+    );
+    assert!(
+        stdout(&out).contains("total distance 375"),
+        "{}",
+        stdout(&out)
+    );
+    let bad = OPTIMUM
+        .replace("Route #2: 16 19 21 14", "Route #2: 16 19 21 13")
+        .replace("375", "370");
     let out = rr(&["check", &e22, &tmp("bad.sol", &bad)]);
     assert_eq!(out.status.code(), Some(4), "{}", stdout(&out));
     let text = stdout(&out);
     assert!(text.contains("INVALID: 4 violations"), "{text}");
-    assert!(text.contains("robot 2 breaks its energy: spends 6600, above its capacity 6000"), "{text}");
+    assert!(
+        text.contains("robot 2 breaks its energy: spends 6600, above its capacity 6000"),
+        "{text}"
+    );
     assert!(text.contains("site 13 is visited 2 times"), "{text}");
     assert!(text.contains("site 14 is missing"), "{text}");
-    assert!(text.contains("Cost: the plan says 370 but its routes cost"), "{text}");
+    assert!(
+        text.contains("Cost: the plan says 370 but its routes cost"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -57,11 +76,22 @@ fn limits_on_the_command_line_are_checked() {
     let out = rr(&["check", &e22, &sol, "--max-sites", "5"]);
     assert_eq!(out.status.code(), Some(4));
     let text = stdout(&out);
-    assert!(text.contains("robot 3 breaks its max_sites: visits 6 sites, more than 5"), "{text}");
+    assert!(
+        text.contains("robot 3 breaks its max_sites: visits 6 sites, more than 5"),
+        "{text}"
+    );
     let out = rr(&["check", &e22, &sol, "--robots", "3"]);
-    assert!(stdout(&out).contains("4 routes but the fleet has only 3 robots"), "{}", stdout(&out));
+    assert!(
+        stdout(&out).contains("4 routes but the fleet has only 3 robots"),
+        "{}",
+        stdout(&out)
+    );
     let out = rr(&["check", &e22, &sol, "--capacity", "5000"]);
-    assert!(stdout(&out).contains("breaks its energy"), "{}", stdout(&out));
+    assert!(
+        stdout(&out).contains("breaks its energy"),
+        "{}",
+        stdout(&out)
+    );
 }
 
 #[test]
@@ -70,11 +100,23 @@ fn plans_written_by_solve_check_valid() {
     for method in ["paper", "sweep", "savings"] {
         let json = tmp(&format!("{method}.json"), "");
         let sol = tmp(&format!("{method}.sol"), "");
-        let out = rr(&["solve", &e22, "--method", method, "--json", &json, "--sol", &sol, "-q"]);
-        assert_eq!(out.status.code(), Some(0), "{method}: {}", String::from_utf8_lossy(&out.stderr));
+        let out = rr(&[
+            "solve", &e22, "--method", method, "--json", &json, "--sol", &sol, "-q",
+        ]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{method}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         for plan in [&json, &sol] {
             let out = rr(&["check", &e22, plan]);
-            assert_eq!(out.status.code(), Some(0), "{method} {plan}: {}", stdout(&out));
+            assert_eq!(
+                out.status.code(),
+                Some(0),
+                "{method} {plan}: {}",
+                stdout(&out)
+            );
         }
     }
 }
@@ -82,11 +124,22 @@ fn plans_written_by_solve_check_valid() {
 #[test]
 fn unreadable_plans_are_bad_input() {
     let e22 = fixture("E-n22-k4.vrp");
-    let out = rr(&["check", &e22, &tmp("broken.sol", "Route #1: 1 2\nRoute #2: x\n")]);
+    let out = rr(&[
+        "check",
+        &e22,
+        &tmp("broken.sol", "Route #1: 1 2\nRoute #2: x\n"),
+    ]);
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("broken.sol:2:") && err.contains("`x`"), "{err}");
-    let out = rr(&["check", &e22, &tmp("broken.json", "{\"routes\": [{\"sites\": [1,]}]}")]);
+    assert!(
+        err.contains("broken.sol:2:") && err.contains("`x`"),
+        "{err}"
+    );
+    let out = rr(&[
+        "check",
+        &e22,
+        &tmp("broken.json", "{\"routes\": [{\"sites\": [1,]}]}"),
+    ]);
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("broken.json:1:"));
     let out = rr(&["check", &e22, "/nonexistent/plan.json"]);
