@@ -99,7 +99,8 @@ struct Grid {
 
 impl Grid {
     fn new(segs: &[Seg], side: usize) -> Grid {
-        let (mut lo, mut hi) = (segs[0].lo, segs[0].hi);
+        let origin = Point::new(0.0, 0.0);
+        let (mut lo, mut hi) = segs.first().map_or((origin, origin), |s| (s.lo, s.hi));
         for s in segs {
             lo = Point::new(lo.x.min(s.lo.x), lo.y.min(s.lo.y));
             hi = Point::new(hi.x.max(s.hi.x), hi.y.max(s.hi.y));
@@ -193,6 +194,13 @@ mod tests {
 
     fn p(x: f64, y: f64) -> Point {
         Point::new(x, y)
+    }
+
+    #[test]
+    fn no_segments_no_crossings() {
+        let o = p(1.0, 1.0);
+        assert_eq!(count(o, &[vec![o, o], vec![o, o]]), 0);
+        assert_eq!(in_cells(&[], o, &Grid::new(&[], 4)), 0);
     }
 
     #[test]

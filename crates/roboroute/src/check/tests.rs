@@ -403,3 +403,33 @@ fn written_plans_check_valid() {
         vec![(Id::Name("a".into()), "every robot is full".into())]
     );
 }
+
+proptest::proptest! {
+    /// Random `.sol` routes over numbers 0..8 on the square (sites 1..=4, capacity 3): the
+    /// checker never panics and judges valid exactly the plans that visit each site once, stay
+    /// off the depot and unknown numbers, and load no robot with more than 3 sites.
+    #[test]
+    fn random_sol_plans_are_judged_by_coverage_and_capacity(
+        routes in proptest::collection::vec(proptest::collection::vec(0u64..8, 0..5), 0..5)
+    ) {
+        let inst = load(VRP, "sq.vrp");
+        let mut text = String::new();
+        for (k, r) in routes.iter().enumerate() {
+            let sites: Vec<String> = r.iter().map(|s| s.to_string()).collect();
+            text.push_str(&format!("Route #{}: {}\n", k + 1, sites.join(" ")));
+        }
+        let plan = sol::read(&text, "p.sol");
+        let Ok(plan) = plan else {
+            proptest::prop_assert!(routes.is_empty());
+            return Ok(());
+        };
+        let r = check(&inst, &plan);
+        let mut seen = [0usize; 8];
+        routes.iter().flatten().for_each(|&s| seen[s as usize] += 1);
+        let expect = (1..=4).all(|s| seen[s] == 1)
+            && seen[0] == 0
+            && seen[5..].iter().all(|&c| c == 0)
+            && routes.iter().all(|r| r.len() <= 3);
+        proptest::prop_assert_eq!(r.is_valid(), expect, "{:?}", texts(&r));
+    }
+}
