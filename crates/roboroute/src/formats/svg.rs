@@ -13,7 +13,7 @@
 //! few hundred kilobytes.
 
 use crate::error::{Error, Result};
-use crate::formats::summary::{Limit, has_limits, limit_text, num, tightest};
+use crate::formats::summary::{Limit, limit_text, num, tightest};
 use crate::model::{Id, Instance, Point};
 use crate::plan::Report;
 use std::collections::{HashMap, HashSet};
@@ -24,7 +24,7 @@ const MAP: f64 = 800.0;
 /// Height of the title band.
 const TOP: f64 = 64.0;
 /// Width of the legend panel.
-const PANEL: f64 = 440.0;
+const PANEL: f64 = 470.0;
 /// Height of one legend row.
 const ROW: f64 = 17.0;
 /// Legend rows at most (the rest is summed up in one row).
@@ -212,14 +212,22 @@ pub fn render(inst: &Instance, report: &Report, title: &str) -> Result<String> {
         for &s in &r.sites {
             on_route[s] = Some(k);
         }
+        // On a network robots often share lanes: each route is shifted a little (up to five
+        // lanes side by side) so that the routes on a shared lane stay visible.
+        let lanes = report.routes.len().min(5);
+        let shift = ((k % 5) as f64 - (lanes as f64 - 1.0) / 2.0) * sc.route * 1.3;
         let legs: Vec<Vec<(f64, f64)>> = stops
             .windows(2)
             .enumerate()
             .map(
                 |(j, w)| match (&inst.network, r.legs.as_ref().and_then(|l| l.get(j))) {
-                    (Some(e), Some(leg)) if leg.len() >= 2 => {
-                        leg.iter().map(|&v| xy(e.network.pos(v))).collect()
-                    }
+                    (Some(e), Some(leg)) if leg.len() >= 2 => leg
+                        .iter()
+                        .map(|&v| {
+                            let (x, y) = xy(e.network.pos(v));
+                            (x + shift, y + shift)
+                        })
+                        .collect(),
                     _ => vec![xy(pos(w[0])), xy(pos(w[1]))],
                 },
             )
@@ -232,15 +240,7 @@ pub fn render(inst: &Instance, report: &Report, title: &str) -> Result<String> {
                 }
             }
         }
-        let dasharray = if dash.is_empty() {
-            String::new()
-        } else {
-            let d: Vec<String> = dash
-                .split(' ')
-                .map(|v| format!("{:.1}", v.parse::<f64>().unwrap_or(1.0) * sc.route))
-                .collect();
-            format!(r#" stroke-dasharray="{}""#, d.join(" "))
-        };
+        let dasharray = dasharray(dash, sc.route);
         let _ = writeln!(
             o,
             r#"<polyline class="route" data-robot="{}" points="{}" fill="none" stroke="{colour}" stroke-width="{}"{dasharray} stroke-linejoin="round" stroke-opacity="0.9"/>"#,
@@ -268,7 +268,20 @@ pub fn render(inst: &Instance, report: &Report, title: &str) -> Result<String> {
     Ok(o)
 }
 
-/// A small arrowhead at the middle (by length) of polyline `leg`, pointing along it; `None`
+/// The `stroke-dasharray` attribute for dash pattern `dash` (in multiples of the stroke width)
+/// at stroke width `width`; empty for a solid line.
+fn dasharray(dash: &str, width: f64) -> String {
+    if dash.is_empty() {
+        return String::new();
+    }
+    let d: Vec<String> = dash
+        .split(' ')
+        .map(|v| format!("{:.1}", v.parse::<f64>().unwrap_or(1.0) * width))
+        .collect();
+    format!(r#" stroke-dasharray="{}""#, d.join(" "))
+}
+
+/// A small arrowhead at 40% of the length of polyline `leg`, pointing along it; `None`
 /// when the leg is too short for one.
 fn arrowhead(leg: &[(f64, f64)], size: f64) -> Option<String> {
     let seg = |i: usize| {
@@ -279,7 +292,9 @@ fn arrowhead(leg: &[(f64, f64)], size: f64) -> Option<String> {
     if total < 3.0 * size {
         return None;
     }
-    let mut left = total / 2.0;
+    // At 40% of the way rather than half way, so that the arrows of a leg driven out and back
+    // on the same lane do not overlap.
+    let mut left = total * 0.4;
     for i in 0..leg.len() - 1 {
         let (l, x0, y0, x1, y1) = seg(i);
         if l > 0.0 && left <= l {
@@ -502,7 +517,7 @@ fn legend(o: &mut String, inst: &Instance, report: &Report, x0: f64) {
         (x0 + 330.0, "end", "distance"),
         (x0 + 340.0, "start", "limit"),
     ];
-    let limits = report.routes.iter().any(|r| has_limits(&r.robot));
+    let limits = report.routes.iter().any(|r| tightest(r).0 != Limit::Energy);
     for (x, anchor, head) in cols.iter().take(if limits { 6 } else { 5 }) {
         let _ = writeln!(
             o,
@@ -517,15 +532,7 @@ fn legend(o: &mut String, inst: &Instance, report: &Report, x0: f64) {
     for (k, r) in report.routes.iter().enumerate().take(shown) {
         y += ROW;
         let (colour, dash) = route_style(k);
-        let dasharray = if dash.is_empty() {
-            String::new()
-        } else {
-            let d: Vec<String> = dash
-                .split(' ')
-                .map(|v| format!("{:.1}", v.parse::<f64>().unwrap_or(1.0) * 2.5))
-                .collect();
-            format!(r#" stroke-dasharray="{}""#, d.join(" "))
-        };
+        let dasharray = dasharray(dash, 2.5);
         let _ = writeln!(
             o,
             r#"<line x1="{x0:.0}" y1="{:.1}" x2="{:.0}" y2="{:.1}" stroke="{colour}" stroke-width="2.5"{dasharray}/>"#,
