@@ -185,7 +185,7 @@ pub fn render(inst: &Instance, report: &Report, title: &str) -> Result<String> {
     } else {
         2 + report.unassigned.len().min(LISTED + 1)
     };
-    let legend_end = TOP + 30.0 + (rows + 1 + notes) as f64 * ROW + 10.0;
+    let legend_end = TOP + 30.0 + (rows + 4 + notes) as f64 * ROW + 10.0;
     let (w, h) = (frame.width + PANEL, (TOP + frame.height).max(legend_end));
 
     let mut o = String::with_capacity(4096 + 120 * n);
@@ -578,6 +578,38 @@ fn legend(o: &mut String, inst: &Instance, report: &Report, x0: f64) {
             r##"<text x="{:.0}" y="{y:.0}" fill="#555">… and {} more routes (see the summary)</text>"##,
             x0 + 34.0,
             report.routes.len() - shown
+        );
+    }
+    // Totals of all routes.
+    y += ROW;
+    let _ = writeln!(
+        o,
+        r##"<rect x="{:.0}" y="{:.0}" width="{:.0}" height="1" fill="#999"/>"##,
+        x0,
+        y - 13.0,
+        PANEL - 100.0
+    );
+    let capacity: f64 = report.routes.iter().map(|r| r.robot.capacity).sum();
+    let totals = [
+        "total".to_string(),
+        format!("{} / {}", num(report.total_energy, 1), num(capacity, 1)),
+        if capacity > 0.0 {
+            format!("{:.0}%", 100.0 * report.total_energy / capacity)
+        } else {
+            "-".into()
+        },
+        report
+            .routes
+            .iter()
+            .map(|r| r.sites.len())
+            .sum::<usize>()
+            .to_string(),
+        num(report.total_distance, 2),
+    ];
+    for ((x, anchor, _), cell) in cols.iter().zip(totals) {
+        let _ = writeln!(
+            o,
+            r#"<text x="{x:.0}" y="{y:.0}" text-anchor="{anchor}" font-weight="bold">{cell}</text>"#
         );
     }
     y += ROW * 1.5;

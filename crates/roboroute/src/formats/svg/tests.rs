@@ -174,6 +174,8 @@ fn legend_shows_each_energy_capacity_and_the_tightest_limit() {
     assert!(svg.contains(">sites 2/2<"));
     // r2: 25 + 10 * 17 = 195 of 800: energy, no limit shown.
     assert_eq!(count(&svg, ">sites "), 1);
+    // The totals row.
+    assert!(svg.contains(">855 / 1800<"));
     assert!(svg.contains("1 unassigned sites"));
     assert!(svg.contains("&lt;e&gt;: every robot is full"));
     assert!(svg.contains("crossings 0"));
