@@ -172,10 +172,10 @@ fn legend_shows_each_energy_capacity_and_the_tightest_limit() {
     // r1 has 2 sites of max_sites 2 at 500 + 10 * 16 = 660 of 1000 energy: sites bind.
     assert!(svg.contains(">660 / 1000<"));
     assert!(svg.contains(">sites 2/2<"));
-    // r2: 25 + 10 * 17 = 195 of 800: energy, no limit shown.
+    // r2: 25 + 10 * 18 = 205 of 800: energy, no limit shown.
     assert_eq!(count(&svg, ">sites "), 1);
     // The totals row.
-    assert!(svg.contains(">855 / 1800<"));
+    assert!(svg.contains(">865 / 1800<"));
     assert!(svg.contains("1 unassigned sites"));
     assert!(svg.contains("&lt;e&gt;: every robot is full"));
     assert!(svg.contains("crossings 0"));
