@@ -3,8 +3,10 @@
 
 use super::*;
 use crate::formats::load_text;
+use crate::formats::summary::num;
 use crate::model::Reason;
 use crate::plan::Plan;
+use std::collections::HashSet;
 
 /// A small well-formedness check of XML: tags nest and match, attributes are quoted, entities
 /// are the predefined ones or numeric, nothing stray outside the root. Returns the element
