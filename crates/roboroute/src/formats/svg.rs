@@ -27,7 +27,7 @@ const MAP: f64 = 800.0;
 /// Height of the title band.
 const TOP: f64 = 64.0;
 /// Width of the legend panel.
-const PANEL: f64 = 470.0;
+const PANEL: f64 = 490.0;
 /// Height of one legend row.
 const ROW: f64 = 17.0;
 /// Legend rows at most (the rest is summed up in one row).

@@ -49,11 +49,11 @@ pub(super) fn legend(o: &mut String, inst: &Instance, report: &Report, x0: f64) 
     );
     let cols = [
         (x0 + 34.0, "start", "robot"),
-        (x0 + 196.0, "end", "energy / capacity"),
-        (x0 + 234.0, "end", "use"),
-        (x0 + 270.0, "end", "sites"),
-        (x0 + 330.0, "end", "distance"),
-        (x0 + 340.0, "start", "limit"),
+        (x0 + 214.0, "end", "energy / capacity"),
+        (x0 + 252.0, "end", "use"),
+        (x0 + 288.0, "end", "sites"),
+        (x0 + 348.0, "end", "distance"),
+        (x0 + 358.0, "start", "limit"),
     ];
     let limits = report.routes.iter().any(|r| tightest(r).0 != Limit::Energy);
     for (x, anchor, head) in cols.iter().take(if limits { 6 } else { 5 }) {
@@ -79,8 +79,8 @@ pub(super) fn legend(o: &mut String, inst: &Instance, report: &Report, x0: f64) 
             y - 4.0
         );
         let mut id = r.robot.id.to_string();
-        if id.chars().count() > 14 {
-            id = id.chars().take(13).collect::<String>() + "…";
+        if id.chars().count() > 12 {
+            id = id.chars().take(11).collect::<String>() + "…";
         }
         let use_pct = if r.robot.capacity > 0.0 {
             format!("{:.0}%", 100.0 * r.energy / r.robot.capacity)
@@ -89,7 +89,7 @@ pub(super) fn legend(o: &mut String, inst: &Instance, report: &Report, x0: f64) 
         };
         let cells = [
             esc(&id),
-            format!("{} / {}", num(r.energy, 1), num(r.robot.capacity, 1)),
+            format!("{} / {}", compact(r.energy), compact(r.robot.capacity)),
             use_pct,
             r.sites.len().to_string(),
             num(r.distance, 2),
@@ -130,7 +130,7 @@ pub(super) fn legend(o: &mut String, inst: &Instance, report: &Report, x0: f64) 
     let capacity: f64 = report.routes.iter().map(|r| r.robot.capacity).sum();
     let totals = [
         "total".to_string(),
-        format!("{} / {}", num(report.total_energy, 1), num(capacity, 1)),
+        format!("{} / {}", compact(report.total_energy), compact(capacity)),
         if capacity > 0.0 {
             format!("{:.0}%", 100.0 * report.total_energy / capacity)
         } else {
@@ -191,4 +191,17 @@ pub(super) fn legend(o: &mut String, inst: &Instance, report: &Report, x0: f64) 
         }
     }
     o.push_str("</g>\n");
+}
+
+/// An energy for the legend: one decimal, or in scientific notation from ten million on (an
+/// "unlimited" capacity of 1e9 would not fit its column otherwise).
+pub(super) fn compact(x: f64) -> String {
+    if x.abs() < 1e7 {
+        return num(x, 1);
+    }
+    let s = format!("{x:.2e}");
+    match s.split_once('e') {
+        Some((m, e)) => format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.')),
+        None => s,
+    }
 }

@@ -3,7 +3,6 @@
 
 use super::*;
 use crate::formats::load_text;
-use crate::formats::summary::num;
 use crate::model::Reason;
 use crate::plan::Plan;
 use std::collections::HashSet;
@@ -168,7 +167,11 @@ fn legend_shows_each_energy_capacity_and_the_tightest_limit() {
     let (inst, report) = five();
     let svg = render(&inst, &report, "five").unwrap();
     for r in &report.routes {
-        let cell = format!("{} / {}", num(r.energy, 1), num(r.robot.capacity, 1));
+        let cell = format!(
+            "{} / {}",
+            legend::compact(r.energy),
+            legend::compact(r.robot.capacity)
+        );
         assert!(svg.contains(&cell), "{cell} missing");
     }
     // r1 has 2 sites of max_sites 2 at 500 + 10 * 16 = 660 of 1000 energy: sites bind.
@@ -283,4 +286,12 @@ fn many_routes_get_distinct_styles_and_large_plans_drop_labels() {
     assert_eq!(count(&svg, "<polyline class=\"route\""), 40);
     assert_eq!(count(&svg, "<circle class=\"site"), 400);
     assert!(!svg.contains("class=\"labels\""));
+}
+
+#[test]
+fn huge_capacities_are_written_compactly() {
+    assert_eq!(legend::compact(1e9), "1e9");
+    assert_eq!(legend::compact(1.25e9), "1.25e9");
+    assert_eq!(legend::compact(25382.088), "25382.1");
+    assert_eq!(legend::compact(7000.0), "7000");
 }
