@@ -169,7 +169,12 @@ pub fn render(inst: &Instance, report: &Report, title: &str) -> Result<String> {
             inst.name
         )));
     }
-    let pos = |i: usize| inst.nodes[i].pos.unwrap_or(Point::new(0.0, 0.0));
+    let pos = |i: usize| {
+        inst.nodes
+            .get(i)
+            .and_then(|n| n.pos)
+            .unwrap_or(Point::new(0.0, 0.0))
+    };
     let n = inst.n_sites();
     let sc = Scale::new(n);
     let net_pts = inst
@@ -213,7 +218,9 @@ pub fn render(inst: &Instance, report: &Report, title: &str) -> Result<String> {
             .chain([0])
             .collect();
         for &s in &r.sites {
-            on_route[s] = Some(k);
+            if let Some(slot) = on_route.get_mut(s) {
+                *slot = Some(k);
+            }
         }
         // On a network robots often share lanes: each route is shifted a little (up to five
         // lanes side by side) so that the routes on a shared lane stay visible.

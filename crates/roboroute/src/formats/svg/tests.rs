@@ -295,3 +295,24 @@ fn huge_capacities_are_written_compactly() {
     assert_eq!(legend::compact(25382.088), "25382.1");
     assert_eq!(legend::compact(7000.0), "7000");
 }
+
+#[test]
+fn an_empty_plan_and_a_single_point_still_draw() {
+    let (inst, _) = five();
+    let mut plan = Plan::default();
+    plan.unassigned = (1..=5).map(|i| (i, Reason::FleetFull)).collect();
+    let report = Report::new(&inst, &plan);
+    let svg = render(&inst, &report, "nothing planned").unwrap();
+    well_formed(&svg).unwrap();
+    assert_eq!(count(&svg, "<polyline"), 0);
+    assert_eq!(count(&svg, "<circle class=\"site unassigned\""), 5);
+    assert!(svg.contains("5 unassigned sites"));
+
+    let text = r#"{"depot": {"id": 0, "x": 1, "y": 1}, "sites": [{"id": 1, "x": 1, "y": 1, "task_energy": 2}],
+      "robots": [{"capacity": 10}]}"#;
+    let inst = load_text(text, "point.json", None, &Default::default()).unwrap();
+    let report = Report::new(&inst, &Plan::from_routes(vec![vec![1]]));
+    let svg = render(&inst, &report, "point").unwrap();
+    well_formed(&svg).unwrap();
+    assert!(!svg.contains("NaN") && !svg.contains("inf"), "{svg}");
+}
