@@ -299,8 +299,10 @@ fn huge_capacities_are_written_compactly() {
 #[test]
 fn an_empty_plan_and_a_single_point_still_draw() {
     let (inst, _) = five();
-    let mut plan = Plan::default();
-    plan.unassigned = (1..=5).map(|i| (i, Reason::FleetFull)).collect();
+    let plan = Plan {
+        unassigned: (1..=5).map(|i| (i, Reason::FleetFull)).collect(),
+        ..Default::default()
+    };
     let report = Report::new(&inst, &plan);
     let svg = render(&inst, &report, "nothing planned").unwrap();
     well_formed(&svg).unwrap();
