@@ -255,7 +255,8 @@ fn unassigned(out: &mut String, report: &Report) {
         let _ = writeln!(out, "unassigned: none");
         return;
     }
-    let _ = writeln!(out, "unassigned: {} sites", report.unassigned.len());
+    let n = report.unassigned.len();
+    let _ = writeln!(out, "unassigned: {n} site{}", if n == 1 { "" } else { "s" });
     let mut groups: Vec<(String, Vec<String>)> = Vec::new();
     for e in &report.unassigned {
         let reason = e.reason.to_string();

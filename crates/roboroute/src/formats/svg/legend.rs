@@ -166,9 +166,9 @@ pub(super) fn legend(o: &mut String, inst: &Instance, report: &Report, x0: f64) 
         );
         let _ = writeln!(
             o,
-            r#"<text x="{:.0}" y="{y:.0}" font-weight="bold" fill="{GREY}">{} unassigned sites (hollow grey):</text>"#,
+            r#"<text x="{:.0}" y="{y:.0}" font-weight="bold" fill="{GREY}">{}, hollow grey:</text>"#,
             x0 + 34.0,
-            report.unassigned.len()
+            plural(report.unassigned.len(), "unassigned site")
         );
         for e in report.unassigned.iter().take(LISTED) {
             y += ROW;
@@ -191,6 +191,15 @@ pub(super) fn legend(o: &mut String, inst: &Instance, report: &Report, x0: f64) 
         }
     }
     o.push_str("</g>\n");
+}
+
+/// `n` followed by `what`, in the plural unless `n` is 1.
+pub(super) fn plural(n: usize, what: &str) -> String {
+    if n == 1 {
+        format!("1 {what}")
+    } else {
+        format!("{n} {what}s")
+    }
 }
 
 /// An energy for the legend: one decimal, or in scientific notation from ten million on (an

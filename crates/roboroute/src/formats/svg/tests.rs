@@ -181,7 +181,7 @@ fn legend_shows_each_energy_capacity_and_the_tightest_limit() {
     assert_eq!(count(&svg, ">sites "), 1);
     // The totals row.
     assert!(svg.contains(">865 / 1800<"));
-    assert!(svg.contains("1 unassigned sites"));
+    assert!(svg.contains("1 unassigned site, hollow grey"));
     assert!(svg.contains("&lt;e&gt;: every robot is full"));
     assert!(svg.contains("crossings 0"));
 }
@@ -308,7 +308,7 @@ fn an_empty_plan_and_a_single_point_still_draw() {
     well_formed(&svg).unwrap();
     assert_eq!(count(&svg, "<polyline"), 0);
     assert_eq!(count(&svg, "<circle class=\"site unassigned\""), 5);
-    assert!(svg.contains("5 unassigned sites"));
+    assert!(svg.contains("5 unassigned sites, hollow grey"));
 
     let text = r#"{"depot": {"id": 0, "x": 1, "y": 1}, "sites": [{"id": 1, "x": 1, "y": 1, "task_energy": 2}],
       "robots": [{"capacity": 10}]}"#;
