@@ -91,11 +91,14 @@ pub(crate) fn run(data: &Data, settings: &Settings, seeds: &[Vec<Vec<u32>>], clo
 }
 
 impl Run<'_, '_, '_> {
-    /// 4 mu random giant tours, split and improved.
+    /// Random giant tours, split and improved: 4 mu of them (HGS-CVRP) up to 200 sites, fewer
+    /// beyond (down to mu), so that short budgets on large instances reach the genetic phase.
     fn initial(&mut self, sink: &mut dyn Sink) {
         let n = self.data.sites();
+        let mu = self.pop.sizes.mu;
+        let count = (4 * mu * 200 / n.max(1)).clamp(mu, 4 * mu);
         let mut tour: Vec<u32> = (1..=n as u32).collect();
-        for _ in 0..4 * self.pop.sizes.mu {
+        for _ in 0..count {
             if self.clock.done() {
                 return;
             }
@@ -178,8 +181,10 @@ pub(crate) fn ox(a: &[u32], b: &[u32], rng: &mut Rng) -> Vec<u32> {
     }
     let mut taken = vec![false; n + 1];
     let mut out = vec![0u32; n];
+    // The slice start..=end (cyclically), never empty.
+    let len = (end + n - start) % n + 1;
     let mut j = start;
-    while j % n != (end + 1) % n {
+    for _ in 0..len {
         out[j % n] = a[j % n];
         taken[a[j % n] as usize] = true;
         j += 1;

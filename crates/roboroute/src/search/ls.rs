@@ -14,6 +14,9 @@ use super::data::{Data, Penalty};
 use super::individual::MAKESPAN_WEIGHT;
 use super::rng::Rng;
 
+/// Largest slots times nodes for which SWAP*'s insertion positions are cached.
+pub(crate) const CACHE_MAX: usize = 1 << 22;
+
 /// Moves must gain more than this to be applied (costs are integers or fixed point).
 pub(crate) const EPS: f64 = 1e-5;
 
@@ -103,6 +106,9 @@ pub(crate) struct Ls<'a> {
     top: [(f64, u32); 3],
     /// SWAP*'s three best insertion positions of each site into the other route.
     pub(crate) ins: Vec<[(i64, u32); 3]>,
+    /// Cache of `ins` per (route, site), with the move count when computed (empty: no cache).
+    pub(crate) cache: Vec<[(i64, u32); 3]>,
+    pub(crate) cache_when: Vec<u64>,
     /// Applied moves (for tests and benchmarks).
     pub applied: u64,
     /// Evaluated (u, v) pairs.
@@ -137,6 +143,8 @@ impl<'a> Ls<'a> {
             swap_star: d.angle.is_some(),
             top: [(0.0, u32::MAX); 3],
             ins: vec![[(0, 0); 3]; n],
+            cache: if r * n <= CACHE_MAX { vec![[(0, 0); 3]; r * n] } else { Vec::new() },
+            cache_when: if r * n <= CACHE_MAX { vec![0; r * n] } else { Vec::new() },
             applied: 0,
             evaluated: 0,
         }
@@ -162,7 +170,8 @@ impl<'a> Ls<'a> {
 
     /// Loads `routes` (one per slot).
     pub(crate) fn load(&mut self, routes: &[Vec<u32>]) {
-        self.moves = 1;
+        // The move counter only grows, so that cached insertions of earlier calls are stale.
+        self.moves += 1;
         self.empty_hint = 0;
         let n = self.d.nodes;
         for (k, r) in self.routes.iter_mut().enumerate() {

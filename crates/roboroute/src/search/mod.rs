@@ -29,6 +29,8 @@ mod rng;
 mod split;
 mod swapstar;
 mod uncross;
+#[cfg(test)]
+mod tests;
 
 use crate::model::{Instance, Point};
 use crate::plan::{Plan, Route};

@@ -3,7 +3,8 @@
 //! Each site's three best insertion positions into the other route are computed once per pair of
 //! routes; the best position with the partner removed is then among those three or the partner's
 //! place (Vidal's Theorem 1). Relocations of one site between the two routes are evaluated on the
-//! way, as in HGS-CVRP.
+//! way, as in HGS-CVRP. The insertion positions of a site into a route are cached until the
+//! route changes (when slots times nodes stays below `CACHE_MAX`).
 
 use super::ls::{EPS, Ls};
 
@@ -22,15 +23,29 @@ impl Ls<'_> {
     /// Removal gains of route `a`'s sites and their three best insertions into route `b`.
     fn preprocess(&mut self, a: usize, b: usize) {
         let (ra, rb) = (self.routes[a], self.routes[b]);
+        let cached = !self.cache_when.is_empty();
+        let sym = self.d.symmetric;
         let mut u = self.nodes[ra.start as usize].next;
         while u != ra.end {
             let nu = self.nodes[u as usize];
             self.nodes[u as usize].removal = self.dd(nu.prev, nu.next) - self.dd(nu.prev, u) - self.dd(u, nu.next);
+            let at = b * self.d.nodes + u as usize;
+            if cached && self.cache_when[at] >= rb.modified {
+                self.ins[u as usize] = self.cache[at];
+                u = nu.next;
+                continue;
+            }
             let mut best = [(i64::MAX, 0u32); 3];
             let mut p = rb.start;
+            // Row `u` of the matrix (cache-friendly); on symmetric distances d(p, u) is the
+            // previous d(u, q); the edge p-q comes from the cached prefix distances.
+            let mut d_up = self.dd(u, p);
             while p != rb.end {
                 let q = self.nodes[p as usize].next;
-                let c = self.dd(p, u) + self.dd(u, q) - self.dd(p, q);
+                let d_uq = self.dd(u, q);
+                let d_pu = if sym { d_up } else { self.dd(p, u) };
+                let c = d_pu + d_uq - (self.nodes[q as usize].cum_dist - self.nodes[p as usize].cum_dist);
+                d_up = d_uq;
                 if c < best[2].0 {
                     best[2] = (c, p);
                     if best[2].0 < best[1].0 {
@@ -43,6 +58,10 @@ impl Ls<'_> {
                 p = q;
             }
             self.ins[u as usize] = best;
+            if cached {
+                self.cache[at] = best;
+                self.cache_when[at] = self.moves;
+            }
             u = nu.next;
         }
     }

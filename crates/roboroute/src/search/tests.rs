@@ -1,0 +1,191 @@
+//! Tests of the search: plans keep every limit and serve every site once (property tests on
+//! random small instances with random limits and fleets), the local search's predicted cost
+//! changes equal the recomputed ones (the `debug_assert` in `Ls::commit`, active in tests),
+//! determinism under an iteration limit, and golden costs on CVRPLIB instances.
+
+use super::*;
+use crate::model::{Convention, Distances, Fleet, Id, Node, Robot};
+use proptest::prelude::*;
+
+fn instance(pts: &[(f64, f64, f64)], robots: Vec<Robot>, unlimited: bool, conv: Convention) -> Instance {
+    let nodes: Vec<Node> = std::iter::once((50.0, 50.0, 0.0))
+        .chain(pts.iter().copied())
+        .enumerate()
+        .map(|(i, (x, y, t))| Node { id: Id::Num(i as u64), pos: Some(Point::new(x, y)), task_energy: t })
+        .collect();
+    let pos = nodes.iter().map(|n| n.pos.unwrap()).collect();
+    let fleet = if unlimited { Fleet::unlimited(robots[0].clone()) } else { Fleet::fixed(robots) };
+    Instance { name: "t".into(), nodes, fleet, dist: Distances::Euclidean { pos, convention: conv }, excluded: vec![], network: None }
+}
+
+fn params(seed: u64, iterations: u64, crossings: Crossings, objective: Objective) -> Params {
+    Params { seed, time_limit: None, iterations: Some(iterations), crossings, objective, stop: None }
+}
+
+/// Every site once, robots valid and distinct, every route within its robot's limits.
+fn assert_valid(inst: &Instance, plan: &Plan) {
+    let mut seen = vec![0; inst.nodes.len()];
+    let mut robots = Vec::new();
+    for r in &plan.routes {
+        assert!(!r.sites.is_empty());
+        let robot = inst.fleet.robot(r.robot).expect("robot of the fleet");
+        let (task, dist) = (inst.route_task(&r.sites), inst.route_distance(&r.sites));
+        assert!(robot.fits(r.sites.len(), task, dist), "route {:?} breaks {:?}", r, robot.broken(r.sites.len(), task, dist));
+        r.sites.iter().for_each(|&s| seen[s] += 1);
+        robots.push(r.robot);
+    }
+    plan.unassigned.iter().for_each(|(s, _)| seen[*s] += 1);
+    assert!(seen[1..].iter().all(|&c| c == 1), "every site exactly once: {seen:?}");
+    robots.sort();
+    robots.dedup();
+    assert_eq!(robots.len(), plan.routes.len(), "one route per robot");
+    if let Some(m) = inst.fleet.size() {
+        assert!(plan.routes.len() <= m);
+    }
+}
+
+fn limits() -> impl Strategy<Value = (f64, f64, f64, Option<usize>, Option<f64>)> {
+    (10.0..60.0f64, prop_oneof![Just(0.0), 0.0..0.3f64], prop_oneof![Just(0.0), 0.0..5.0f64], proptest::option::of(2..6usize), proptest::option::of(150.0..400.0f64))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(40))]
+
+    #[test]
+    fn plans_keep_every_limit(
+        pts in proptest::collection::vec((0.0..100.0f64, 0.0..100.0f64, 1.0..10.0f64), 1..25),
+        (cap, alpha, reserve, max_sites, max_distance) in limits(),
+        fixed in proptest::option::of(1..6usize),
+        hetero in any::<bool>(),
+        avoid in any::<bool>(),
+        makespan in any::<bool>(),
+        seed in 0..1000u64,
+    ) {
+        let m = fixed.unwrap_or(1);
+        let robots: Vec<Robot> = (0..m).map(|k| {
+            let f = if hetero { 1.0 + k as f64 * 0.5 } else { 1.0 };
+            let mut r = Robot::new(Id::Num(k as u64 + 1), cap * f + 2.0 * 150.0 * alpha, alpha * f);
+            r.reserve = reserve;
+            r.max_sites = max_sites;
+            r.max_distance = max_distance;
+            r
+        }).collect();
+        let inst = instance(&pts, robots, fixed.is_none(), Convention::Exact);
+        // Screen like `solve` does: only sites some robot can serve alone.
+        let sub = {
+            let drop: Vec<(usize, crate::model::Reason)> = (1..inst.nodes.len())
+                .filter(|&i| !inst.fleet.listed().iter().any(|r| r.fits(1, inst.task(i), 2.0 * inst.d(0, i))))
+                .map(|i| (i, crate::model::Reason::FleetFull)).collect();
+            inst.without(&drop)
+        };
+        let cr = if avoid { Crossings::Avoid } else { Crossings::Allow };
+        let ob = if makespan { Objective::Makespan } else { Objective::Energy };
+        let plan = run(&sub, &params(seed, 30, cr, ob), None, &mut |_| {});
+        assert_valid(&sub, &plan);
+        if fixed.is_none() {
+            prop_assert!(plan.unassigned.is_empty(), "an unlimited fleet serves every site");
+        }
+    }
+}
+
+#[test]
+fn same_seed_and_iterations_give_the_same_plan() {
+    let pts: Vec<(f64, f64, f64)> = (0..40).map(|i| ((i * 37 % 100) as f64, (i * 61 % 100) as f64, 1.0 + (i % 7) as f64)).collect();
+    let inst = instance(&pts, vec![Robot::new(Id::Num(1), 30.0, 0.0)], true, Convention::Rounded);
+    let p = params(5, 200, Crossings::Allow, Objective::Energy);
+    let a = run(&inst, &p, None, &mut |_| {});
+    let b = run(&inst, &p, None, &mut |_| {});
+    assert_eq!(a, b);
+    assert_valid(&inst, &a);
+}
+
+#[test]
+fn local_search_deltas_match_recomputation_and_reach_a_local_optimum() {
+    let pts: Vec<(f64, f64, f64)> = (0..60).map(|i| ((i * 37 % 97) as f64, (i * 53 % 89) as f64, 1.0 + (i % 5) as f64)).collect();
+    let inst = instance(&pts, vec![Robot::new(Id::Num(1), 25.0, 0.0)], true, Convention::Exact);
+    let data = data::Data::new(&inst, 20, 10);
+    let mut ls = ls::Ls::new(&data, false);
+    let mut rng = rng::Rng::new(1);
+    let tour: Vec<u32> = (1..=60).collect();
+    let routes = split::split(&data, &data.initial_penalty(), &tour, 20);
+    ls.load(&routes);
+    let before = ls.total();
+    // Every applied move asserts (debug builds) that its predicted delta is the recomputed one.
+    ls.run(&mut rng, data.initial_penalty(), &mut || false);
+    ls.check();
+    assert!(ls.applied > 0 && ls.total() < before);
+    let again = ls.applied;
+    ls.run(&mut rng, data.initial_penalty(), &mut || false);
+    assert_eq!(ls.applied, again, "a second run from a local optimum applies no move");
+}
+
+#[test]
+fn asymmetric_distances_keep_deltas_exact() {
+    // A one-way ring: going clockwise costs 1 per step, anticlockwise 3.
+    let n = 12;
+    let mut d = vec![0.0; n * n];
+    for i in 0..n {
+        for j in 0..n {
+            let cw = ((j + n - i) % n) as f64;
+            let acw = ((i + n - j) % n) as f64;
+            d[i * n + j] = cw.min(3.0 * acw);
+        }
+    }
+    let nodes = (0..n).map(|i| Node { id: Id::Num(i as u64), pos: None, task_energy: if i == 0 { 0.0 } else { 1.0 } }).collect();
+    let inst = Instance { name: "ring".into(), nodes, fleet: Fleet::unlimited(Robot::new(Id::Num(1), 4.0, 0.0)), dist: Distances::Matrix { n, d }, excluded: vec![], network: None };
+    let plan = run(&inst, &params(1, 100, Crossings::Allow, Objective::Energy), None, &mut |_| {});
+    assert_valid(&inst, &plan);
+    let total: f64 = plan.routes.iter().map(|r| inst.route_distance(&r.sites)).sum();
+    // Three routes of four sites each, clockwise: 12 + 12 + 12 at best.
+    assert_eq!(total, 36.0);
+}
+
+#[test]
+fn a_fixed_fleet_too_small_leaves_sites_unassigned() {
+    let pts: Vec<(f64, f64, f64)> = (0..10).map(|i| (10.0 * i as f64, 20.0, 5.0)).collect();
+    let inst = instance(&pts, vec![Robot::new(Id::Num(1), 20.0, 0.0), Robot::new(Id::Num(2), 10.0, 0.0)], false, Convention::Exact);
+    let plan = run(&inst, &params(1, 50, Crossings::Avoid, Objective::Energy), None, &mut |_| {});
+    assert_valid(&inst, &plan);
+    assert_eq!(plan.unassigned.len(), 4);
+    assert!(plan.unassigned.iter().all(|(_, r)| *r == crate::model::Reason::FleetFull));
+}
+
+/// `shared/data/cvrplib`, found by walking up from the crate.
+fn cvrplib() -> Option<std::path::PathBuf> {
+    let mut d = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    loop {
+        let c = d.join("shared/data/cvrplib");
+        if c.is_dir() {
+            return Some(c);
+        }
+        if !d.pop() {
+            return None;
+        }
+    }
+}
+
+fn golden(name: &str, robots: Option<usize>, iterations: u64) -> f64 {
+    let lib = cvrplib().expect("shared/data/cvrplib beside the repository");
+    let set = name.split('-').next().unwrap();
+    let o = crate::formats::Overrides { robots, ..Default::default() };
+    let inst = crate::formats::load(&lib.join(set).join("Instances").join(format!("{name}.vrp")), &o).unwrap();
+    let plan = run(&inst, &params(1, iterations, Crossings::Allow, Objective::Energy), None, &mut |_| {});
+    assert_valid(&inst, &plan);
+    assert!(plan.unassigned.is_empty());
+    plan.routes.iter().map(|r| inst.route_distance(&r.sites)).sum()
+}
+
+#[test]
+fn golden_e_n22_k4_with_four_robots_reaches_375() {
+    assert_eq!(golden("E-n22-k4", Some(4), 200), 375.0);
+}
+
+#[test]
+fn golden_a_n32_k5_reaches_784() {
+    assert_eq!(golden("A-n32-k5", None, 300), 784.0);
+}
+
+#[test]
+fn golden_e_n30_k3_unlimited_reaches_503() {
+    assert_eq!(golden("E-n30-k3", None, 300), 503.0);
+}
