@@ -1,6 +1,6 @@
 //! Gap to the best-known cost on CVRPLIB instances with `Method::Best`, one instance per line.
 //!
-//! `cargo run --release --example gaps -- SET_OR_NAME... SECONDS [avoid] [iters=N] [robots=name]`
+//! `cargo run --release --example gaps -- SET_OR_NAME... SECONDS [avoid] [exact] [iters=N] [robots=name]`
 //! where SET_OR_NAME is a set letter (A, E, X, ...) or an instance name (E-n22-k4).
 
 use roboroute::formats::{self, Overrides};
@@ -29,11 +29,14 @@ fn main() {
     let mut avoid = false;
     let mut iters = None;
     let mut fixed = false;
+    let mut exact = false;
     for a in &args {
         if let Ok(s) = a.parse::<f64>() {
             secs = s;
         } else if a == "avoid" {
             avoid = true;
+        } else if a == "exact" {
+            exact = true;
         } else if a == "robots=name" {
             fixed = true;
         } else if let Some(n) = a.strip_prefix("iters=") {
@@ -59,6 +62,9 @@ fn main() {
         if fixed {
             o.robots = name.rsplit("-k").next().and_then(|k| k.parse().ok());
         }
+        if exact {
+            o.distance = Some(roboroute::model::Convention::Exact);
+        }
         let inst = formats::load(&path, &o).expect("instance");
         let mut opts = Options::method(Method::Best);
         opts.time_limit = if iters.is_some() { None } else { Some(Duration::from_secs_f64(secs)) };
@@ -71,7 +77,7 @@ fn main() {
         let gap = 100.0 * (r.total_distance - bks) / bks;
         gaps.push(gap);
         println!(
-            "{name} cost {:.0} bks {bks:.0} gap {gap:.3}% routes {} crossings {:?} feasible {} {el:.2}s",
+            "{name} cost {:.2} bks {bks:.0} gap {gap:.3}% routes {} crossings {:?} feasible {} {el:.2}s",
             r.total_distance,
             r.routes.len(),
             r.crossings,

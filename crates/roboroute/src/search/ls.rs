@@ -109,6 +109,8 @@ pub(crate) struct Ls<'a> {
     /// Cache of `ins` per (route, site), with the move count when computed (empty: no cache).
     pub(crate) cache: Vec<[(i64, u32); 3]>,
     pub(crate) cache_when: Vec<u64>,
+    /// With `Crossings::Avoid`: moves may not add crossings between routes.
+    pub(crate) guard: Option<super::uncross::Guard>,
     /// Applied moves (for tests and benchmarks).
     pub applied: u64,
     /// Evaluated (u, v) pairs.
@@ -145,6 +147,7 @@ impl<'a> Ls<'a> {
             ins: vec![[(0, 0); 3]; n],
             cache: if r * n <= CACHE_MAX { vec![[(0, 0); 3]; r * n] } else { Vec::new() },
             cache_when: if r * n <= CACHE_MAX { vec![0; r * n] } else { Vec::new() },
+            guard: None,
             applied: 0,
             evaluated: 0,
         }
@@ -350,7 +353,10 @@ impl<'a> Ls<'a> {
 
     /// Rewrites routes `a` (from `ba`) and `b` (from `bb`, when `b != a`) and checks the
     /// predicted change `delta`.
-    pub(crate) fn commit(&mut self, a: usize, b: usize, delta: f64, what: &str) {
+    pub(crate) fn commit(&mut self, a: usize, b: usize, delta: f64, what: &str) -> bool {
+        if self.guard.is_some() && !self.guard_allows(a, b) {
+            return false;
+        }
         let before = if cfg!(debug_assertions) { self.total() } else { 0.0 };
         self.moves += 1;
         self.applied += 1;
@@ -371,6 +377,7 @@ impl<'a> Ls<'a> {
             debug_assert!((after - before - delta).abs() <= tol, "{what}: delta {delta} but cost went {before} -> {after}");
         }
         let _ = (delta, what);
+        true
     }
 
     /// Checks every route's cached data against a recomputation (debug builds, tests).

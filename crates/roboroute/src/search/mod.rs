@@ -78,6 +78,9 @@ pub struct Status {
     pub best: Option<f64>,
 }
 
+/// Share of a time limit that the genetic search gets under `Crossings::Avoid`.
+const AVOID_SEARCH_SHARE: f64 = 0.85;
+
 /// Number of granular neighbours of each site.
 const GRANULAR: usize = 20;
 
@@ -121,15 +124,21 @@ pub fn run(inst: &Instance, params: &Params, initial: Option<&Plan>, observer: &
     if let Some(p) = initial {
         seeds.push(from_plan(&data, p));
     }
-    let sweep = split::split(&data, &pen, &polar, slots);
+    // The sweep seed with prohibitive penalties: feasible whenever the slots allow it.
+    let sweep = split::split(&data, &pen.times(1e6), &polar, slots);
     seeds.push(sweep.clone());
     let avoid = params.crossings == Crossings::Avoid && inst.has_positions();
     let mut keep = Keeper::new(inst, &data, avoid, makespan);
     use hgs::Sink;
     keep.offer(&Indiv::new(&data, &pen, sweep, makespan));
     let settings = hgs::Settings { sizes: Default::default(), makespan };
+    if avoid {
+        // The genetic search gets 85% of a time limit; the crossing-free finish the rest.
+        clock.limit = limit.map(|l| l.mul_f64(AVOID_SEARCH_SHARE));
+    }
     hgs::run(&data, &settings, &seeds, &mut clock, &mut keep, params.seed);
-    let chosen = if avoid { uncross::finish(inst, &data, &mut keep, &mut clock) } else { keep.best.clone() };
+    clock.limit = limit;
+    let chosen = if avoid { uncross::finish(inst, &data, &mut keep, &mut clock, makespan, params.seed) } else { keep.best.clone() };
     let chosen = chosen.or_else(|| keep.best.clone()).or_else(|| keep.any.clone());
     clock.report(true);
     to_plan(inst, &data, chosen)
@@ -174,7 +183,7 @@ fn slot_count(inst: &Instance, probe: &data::Data, polar: &[u32]) -> usize {
     let by_energy = if r.usable() > 0.0 { (total / r.usable()).ceil() as usize } else { n };
     let by_sites = r.max_sites.map_or(1, |m| n.div_ceil(m.max(1)));
     let lb = by_energy.max(by_sites).max(1);
-    let greedy = split::split(probe, &probe.initial_penalty(), polar, n).iter().filter(|r| !r.is_empty()).count();
+    let greedy = split::split(probe, &probe.initial_penalty().times(1e6), polar, n).iter().filter(|r| !r.is_empty()).count();
     (lb * 13 / 10 + 3).max(greedy + 2).min(n)
 }
 

@@ -104,8 +104,7 @@ impl Ls<'_> {
             }
         }
         self.ba = ba;
-        self.commit(ru, rv, delta, "relocate");
-        true
+        self.commit(ru, rv, delta, "relocate")
     }
 
     /// Swaps sites `u` and `v`.
@@ -144,8 +143,7 @@ impl Ls<'_> {
             ba.swap(iu, iv);
         }
         self.ba = ba;
-        self.commit(ru, rv, delta, "swap11");
-        true
+        self.commit(ru, rv, delta, "swap11")
     }
 
     /// Swaps `(u, x)` with `v`.
@@ -202,8 +200,7 @@ impl Ls<'_> {
             self.bc = bc;
         }
         self.ba = ba;
-        self.commit(ru, rv, delta, "swap21");
-        true
+        self.commit(ru, rv, delta, "swap21")
     }
 
     /// Swaps `(u, x)` with `(v, y)`.
@@ -247,8 +244,7 @@ impl Ls<'_> {
             ba.swap(iu + 1, iv + 1);
         }
         self.ba = ba;
-        self.commit(ru, rv, delta, "swap22");
-        true
+        self.commit(ru, rv, delta, "swap22")
     }
 
     /// 2-opt within one route: reverses the path from `x` to `v`.
@@ -273,8 +269,7 @@ impl Ls<'_> {
         self.collect(r, &mut ba);
         ba[nu.pos as usize..nv.pos as usize].reverse();
         self.ba = ba;
-        self.commit(r, r, delta, "two_opt");
-        true
+        self.commit(r, r, delta, "two_opt")
     }
 
     /// 2-opt* joining `u` to `v`: routes become `start..u, v..start` reversed and
@@ -313,8 +308,7 @@ impl Ls<'_> {
             bb.insert(k, s);
         }
         (self.ba, self.bb, self.bc) = (ba, bb, bc);
-        self.commit(ru, rv, delta, "two_opt_star_rev");
-        true
+        self.commit(ru, rv, delta, "two_opt_star_rev")
     }
 
     /// 2-opt* joining `u` to `y` and `v` to `x`.
@@ -347,7 +341,6 @@ impl Ls<'_> {
         bb.truncate(nv.pos as usize);
         bb.extend_from_slice(&bc[nu.pos as usize..]);
         (self.ba, self.bb, self.bc) = (ba, bb, bc);
-        self.commit(ru, rv, delta, "two_opt_star");
-        true
+        self.commit(ru, rv, delta, "two_opt_star")
     }
 }

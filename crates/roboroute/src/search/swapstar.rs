@@ -140,8 +140,7 @@ impl Ls<'_> {
         self.splice(a, best.u, best.v, best.pos_v, &mut ba);
         self.splice(b, best.v, best.u, best.pos_u, &mut bb);
         (self.ba, self.bb) = (ba, bb);
-        self.commit(a, b, best.delta, "swap_star");
-        true
+        self.commit(a, b, best.delta, "swap_star")
     }
 
     /// Route `r` without `out` (0: none) and with `add` (0: none) after node `after`.
