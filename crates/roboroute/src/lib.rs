@@ -23,6 +23,7 @@ pub mod check;
 pub mod construct;
 pub mod error;
 pub mod formats;
+pub mod generate;
 pub mod geometry;
 pub mod graph;
 pub mod model;

@@ -8,6 +8,7 @@
 
 use crate::geometry::count_crossings;
 use crate::model::{Excluded, Id, Instance, Point, Reason, Robot};
+use rayon::prelude::*;
 
 /// One robot's route: the robot's index in the fleet and the sites in visiting order.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -62,6 +63,9 @@ pub struct Report {
     pub max_route_distance: f64,
     /// `None` when the instance has no coordinates.
     pub crossings: Option<usize>,
+    /// On a network: the network nodes, other than the depot's, that more than one robot's path
+    /// uses (`None` off a network).
+    pub shared_nodes: Option<usize>,
     pub unassigned: Vec<Excluded>,
     pub routes: Vec<RouteReport>,
 }
@@ -71,7 +75,27 @@ impl Report {
     pub fn new(inst: &Instance, plan: &Plan) -> Report {
         let mut routes = Vec::new();
         let mut feasible = plan.unassigned.is_empty() && inst.excluded.is_empty();
-        for r in plan.routes.iter().filter(|r| !r.sites.is_empty()) {
+        // The legs of every route, in parallel: on a map they are the bulk of the work.
+        let mut legs: Vec<Option<Vec<Vec<u32>>>> = plan
+            .routes
+            .par_iter()
+            .filter(|r| !r.sites.is_empty())
+            .map(|r| {
+                inst.network.as_ref().map(|e| {
+                    let stops: Vec<usize> = std::iter::once(0)
+                        .chain(r.sites.iter().copied())
+                        .chain([0])
+                        .collect();
+                    e.legs(&stops)
+                })
+            })
+            .collect();
+        for (r, legs) in plan
+            .routes
+            .iter()
+            .filter(|r| !r.sites.is_empty())
+            .zip(legs.iter_mut())
+        {
             let Some(robot) = inst.fleet.robot(r.robot) else {
                 feasible = false;
                 continue;
@@ -80,16 +104,7 @@ impl Report {
             let task_energy = inst.route_task(&r.sites);
             let travel_energy = robot.travel_energy_rate * distance;
             feasible &= robot.fits(r.sites.len(), task_energy, distance);
-            let legs = inst.network.as_ref().map(|e| {
-                let stops: Vec<usize> = std::iter::once(0)
-                    .chain(r.sites.iter().copied())
-                    .chain([0])
-                    .collect();
-                stops
-                    .windows(2)
-                    .map(|w| e.leg(w[0], w[1]).unwrap_or_default())
-                    .collect()
-            });
+            let legs = legs.take();
             routes.push(RouteReport {
                 robot_index: r.robot,
                 sites: r.sites.clone(),
@@ -103,6 +118,7 @@ impl Report {
         }
         let crossings =
             polylines(inst, &routes).map(|(depot, lines)| count_crossings(depot, &lines));
+        let shared_nodes = shared_nodes(inst, &routes);
         let mut unassigned = inst.excluded.clone();
         unassigned.extend(plan.unassigned.iter().map(|(i, reason)| Excluded {
             id: inst.nodes[*i].id.clone(),
@@ -114,6 +130,7 @@ impl Report {
             total_energy: routes.iter().map(|r| r.energy).sum(),
             max_route_distance: routes.iter().map(|r| r.distance).fold(0.0, f64::max),
             crossings,
+            shared_nodes,
             unassigned,
             routes,
         }
@@ -123,6 +140,25 @@ impl Report {
     pub fn site_ids<'a>(&'a self, inst: &'a Instance, k: usize) -> impl Iterator<Item = &'a Id> {
         self.routes[k].sites.iter().map(move |&s| &inst.nodes[s].id)
     }
+}
+
+/// Network nodes, other than the depot's, that the paths of more than one route use.
+fn shared_nodes(inst: &Instance, routes: &[RouteReport]) -> Option<usize> {
+    let e = inst.network.as_ref()?;
+    let depot = e.node_of[0];
+    let mut first_user = vec![usize::MAX; e.network.len()];
+    let mut shared = vec![false; e.network.len()];
+    for (k, r) in routes.iter().enumerate() {
+        for &v in r.legs.iter().flatten().flatten() {
+            let u = &mut first_user[v as usize];
+            if *u == usize::MAX {
+                *u = k;
+            } else if *u != k && v != depot {
+                shared[v as usize] = true;
+            }
+        }
+    }
+    Some(shared.iter().filter(|&&s| s).count())
 }
 
 /// The depot's position and each route's polyline (expanded on a network), when positions exist.

@@ -8,11 +8,11 @@
 
 use crate::error::{Error, Result};
 use crate::formats::Overrides;
-use crate::graph::{Arc, ArcStatus, Embedding, Network, dijkstra};
+pub use crate::formats::mission_map::MapSpec;
+use crate::graph::{Arc, ArcStatus, Embedding, Network};
 use crate::model::{
     Convention, Distances, Excluded, Fleet, Id, Instance, Node, Point, Reason, Robot,
 };
-use rayon::prelude::*;
 use serde::Deserialize;
 use std::collections::HashMap;
 use std::sync::Arc as Shared;
@@ -41,6 +41,8 @@ pub struct DepotSpec {
     pub id: IdSpec,
     pub x: Option<f64>,
     pub y: Option<f64>,
+    /// The grid cell `[x, y]` on a mission with a `map`.
+    pub cell: Option<[i64; 2]>,
 }
 
 /// A site with its task energy.
@@ -50,6 +52,8 @@ pub struct SiteSpec {
     pub id: IdSpec,
     pub x: Option<f64>,
     pub y: Option<f64>,
+    /// The grid cell `[x, y]` on a mission with a `map`.
+    pub cell: Option<[i64; 2]>,
     #[serde(default)]
     pub task_energy: f64,
 }
@@ -129,6 +133,8 @@ pub struct Mission {
     pub travel_energy_rate: Option<f64>,
     pub distance: Option<ConventionSpec>,
     pub network: Option<NetworkSpec>,
+    /// A MovingAI grid map the robots drive on (`formats::mission_map`).
+    pub map: Option<MapSpec>,
 }
 
 /// Parses a mission; errors name the field's path and the line.
@@ -228,7 +234,7 @@ impl Mission {
     pub fn instance(
         &self,
         file: &str,
-        _dir: Option<&std::path::Path>,
+        dir: Option<&std::path::Path>,
         o: &Overrides,
     ) -> Result<Instance> {
         let fleet = self.fleet(file, o)?;
@@ -249,6 +255,16 @@ impl Mission {
             .name
             .clone()
             .unwrap_or_else(|| file.rsplit('/').next().unwrap_or(file).to_string());
+        if let Some(map) = &self.map {
+            return super::mission_map::instance(self, map, file, dir, name, fleet);
+        }
+        let cells = std::iter::once(("depot".to_string(), self.depot.cell))
+            .chain(self.sites.iter().enumerate().map(|(k, s)| (format!("sites[{k}]"), s.cell)));
+        for (what, cell) in cells {
+            if cell.is_some() {
+                return Err(Error::input(file, format!("{what}.cell: cells are for missions on a map")));
+            }
+        }
         match &self.network {
             None => {
                 let xy = |what: String, x: Option<f64>, y: Option<f64>| -> Result<Point> {
@@ -382,21 +398,14 @@ pub fn on_network(
     node_of: Vec<u32>,
 ) -> Instance {
     let t = node_of.len();
-    let rows: Vec<Vec<f64>> = node_of
-        .par_iter()
-        .map(|&s| {
-            let sp = dijkstra(&network, s, None);
-            node_of.iter().map(|&v| sp.dist[v as usize]).collect()
-        })
-        .collect();
-    let d: Vec<f64> = rows.into_iter().flatten().collect();
+    let d = crate::graph::distance_matrix(&network, &node_of);
     let full = Instance {
         name,
         nodes,
         fleet,
         dist: Distances::Matrix { n: t, d },
         excluded: Vec::<Excluded>::new(),
-        network: Some(Embedding { network, node_of }),
+        network: Some(Embedding { network, node_of, grid: None }),
     };
     let unreachable: Vec<(usize, Reason)> = (1..t)
         .filter(|&i| !(full.d(0, i).is_finite() && full.d(i, 0).is_finite()))

@@ -1,7 +1,9 @@
 //! File formats: instances in (`.vrp`, the JSON mission), plans out (JSON plan, CVRPLIB `.sol`,
 //! SVG picture, summary table) and plans back in for the checker.
 
+pub mod grid_map;
 pub mod mission;
+pub mod mission_map;
 pub mod plan_json;
 pub mod sol;
 pub mod vrp;

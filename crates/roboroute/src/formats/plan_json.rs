@@ -140,25 +140,6 @@ fn route_out(inst: &Instance, r: &RouteReport) -> RouteOut {
     }
 }
 
-/// Network nodes, other than the depot's, that the paths of more than one route use.
-fn shared_nodes(inst: &Instance, report: &Report) -> Option<usize> {
-    let e = inst.network.as_ref()?;
-    let depot = e.node_of[0];
-    let mut first_user = vec![usize::MAX; e.network.len()];
-    let mut shared = vec![false; e.network.len()];
-    for (k, r) in report.routes.iter().enumerate() {
-        for &v in r.legs.iter().flatten().flatten() {
-            let u = &mut first_user[v as usize];
-            if *u == usize::MAX {
-                *u = k;
-            } else if *u != k && v != depot {
-                shared[v as usize] = true;
-            }
-        }
-    }
-    Some(shared.iter().filter(|&&s| s).count())
-}
-
 /// The JSON plan of `report` on `inst`, made by `method`, pretty-printed.
 pub fn write(inst: &Instance, report: &Report, method: &str) -> String {
     let out = PlanOut {
@@ -169,7 +150,7 @@ pub fn write(inst: &Instance, report: &Report, method: &str) -> String {
         total_energy: report.total_energy,
         max_route_distance: report.max_route_distance,
         crossings: report.crossings,
-        shared_nodes: shared_nodes(inst, report),
+        shared_nodes: report.shared_nodes,
         robots_used: report.routes.iter().filter(|r| !r.sites.is_empty()).count(),
         unassigned: report
             .unassigned

@@ -1,10 +1,16 @@
 //! Networks: sparse graphs of nodes and arcs (two-way, one-way or closed) on which robots drive,
-//! and the shortest paths between the depot and the sites on them (the seed paper's Section 2:
-//! Dijkstra's algorithm turns a sparse network into a complete, possibly asymmetric, distance
-//! matrix).
+//! grid maps turned into networks, and the shortest paths between the depot and the sites on
+//! them (the seed paper's Section 2: Dijkstra's algorithm turns a sparse network into a
+//! complete, possibly asymmetric, distance matrix).
 
 mod dijkstra;
+mod grid;
+mod matrix;
 mod network;
+mod radix_heap;
 
 pub use dijkstra::{ShortestPaths, dijkstra};
+pub use grid::{Cell, Connectivity, Grid, GridNetwork, cell_id};
+pub use matrix::{Search, distance_matrix};
 pub use network::{Arc, ArcStatus, Embedding, Network};
+pub use radix_heap::RadixHeap;

@@ -124,6 +124,8 @@ pub struct Embedding {
     pub network: Shared<Network>,
     /// `node_of[i]` is the network node of instance node `i` (depot first).
     pub node_of: Vec<u32>,
+    /// The grid map behind the network, when the instance is on one (for pictures).
+    pub grid: Option<Shared<super::Grid>>,
 }
 
 impl Embedding {
@@ -132,14 +134,34 @@ impl Embedding {
         Embedding {
             network: self.network.clone(),
             node_of: keep.iter().map(|&i| self.node_of[i]).collect(),
+            grid: self.grid.clone(),
         }
     }
 
     /// The network path (node indices, both ends included) a robot drives from instance node `i`
-    /// to instance node `j`; `None` when there is none.
+    /// to instance node `j`; `None` when there is none. Its arcs add up to the distance matrix's
+    /// entry exactly (see [`super::distance_matrix`]).
     pub fn leg(&self, i: usize, j: usize) -> Option<Vec<u32>> {
-        super::dijkstra(&self.network, self.node_of[i], Some(self.node_of[j]))
-            .path_to(self.node_of[j])
+        super::Search::new(self.network.len()).path(
+            &self.network,
+            self.node_of[i],
+            self.node_of[j],
+        )
+    }
+
+    /// The legs of a route through instance nodes `stops` (usually depot, sites, depot): one path
+    /// per consecutive pair, empty where there is none. One search with early exit per leg,
+    /// reusing its buffers, so a leg costs what it explores.
+    pub fn legs(&self, stops: &[usize]) -> Vec<Vec<u32>> {
+        let mut search = super::Search::new(self.network.len());
+        stops
+            .windows(2)
+            .map(|w| {
+                search
+                    .path(&self.network, self.node_of[w[0]], self.node_of[w[1]])
+                    .unwrap_or_default()
+            })
+            .collect()
     }
 }
 
