@@ -1,0 +1,266 @@
+// roboroute viewer: load or paste a mission, plan it with POST /plan, draw the routes and show
+// each robot's energy against its capacity. No dependencies; served by the roboroute binary.
+"use strict";
+
+const SVG_NS = "http://www.w3.org/2000/svg";
+const W = 800, H = 600, MARGIN = 30;
+const PALETTE = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2",
+  "#17becf", "#bcbd22", "#7f7f7f"];
+const $ = (id) => document.getElementById(id);
+let current = { mission: null, plan: null };
+
+function colour(k) {
+  return k < PALETTE.length ? PALETTE[k] : `hsl(${(k * 137.508) % 360}, 65%, 45%)`;
+}
+
+function setStatus(text, state) {
+  const s = $("status");
+  s.textContent = text;
+  s.dataset.state = state;
+}
+
+function el(name, attrs, parent) {
+  const e = document.createElementNS(SVG_NS, name);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (parent) parent.appendChild(e);
+  return e;
+}
+
+function fmt(x) {
+  return typeof x === "number" ? (Math.round(x * 100) / 100).toString() : "-";
+}
+
+// Positions of every id the drawing needs (network nodes, or depot and sites).
+function positions(m) {
+  const pos = new Map();
+  if (m.network && Array.isArray(m.network.nodes)) {
+    for (const n of m.network.nodes) pos.set(String(n.id), [n.x, n.y]);
+  }
+  const put = (o) => { if (o && typeof o.x === "number" && typeof o.y === "number") pos.set(String(o.id), [o.x, o.y]); };
+  put(m.depot);
+  (m.sites || []).forEach(put);
+  return pos;
+}
+
+function projector(pos) {
+  let [x0, y0, x1, y1] = [Infinity, Infinity, -Infinity, -Infinity];
+  for (const [x, y] of pos.values()) {
+    x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+  }
+  if (!isFinite(x0)) return null;
+  const s = Math.min((W - 2 * MARGIN) / Math.max(x1 - x0, 1e-9), (H - 2 * MARGIN) / Math.max(y1 - y0, 1e-9));
+  const ox = (W - s * (x1 - x0)) / 2, oy = (H - s * (y1 - y0)) / 2;
+  return ([x, y]) => [ox + s * (x - x0), H - (oy + s * (y - y0))];
+}
+
+function clear() {
+  for (const g of ["network", "routes", "sites", "depot"]) $(g).replaceChildren();
+}
+
+// Draws the mission, and the plan's routes when there is one.
+function draw(m, plan) {
+  clear();
+  if (!m) return;
+  const pos = positions(m);
+  const P = projector(pos);
+  if (!P) return;
+  if (m.network && Array.isArray(m.network.arcs)) {
+    for (const a of m.network.arcs) {
+      const p = pos.get(String(a.from)), q = pos.get(String(a.to));
+      if (!p || !q) continue;
+      const [x1, y1] = P(p), [x2, y2] = P(q);
+      el("line", { x1, y1, x2, y2, class: `arc ${a.status || "two-way"}` }, $("network"));
+    }
+  }
+  const colourOf = new Map();
+  if (plan) {
+    plan.routes.forEach((r, k) => {
+      const ids = r.path ? r.path.map(String) : [String(m.depot.id), ...r.sites.map(String), String(m.depot.id)];
+      const pts = ids.map((id) => pos.get(id)).filter(Boolean).map(P);
+      el("polyline", {
+        points: pts.map(([x, y]) => `${x.toFixed(1)},${y.toFixed(1)}`).join(" "),
+        class: "route", stroke: colour(k), "data-robot": String(r.robot),
+      }, $("routes"));
+      r.sites.forEach((s) => colourOf.set(String(s), colour(k)));
+    });
+  }
+  const unassigned = new Set(plan ? plan.unassigned.map((u) => String(u.site)) : []);
+  const maxTask = Math.max(1, ...(m.sites || []).map((s) => s.task_energy || 0));
+  for (const s of m.sites || []) {
+    const p = pos.get(String(s.id));
+    if (!p) continue;
+    const [cx, cy] = P(p);
+    const r = 3 + 6 * Math.sqrt((s.task_energy || 0) / maxTask);
+    const c = el("circle", { cx, cy, r, class: unassigned.has(String(s.id)) ? "site unassigned" : "site",
+      fill: colourOf.get(String(s.id)) || "#bbb", "data-site": String(s.id) }, $("sites"));
+    el("title", {}, c).textContent = `${s.id}: task energy ${s.task_energy || 0}`;
+  }
+  const d = pos.get(String(m.depot && m.depot.id));
+  if (d) {
+    const [x, y] = P(d);
+    el("rect", { x: x - 7, y: y - 7, width: 14, height: 14, class: "depot" }, $("depot"));
+    el("text", { x: x + 9, y: y - 9 }, $("depot")).textContent = String(m.depot.id);
+  }
+}
+
+function showPlan(plan) {
+  $("feasible").textContent = String(plan.feasible);
+  $("route-count").textContent = String(plan.routes.length);
+  $("total-distance").textContent = fmt(plan.total_distance);
+  $("total-energy").textContent = fmt(plan.total_energy);
+  $("crossings").textContent = plan.crossings === null ? "n/a" : String(plan.crossings);
+  $("unassigned").textContent = plan.unassigned.length
+    ? plan.unassigned.map((u) => `${u.site} (${u.reason})`).join(", ") : "none";
+  const body = $("energies").tBodies[0];
+  body.replaceChildren();
+  plan.routes.forEach((r, k) => {
+    const tr = body.insertRow();
+    tr.className = "energy-row";
+    tr.dataset.robot = String(r.robot);
+    tr.dataset.energy = String(r.energy);
+    tr.dataset.capacity = String(r.capacity);
+    const sw = document.createElement("span");
+    sw.className = "swatch";
+    sw.style.background = colour(k);
+    const name = tr.insertCell();
+    name.append(sw, String(r.robot));
+    tr.insertCell().textContent = String(r.sites.length);
+    const bar = document.createElement("div");
+    bar.className = "bar";
+    const fill = document.createElement("div");
+    fill.className = "fill";
+    fill.style.width = `${Math.min(100, (100 * r.energy) / r.capacity)}%`;
+    fill.style.background = colour(k);
+    bar.appendChild(fill);
+    const bound = r.limits && r.limits.energy ? r.limits.energy.bound : r.capacity;
+    if (bound < r.capacity) {
+      const b = document.createElement("div");
+      b.className = "bound";
+      b.style.left = `${(100 * bound) / r.capacity}%`;
+      b.title = "capacity less reserve";
+      bar.appendChild(b);
+    }
+    bar.title = `${fmt(r.energy)} of ${fmt(r.capacity)}`;
+    tr.insertCell().appendChild(bar);
+    const e = tr.insertCell();
+    e.className = "energy";
+    e.textContent = fmt(r.energy);
+    const c = tr.insertCell();
+    c.className = "capacity";
+    c.textContent = fmt(r.capacity);
+  });
+  const text = JSON.stringify(plan, null, 2);
+  $("plan-json").textContent = text;
+  const a = $("download");
+  if (a.href) URL.revokeObjectURL(a.href);
+  a.href = URL.createObjectURL(new Blob([text], { type: "application/json" }));
+  a.download = `${plan.instance || "plan"}.plan.json`;
+  a.hidden = false;
+}
+
+// The mission in the text box: a JSON object, or the text of a .vrp file.
+function missionInput() {
+  const text = $("mission").value;
+  if (!text.trim()) throw new Error("no mission: load an example, open a file or paste one");
+  if (text.trim().startsWith("{")) {
+    try { return JSON.parse(text); } catch (e) { throw new Error(`mission: invalid JSON: ${e.message}`); }
+  }
+  return text;
+}
+
+function options() {
+  const o = { method: $("method").value, crossings: $("crossings-opt").value,
+    objective: $("objective").value };
+  const t = parseFloat($("time-limit").value);
+  if (isFinite(t)) o.time_limit = t;
+  const s = parseInt($("seed").value, 10);
+  if (isFinite(s)) o.seed = s;
+  return o;
+}
+
+async function post(path, body) {
+  const res = await fetch(path, { method: "POST", headers: { "content-type": "application/json" },
+    body: JSON.stringify(body) });
+  const data = await res.json().catch(() => ({ error: `answer ${res.status} is not JSON` }));
+  if (!res.ok) throw new Error(`${res.status}: ${data.error || "error"}`);
+  return data;
+}
+
+async function plan() {
+  let mission;
+  try { mission = missionInput(); } catch (e) { setStatus(e.message, "error"); return; }
+  current = { mission: typeof mission === "object" ? mission : null, plan: null };
+  draw(current.mission, null);
+  setStatus("planning...", "busy");
+  $("plan").disabled = true;
+  const t0 = performance.now();
+  try {
+    const p = await post("/plan", { mission, options: options() });
+    current.plan = p;
+    draw(current.mission, p);
+    showPlan(p);
+    $("check").disabled = false;
+    $("verdict").textContent = "";
+    const ms = Math.round(performance.now() - t0);
+    setStatus(`planned ${p.routes.length} routes in ${ms} ms${p.feasible ? "" : " (not feasible: see unassigned)"}`, "done");
+  } catch (e) {
+    setStatus(e.message, "error");
+  } finally {
+    $("plan").disabled = false;
+  }
+}
+
+async function check() {
+  if (!current.plan) return;
+  const v = $("verdict");
+  try {
+    const r = await post("/check", { mission: missionInput(), plan: current.plan });
+    v.className = r.valid ? "valid" : "invalid";
+    v.textContent = r.valid ? "checker: valid" : `checker: ${r.violations.join("; ")}`;
+  } catch (e) {
+    v.className = "invalid";
+    v.textContent = `checker: ${e.message}`;
+  }
+}
+
+async function loadExample(name) {
+  const res = await fetch(`/examples/${encodeURIComponent(name)}`);
+  if (!res.ok) throw new Error(`example ${name}: ${res.status}`);
+  const text = await res.text();
+  $("mission").value = text;
+  current = { mission: JSON.parse(text), plan: null };
+  draw(current.mission, null);
+  setStatus(`loaded ${name}`, "idle");
+}
+
+async function init() {
+  const names = await (await fetch("/examples")).json();
+  for (const n of names) {
+    const o = document.createElement("option");
+    o.value = o.textContent = n;
+    $("example").appendChild(o);
+  }
+  $("load-example").onclick = () => loadExample($("example").value).catch((e) => setStatus(e.message, "error"));
+  $("plan").onclick = plan;
+  $("check").onclick = check;
+  $("file").onchange = async (ev) => {
+    const f = ev.target.files[0];
+    if (!f) return;
+    $("mission").value = await f.text();
+    try { current = { mission: missionInput(), plan: null }; } catch (e) { current = { mission: null, plan: null }; }
+    draw(typeof current.mission === "object" ? current.mission : null, null);
+    setStatus(`opened ${f.name}`, "idle");
+  };
+  const q = new URLSearchParams(location.search);
+  for (const [param, id] of [["method", "method"], ["time_limit", "time-limit"], ["seed", "seed"],
+    ["crossings", "crossings-opt"], ["objective", "objective"]]) {
+    if (q.has(param)) $(id).value = q.get(param);
+  }
+  if (q.has("example")) {
+    $("example").value = q.get("example");
+    await loadExample(q.get("example"));
+    if (q.get("plan") === "1") await plan();
+  }
+}
+
+init().catch((e) => setStatus(e.message, "error"));

@@ -1,0 +1,127 @@
+//! roboroute's planning service (`roboroute serve`): an HTTP API over the library and a web
+//! viewer. See `docs/service.md` for the endpoints.
+//!
+//! - `POST /plan`: a JSON mission (bare, or `{"mission": ..., "options": ...}`; a `.vrp` text
+//!   too) to the JSON plan of `formats::plan_json`.
+//! - `POST /check`: `{"mission": ..., "plan": ...}` to the checker's verdict.
+//! - `POST /vroom`: VROOM's problem JSON to VROOM's solution JSON (a subset, see `vroom`).
+//! - `GET /health`: liveness and the solver counters. `GET /`: the viewer page.
+//!
+//! Every request is bounded: body size, sites per mission, solve time, concurrent solves (see
+//! [`Limits`] and [`gate`]). Solving runs on blocking threads, and a client that disconnects
+//! stops its solve. Errors are JSON `{"error": message}` naming the field, with status 400, 413,
+//! 422 or 503 (see [`error`]).
+//!
+//! ```
+//! # tokio::runtime::Runtime::new().unwrap().block_on(async {
+//! use tower::ServiceExt;
+//! let app = roboroute_server::router(roboroute_server::Limits::default());
+//! let req = axum::http::Request::get("/health").body(axum::body::Body::empty()).unwrap();
+//! let res = app.oneshot(req).await.unwrap();
+//! assert_eq!(res.status(), 200);
+//! # });
+//! ```
+
+pub mod error;
+pub mod gate;
+pub mod options;
+pub mod request;
+mod routes;
+mod verdict;
+pub mod viewer;
+pub mod vroom;
+
+use roboroute::model::Instance;
+use roboroute::plan::Plan;
+use roboroute::solve::Options;
+use std::sync::Arc;
+use std::time::Duration;
+
+pub use error::ApiError;
+pub use gate::{Gate, GateStats};
+
+/// The bounds every request is held to.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Limits {
+    /// Largest request body, in bytes (413 beyond).
+    pub max_body: usize,
+    /// Most sites (VROOM jobs) in one mission (422 beyond).
+    pub max_sites: usize,
+    /// Most network nodes in one mission (422 beyond).
+    pub max_network_nodes: usize,
+    /// Search time when the request gives none.
+    pub default_time: Duration,
+    /// Cap on the search time a request may ask for.
+    pub max_time: Duration,
+    /// Solves that run at once.
+    pub max_solves: usize,
+    /// Requests that may wait for a solver; more are refused with 503.
+    pub max_waiting: usize,
+    /// How long a request waits for a solver before it is refused with 503.
+    pub queue_wait: Duration,
+}
+
+impl Default for Limits {
+    /// 4 MiB bodies, 2000 sites, 50 000 network nodes, 2 s default and 60 s longest search, as
+    /// many solves as cores, 64 waiting for at most 10 s.
+    fn default() -> Self {
+        Limits {
+            max_body: 4 << 20,
+            max_sites: 2000,
+            max_network_nodes: 50_000,
+            default_time: Duration::from_secs(2),
+            max_time: Duration::from_secs(60),
+            max_solves: std::thread::available_parallelism().map_or(2, |n| n.get()),
+            max_waiting: 64,
+            queue_wait: Duration::from_secs(10),
+        }
+    }
+}
+
+/// The planner behind the service: `roboroute::solve::solve` unless a caller (a test, an
+/// embedding program) puts another in.
+pub type Solver = Arc<dyn Fn(&Instance, &Options) -> roboroute::Result<Plan> + Send + Sync>;
+
+/// What the handlers share.
+pub struct Service {
+    pub limits: Limits,
+    pub gate: Gate,
+    pub solver: Solver,
+}
+
+impl Service {
+    /// A service with `limits` and the library's planner.
+    pub fn new(limits: Limits) -> Service {
+        Service::with_solver(limits, Arc::new(roboroute::solve::solve))
+    }
+
+    /// A service with `limits` and `solver`.
+    pub fn with_solver(limits: Limits, solver: Solver) -> Service {
+        Service {
+            gate: Gate::new(limits.max_solves, limits.max_waiting, limits.queue_wait),
+            limits,
+            solver,
+        }
+    }
+}
+
+/// The service's routes with `limits` and the library's planner.
+pub fn router(limits: Limits) -> axum::Router {
+    routes::router(Arc::new(Service::new(limits)))
+}
+
+/// The routes of `service` (to reach its counters, keep a clone of the `Arc`).
+pub fn router_for(service: Arc<Service>) -> axum::Router {
+    routes::router(service)
+}
+
+/// Serves `app` on `listener` until `shutdown` completes, then finishes the requests in flight.
+pub async fn serve(
+    listener: tokio::net::TcpListener,
+    app: axum::Router,
+    shutdown: impl std::future::Future<Output = ()> + Send + 'static,
+) -> std::io::Result<()> {
+    axum::serve(listener, app)
+        .with_graceful_shutdown(shutdown)
+        .await
+}

@@ -1,0 +1,130 @@
+//! The routes and the handlers of the planning endpoints: read and bound the request on the
+//! executor, then load, solve and write the answer on a solver thread behind the gate.
+
+use crate::Service;
+use crate::error::ApiError;
+use crate::options::{MethodName, PlanOptions};
+use crate::request::{PlanRequest, body_text, too_many};
+use crate::{viewer, vroom};
+use axum::Router;
+use axum::body::Bytes;
+use axum::extract::rejection::BytesRejection;
+use axum::extract::{DefaultBodyLimit, RawQuery, State};
+use axum::http::{Method, Uri, header};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use roboroute::formats::{self, Overrides, plan_json};
+use roboroute::model::Instance;
+use roboroute::plan::Report;
+use std::sync::Arc;
+
+type Shared = State<Arc<Service>>;
+
+/// All routes of `service`.
+pub fn router(service: Arc<Service>) -> Router {
+    let limit = service.limits.max_body;
+    Router::new()
+        .route("/health", get(health))
+        .route("/plan", post(plan))
+        .route("/check", post(crate::routes::check))
+        .route("/vroom", post(vroom_plan))
+        .merge(viewer::routes())
+        .fallback(not_found)
+        .layer(DefaultBodyLimit::max(limit))
+        .with_state(service)
+}
+
+/// A JSON answer with status 200.
+pub fn json_response(body: String) -> Response {
+    ([(header::CONTENT_TYPE, "application/json")], body).into_response()
+}
+
+async fn not_found(method: Method, uri: Uri) -> ApiError {
+    ApiError {
+        status: axum::http::StatusCode::NOT_FOUND,
+        message: format!(
+            "no endpoint {method} {}; see GET / and docs/service.md",
+            uri.path()
+        ),
+    }
+}
+
+async fn health(State(s): Shared) -> Response {
+    let body = serde_json::json!({
+        "status": "ok",
+        "version": env!("CARGO_PKG_VERSION"),
+        "solvers": s.gate.stats(),
+        "limits": {
+            "max_body": s.limits.max_body,
+            "max_sites": s.limits.max_sites,
+            "max_network_nodes": s.limits.max_network_nodes,
+            "default_time_limit": s.limits.default_time.as_secs_f64(),
+            "max_time_limit": s.limits.max_time.as_secs_f64(),
+            "max_solves": s.limits.max_solves,
+            "max_waiting": s.limits.max_waiting,
+            "queue_wait": s.limits.queue_wait.as_secs_f64(),
+        },
+    });
+    json_response(body.to_string())
+}
+
+/// Loads a mission's text and holds it to the site and node limits.
+pub fn load(text: &str, s: &Service) -> Result<Instance, ApiError> {
+    let inst = formats::load_text(text, "mission", None, &Overrides::default())
+        .map_err(ApiError::from_library)?;
+    let sites = inst.n_sites() + inst.excluded.len();
+    if sites > s.limits.max_sites {
+        return Err(too_many("sites", sites, s.limits.max_sites));
+    }
+    Ok(inst)
+}
+
+async fn plan(
+    State(s): Shared,
+    RawQuery(q): RawQuery,
+    body: Result<Bytes, BytesRejection>,
+) -> Result<Response, ApiError> {
+    let text = body_text(body, &s.limits)?;
+    let query = PlanOptions::from_query(q.as_deref())?;
+    let req = PlanRequest::parse(&text, &s.limits)?;
+    let options = query.or(req.options);
+    let method = options.method_or(MethodName::Best);
+    let mut opts = options.resolve(MethodName::Best, &s.limits)?;
+    let service = s.clone();
+    let out = s
+        .gate
+        .run(move |stop| {
+            let inst = load(&req.mission.0, &service)?;
+            opts.stop = Some(stop);
+            let plan = (service.solver)(&inst, &opts).map_err(ApiError::from_library)?;
+            let report = Report::new(&inst, &plan);
+            Ok::<_, ApiError>(plan_json::write(&inst, &report, method.name()))
+        })
+        .await??;
+    Ok(json_response(out))
+}
+
+async fn check(State(s): Shared, body: Result<Bytes, BytesRejection>) -> Result<Response, ApiError> {
+    let text = body_text(body, &s.limits)?;
+    let req = crate::request::CheckRequest::parse(&text, &s.limits)?;
+    let service = s.clone();
+    let out = s
+        .gate
+        .run(move |_stop| {
+            let inst = load(&req.mission.0, &service)?;
+            crate::verdict::check(&inst, &req.plan)
+        })
+        .await??;
+    Ok(json_response(out))
+}
+
+async fn vroom_plan(
+    State(s): Shared,
+    RawQuery(q): RawQuery,
+    body: Result<Bytes, BytesRejection>,
+) -> Response {
+    match vroom::handle(s, q, body).await {
+        Ok(r) => r,
+        Err(e) => vroom::error_response(e),
+    }
+}

@@ -1,0 +1,424 @@
+//! VROOM's problem JSON (github.com/VROOM-Project/vroom, docs/API.md) read into an instance:
+//! jobs become sites (delivery, or the legacy `amount`, as task energy), vehicles become robots
+//! (capacity, `max_tasks`, `max_distance`) that all start and end at one depot. Features the
+//! model does not have (time windows, skills, shipments, pickups, breaks, open routes, several
+//! depots, multi-dimensional amounts...) are rejected with a message that names the field; a few
+//! that do not change the routes (descriptions, priorities, service and setup times, profile,
+//! `options.g`) are accepted and ignored or echoed. Unknown fields are rejected.
+
+use crate::error::ApiError;
+use roboroute::model::{Distances, Fleet, Id, Instance, Node, Point, Robot};
+use serde::Deserialize;
+use serde_json::Value;
+
+/// A VROOM job.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Job {
+    pub id: u64,
+    pub location: Option<[f64; 2]>,
+    pub location_index: Option<usize>,
+    pub delivery: Option<Vec<f64>>,
+    pub amount: Option<Vec<f64>>,
+    pub pickup: Option<Vec<f64>>,
+    #[serde(default)]
+    pub service: f64,
+    #[serde(default)]
+    pub setup: f64,
+    #[serde(default)]
+    pub priority: f64,
+    pub description: Option<String>,
+    pub skills: Option<Vec<u64>>,
+    pub time_windows: Option<Value>,
+    pub service_per_type: Option<Value>,
+    pub setup_per_type: Option<Value>,
+}
+
+/// A VROOM vehicle.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vehicle {
+    pub id: u64,
+    pub profile: Option<String>,
+    pub start: Option<[f64; 2]>,
+    pub start_index: Option<usize>,
+    pub end: Option<[f64; 2]>,
+    pub end_index: Option<usize>,
+    pub capacity: Option<Vec<f64>>,
+    pub max_tasks: Option<usize>,
+    pub max_distance: Option<f64>,
+    pub description: Option<String>,
+    #[serde(rename = "type")]
+    pub kind: Option<String>,
+    pub skills: Option<Vec<u64>>,
+    pub time_window: Option<Value>,
+    pub breaks: Option<Value>,
+    pub speed_factor: Option<f64>,
+    pub max_travel_time: Option<Value>,
+    pub costs: Option<Value>,
+    pub steps: Option<Value>,
+}
+
+/// One profile's matrices.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Matrices {
+    pub durations: Option<Vec<Vec<f64>>>,
+    pub distances: Option<Vec<Vec<f64>>>,
+    pub costs: Option<Vec<Vec<f64>>>,
+}
+
+/// VROOM's `options` (only `g`, the request for route geometry, which is ignored).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VroomOptions {
+    #[serde(default)]
+    pub g: bool,
+}
+
+/// A VROOM problem.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Problem {
+    #[serde(default)]
+    pub jobs: Vec<Job>,
+    #[serde(default)]
+    pub vehicles: Vec<Vehicle>,
+    pub shipments: Option<Vec<Value>>,
+    pub matrices: Option<std::collections::BTreeMap<String, Matrices>>,
+    /// The legacy single durations matrix.
+    pub matrix: Option<Vec<Vec<f64>>>,
+    pub options: Option<VroomOptions>,
+}
+
+/// The problem as an instance, with what the answer needs to speak VROOM again.
+pub struct Converted {
+    pub inst: Instance,
+    pub problem: Problem,
+    /// Matrix index of each instance node (depot first), when the problem has matrices.
+    pub index: Option<Vec<usize>>,
+    /// Travel durations and distances along each arc, for the answer's figures.
+    pub durations: Option<Vec<Vec<f64>>>,
+    pub distances: Option<Vec<Vec<f64>>>,
+    /// Number of amount dimensions (0 or 1).
+    pub dims: usize,
+}
+
+fn bad(field: String, what: &str) -> ApiError {
+    ApiError::bad(format!("{field}: {what}"))
+}
+
+fn absent_or_empty(v: &Option<Value>) -> bool {
+    match v {
+        None | Some(Value::Null) => true,
+        Some(Value::Array(a)) => a.is_empty(),
+        _ => false,
+    }
+}
+
+/// A single amount (dimension 0 or 1) that must be finite and >= 0.
+fn amount(v: &Option<Vec<f64>>, field: String) -> Result<Option<f64>, ApiError> {
+    match v.as_deref() {
+        None | Some([]) => Ok(None),
+        Some([a]) if a.is_finite() && *a >= 0.0 => Ok(Some(*a)),
+        Some([_]) => Err(bad(field, "must be a finite amount >= 0")),
+        Some(_) => Err(bad(
+            field,
+            "multi-dimensional amounts are not supported (one dimension: the task energy)",
+        )),
+    }
+}
+
+fn location(p: [f64; 2], field: String) -> Result<Point, ApiError> {
+    let [lon, lat] = p;
+    if !(lon.is_finite() && lat.is_finite() && lon.abs() <= 180.0 && lat.abs() <= 90.0) {
+        return Err(bad(field, "must be [lon, lat] in degrees"));
+    }
+    Ok(Point::new(lon, lat))
+}
+
+/// Great-circle distance in metres between two [lon, lat] points (haversine, mean Earth radius).
+pub fn great_circle(a: Point, b: Point) -> f64 {
+    const R: f64 = 6_371_008.8;
+    let (la1, la2) = (a.y.to_radians(), b.y.to_radians());
+    let (dla, dlo) = ((b.y - a.y).to_radians(), (b.x - a.x).to_radians());
+    let h = (dla / 2.0).sin().powi(2) + la1.cos() * la2.cos() * (dlo / 2.0).sin().powi(2);
+    2.0 * R * h.sqrt().min(1.0).asin()
+}
+
+fn check_job(k: usize, j: &Job) -> Result<(), ApiError> {
+    let f = |name: &str| format!("jobs[{k}].{name}");
+    if j.skills.as_ref().is_some_and(|s| !s.is_empty()) {
+        return Err(bad(f("skills"), "skills are not supported"));
+    }
+    if j.time_windows.is_some() {
+        return Err(bad(f("time_windows"), "time windows are not supported"));
+    }
+    if j.service_per_type.is_some() || j.setup_per_type.is_some() {
+        return Err(bad(f("service_per_type"), "per-type times are not supported"));
+    }
+    if amount(&j.pickup, f("pickup"))?.is_some_and(|p| p > 0.0) {
+        return Err(bad(f("pickup"), "pickups are not supported (deliveries only)"));
+    }
+    for (name, v) in [("service", j.service), ("setup", j.setup), ("priority", j.priority)] {
+        if !v.is_finite() || v < 0.0 {
+            return Err(bad(f(name), "must be a finite number >= 0"));
+        }
+    }
+    Ok(())
+}
+
+fn check_vehicle(k: usize, v: &Vehicle) -> Result<(), ApiError> {
+    let f = |name: &str| format!("vehicles[{k}].{name}");
+    if v.skills.as_ref().is_some_and(|s| !s.is_empty()) {
+        return Err(bad(f("skills"), "skills are not supported"));
+    }
+    let rejected = [
+        ("time_window", &v.time_window, "time windows are not supported"),
+        ("max_travel_time", &v.max_travel_time, "travel-time limits are not supported"),
+        ("costs", &v.costs, "vehicle costs are not supported (the cost is the travel)"),
+        ("steps", &v.steps, "imposed steps are not supported"),
+    ];
+    for (name, val, why) in rejected {
+        if val.as_ref().is_some_and(|x| !x.is_null()) {
+            return Err(bad(f(name), why));
+        }
+    }
+    if !absent_or_empty(&v.breaks) {
+        return Err(bad(f("breaks"), "breaks are not supported"));
+    }
+    if v.speed_factor.is_some_and(|s| s != 1.0) {
+        return Err(bad(f("speed_factor"), "only 1 is supported"));
+    }
+    if v.max_distance.is_some_and(|d| !d.is_finite() || d < 0.0) {
+        return Err(bad(f("max_distance"), "must be a finite number >= 0"));
+    }
+    if (v.start.is_none() && v.start_index.is_none()) || (v.end.is_none() && v.end_index.is_none()) {
+        return Err(bad(
+            f("start"),
+            "every vehicle needs a start and an end (open routes are not supported)",
+        ));
+    }
+    Ok(())
+}
+
+/// Reads a square matrix of finite values >= 0.
+fn square(m: &[Vec<f64>], field: &str) -> Result<(), ApiError> {
+    for (i, row) in m.iter().enumerate() {
+        if row.len() != m.len() {
+            return Err(bad(
+                format!("{field}[{i}]"),
+                &format!("has {} values; the matrix has {} rows", row.len(), m.len()),
+            ));
+        }
+        if let Some(j) = row.iter().position(|x| !x.is_finite() || *x < 0.0) {
+            return Err(bad(format!("{field}[{i}][{j}]"), "must be a finite number >= 0"));
+        }
+    }
+    Ok(())
+}
+
+/// Converts `problem` into an instance with at most `max_sites` sites.
+pub fn convert(problem: Problem, max_sites: usize) -> Result<Converted, ApiError> {
+    if problem.shipments.as_ref().is_some_and(|s| !s.is_empty()) {
+        return Err(bad("shipments".into(), "shipments are not supported (jobs only)"));
+    }
+    if problem.vehicles.is_empty() {
+        return Err(bad("vehicles".into(), "the problem has no vehicle"));
+    }
+    if problem.jobs.len() > max_sites {
+        return Err(crate::request::too_many("jobs", problem.jobs.len(), max_sites));
+    }
+    let mut ids = std::collections::HashSet::new();
+    for (k, j) in problem.jobs.iter().enumerate() {
+        check_job(k, j)?;
+        if !ids.insert(j.id) {
+            return Err(bad(format!("jobs[{k}].id"), &format!("{} is used twice", j.id)));
+        }
+    }
+    let mut vids = std::collections::HashSet::new();
+    for (k, v) in problem.vehicles.iter().enumerate() {
+        check_vehicle(k, v)?;
+        if !vids.insert(v.id) {
+            return Err(bad(format!("vehicles[{k}].id"), &format!("{} is used twice", v.id)));
+        }
+    }
+    let v0 = &problem.vehicles[0];
+    for (k, v) in problem.vehicles.iter().enumerate() {
+        let same = |a: &Vehicle| (a.start, a.start_index, a.end, a.end_index);
+        if same(v) != same(v0) || v.start != v.end || v.start_index != v.end_index {
+            return Err(bad(
+                format!("vehicles[{k}].start"),
+                "every vehicle must start and end at one common depot (several depots are not supported)",
+            ));
+        }
+        if v.profile != v0.profile {
+            return Err(bad(format!("vehicles[{k}].profile"), "all vehicles must share one profile"));
+        }
+    }
+    // Task energy per job and the number of amount dimensions.
+    let mut task = Vec::with_capacity(problem.jobs.len());
+    let mut dims = 0;
+    for (k, j) in problem.jobs.iter().enumerate() {
+        let d = amount(&j.delivery, format!("jobs[{k}].delivery"))?;
+        let a = amount(&j.amount, format!("jobs[{k}].amount"))?;
+        if d.is_some() || a.is_some() {
+            dims = 1;
+        }
+        task.push(d.or(a).unwrap_or(0.0));
+    }
+    let total: f64 = task.iter().sum();
+    let mut robots = Vec::new();
+    for (k, v) in problem.vehicles.iter().enumerate() {
+        let cap = amount(&v.capacity, format!("vehicles[{k}].capacity"))?;
+        if cap == Some(0.0) {
+            return Err(bad(format!("vehicles[{k}].capacity"), "must be positive"));
+        }
+        if cap.is_some() {
+            dims = 1;
+        }
+        let mut r = Robot::new(Id::Num(v.id), cap.unwrap_or(total + 1.0), 0.0);
+        r.max_sites = v.max_tasks;
+        r.max_distance = v.max_distance;
+        robots.push(r);
+    }
+    // Positions, when every location is given.
+    let depot_pos = v0.start.map(|p| location(p, "vehicles[0].start".into())).transpose()?;
+    let mut pos = vec![depot_pos];
+    for (k, j) in problem.jobs.iter().enumerate() {
+        pos.push(j.location.map(|p| location(p, format!("jobs[{k}].location"))).transpose()?);
+    }
+    // Distances: the cost matrix of the vehicles' profile, or great circles on the locations.
+    let profile = v0.profile.clone().unwrap_or_else(|| "car".into());
+    let (mut durations, mut distances, mut costs) = (None, None, None);
+    if let Some(ms) = &problem.matrices {
+        let Some(m) = ms.get(&profile) else {
+            return Err(bad("matrices".into(), &format!("no matrices for profile `{profile}`")));
+        };
+        durations = m.durations.clone();
+        distances = m.distances.clone();
+        costs = m.costs.clone();
+    }
+    if let Some(m) = &problem.matrix {
+        if durations.is_some() {
+            return Err(bad("matrix".into(), "give either `matrix` or `matrices`"));
+        }
+        durations = Some(m.clone());
+    }
+    for (name, m) in [("durations", &durations), ("distances", &distances), ("costs", &costs)] {
+        if let Some(m) = m {
+            square(m, &format!("matrices.{profile}.{name}"))?;
+        }
+    }
+    let n = problem.jobs.len() + 1;
+    let matrix = costs.clone().or_else(|| durations.clone()).or_else(|| distances.clone());
+    let (dist, index) = match matrix {
+        Some(m) => {
+            let mut index = vec![v0.start_index.ok_or_else(|| {
+                bad("vehicles[0].start_index".into(), "needed with a matrix")
+            })?];
+            for (k, j) in problem.jobs.iter().enumerate() {
+                index.push(j.location_index.ok_or_else(|| {
+                    bad(format!("jobs[{k}].location_index"), "needed with a matrix")
+                })?);
+            }
+            let sizes = [&durations, &distances, &costs];
+            let len = sizes.iter().filter_map(|m| m.as_ref().map(Vec::len)).min().unwrap_or(0);
+            if let Some(bad_at) = index.iter().position(|&i| i >= len) {
+                let field = match bad_at {
+                    0 => "vehicles[0].start_index".to_string(),
+                    k => format!("jobs[{}].location_index", k - 1),
+                };
+                return Err(bad(field, &format!("{} is outside the matrix ({len} rows)", index[bad_at])));
+            }
+            let mut d = Vec::with_capacity(n * n);
+            for &a in &index {
+                d.extend(index.iter().map(|&b| m[a][b]));
+            }
+            (Distances::Matrix { n, d }, Some(index))
+        }
+        None => {
+            let Some(all) = pos.iter().copied().collect::<Option<Vec<Point>>>() else {
+                let k = pos.iter().position(Option::is_none).unwrap_or(0);
+                let field = if k == 0 { "vehicles[0].start".into() } else { format!("jobs[{}].location", k - 1) };
+                return Err(bad(field, "a location is needed when the problem has no matrix"));
+            };
+            let mut d = Vec::with_capacity(n * n);
+            for a in &all {
+                d.extend(all.iter().map(|b| great_circle(*a, *b)));
+            }
+            (Distances::Matrix { n, d }, None)
+        }
+    };
+    let has_pos = pos.iter().all(Option::is_some);
+    let mut nodes = vec![Node { id: Id::Name("depot".into()), pos: None, task_energy: 0.0 }];
+    for (k, j) in problem.jobs.iter().enumerate() {
+        nodes.push(Node { id: Id::Num(j.id), pos: None, task_energy: task[k] });
+    }
+    if has_pos {
+        nodes.iter_mut().zip(&pos).for_each(|(nd, p)| nd.pos = *p);
+    }
+    let inst = Instance {
+        name: "vroom".into(),
+        nodes,
+        fleet: Fleet::fixed(robots),
+        dist,
+        excluded: Vec::new(),
+        network: None,
+    };
+    Ok(Converted { inst, problem, index, durations, distances, dims })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(v: Value) -> Result<Converted, ApiError> {
+        convert(serde_json::from_value(v).map_err(|e| ApiError::bad(e.to_string()))?, 100)
+    }
+
+    #[test]
+    fn great_circle_of_a_degree_of_latitude() {
+        let d = great_circle(Point::new(2.0, 48.0), Point::new(2.0, 49.0));
+        assert!((d - 111_195.0).abs() < 5.0, "{d}");
+    }
+
+    #[test]
+    fn jobs_and_vehicles_become_sites_and_robots() {
+        let c = parse(serde_json::json!({
+            "vehicles": [{"id": 7, "start_index": 0, "end_index": 0, "capacity": [10], "max_tasks": 2}],
+            "jobs": [{"id": 1, "location_index": 1, "delivery": [4]}, {"id": 2, "location_index": 2, "amount": [3]}],
+            "matrix": [[0, 5, 6], [5, 0, 2], [6, 2, 0]]
+        }))
+        .unwrap();
+        assert_eq!(c.inst.n_sites(), 2);
+        assert_eq!(c.inst.task(2), 3.0);
+        assert_eq!(c.inst.d(1, 2), 2.0);
+        let r = c.inst.fleet.robot(0).unwrap();
+        assert_eq!((r.id, r.capacity, r.max_sites), (Id::Num(7), 10.0, Some(2)));
+        assert!(!c.inst.has_positions());
+    }
+
+    #[test]
+    fn unsupported_features_are_named() {
+        let base = |job: Value, veh: Value| {
+            serde_json::json!({"vehicles": [veh], "jobs": [job]})
+        };
+        let veh = serde_json::json!({"id": 1, "start": [2.0, 48.0], "end": [2.0, 48.0]});
+        let job = serde_json::json!({"id": 1, "location": [2.1, 48.1]});
+        assert!(parse(base(job.clone(), veh.clone())).is_ok());
+        let cases = [
+            (serde_json::json!({"id": 1, "location": [2.1, 48.1], "time_windows": [[0, 9]]}), veh.clone(), "jobs[0].time_windows"),
+            (serde_json::json!({"id": 1, "location": [2.1, 48.1], "skills": [1]}), veh.clone(), "jobs[0].skills"),
+            (serde_json::json!({"id": 1, "location": [2.1, 48.1], "delivery": [1, 2]}), veh.clone(), "jobs[0].delivery"),
+            (serde_json::json!({"id": 1, "location": [2.1, 48.1], "pickup": [1]}), veh.clone(), "jobs[0].pickup"),
+            (job.clone(), serde_json::json!({"id": 1, "start": [2.0, 48.0]}), "vehicles[0].start"),
+            (job.clone(), serde_json::json!({"id": 1, "start": [2.0, 48.0], "end": [2.0, 48.0], "time_window": [0, 9]}), "vehicles[0].time_window"),
+            (serde_json::json!({"id": 1}), veh.clone(), "jobs[0].location"),
+        ];
+        for (j, v, field) in cases {
+            let e = parse(base(j, v)).err().unwrap();
+            assert!(e.message.starts_with(field), "{field}: {}", e.message);
+        }
+    }
+}
