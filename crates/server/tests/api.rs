@@ -1,0 +1,226 @@
+//! The endpoints end to end through the router: answers, error statuses and messages, limits.
+
+mod common;
+
+use common::{call, call_json, example};
+use roboroute::formats::{self, plan_json};
+use roboroute::plan::Report;
+use roboroute::solve::{self, Method, Options};
+use roboroute_server::{Limits, Service, Solver, router, router_for};
+use serde_json::{Value, json};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+fn app() -> axum::Router {
+    router(Limits::default())
+}
+
+#[tokio::test]
+async fn health_answers_ok_with_limits() {
+    let (status, v) = call_json(&app(), "GET", "/health", "").await;
+    assert_eq!(status, 200);
+    assert_eq!(v["status"], "ok");
+    assert_eq!(v["solvers"]["running"], 0);
+    assert_eq!(v["limits"]["max_sites"], 2000);
+}
+
+#[tokio::test]
+async fn plans_a_bare_example_mission_as_the_library_does() {
+    let text = example("inspection-plane.json");
+    let (status, _, body) = call(&app(), "POST", "/plan?method=sweep", text.clone()).await;
+    assert_eq!(status, 200, "{body}");
+    let inst = formats::load_text(&text, "mission", None, &Default::default()).unwrap();
+    let plan = solve::solve(&inst, &Options::method(Method::Sweep)).unwrap();
+    let want = plan_json::write(&inst, &Report::new(&inst, &plan), "sweep");
+    assert_eq!(body, want);
+    let v: Value = serde_json::from_str(&body).unwrap();
+    assert!(!v["routes"].as_array().unwrap().is_empty());
+}
+
+#[tokio::test]
+async fn wrapped_options_and_query_parameters() {
+    let mission: Value = serde_json::from_str(&example("inspection-plane.json")).unwrap();
+    let body = json!({"mission": mission, "options": {"method": "savings"}}).to_string();
+    let (status, v) = call_json(&app(), "POST", "/plan", body.clone()).await;
+    assert_eq!((status.as_u16(), v["method"].as_str()), (200, Some("savings")));
+    let (status, v) = call_json(&app(), "POST", "/plan?method=paper", body).await;
+    assert_eq!((status.as_u16(), v["method"].as_str()), (200, Some("paper")));
+    let (_, v) = call_json(&app(), "POST", "/plan", example("network-aisles.json")).await;
+    assert_eq!(v["method"], "best");
+    assert!(v["routes"][0]["path"].is_array(), "{v}");
+    assert_eq!(v["unassigned"][0]["site"], "island");
+}
+
+#[tokio::test]
+async fn bad_input_is_400_and_names_the_field() {
+    let cases = [
+        ("/plan", "{\"sites\": 3", "body: invalid JSON"),
+        ("/plan", "", "body: empty"),
+        ("/plan", "{\"depot\": {\"id\": 0, \"x\": 0, \"y\": 0}, \"sites\": [], \"robots\": [], \"colour\": 1}", "colour"),
+        ("/plan", "{\"depot\": {\"id\": 0, \"x\": 0, \"y\": 0},\n \"sites\": [{\"id\": 1, \"x\": \"a\", \"y\": 0}], \"robots\": [{\"capacity\": 1}]}", "mission:2:"),
+        ("/plan?method=fastest", "{}", "query.method"),
+        ("/plan?time_limit=-2", "{}", "time_limit"),
+        ("/plan", "{\"mission\": {}, \"options\": {\"seeds\": 1}}", "options"),
+        ("/vroom", "[1, 2]", "body"),
+        ("/vroom", "{\"vehicles\": [{\"id\": 1}], \"jobs\": []}", "vehicles[0].start"),
+    ];
+    for (uri, body, want) in cases {
+        let (status, v) = call_json(&app(), "POST", uri, body).await;
+        assert_eq!(status, 400, "{uri} {body}: {v}");
+        let msg = v["error"].as_str().unwrap();
+        assert!(msg.contains(want), "{uri} {body}: {msg}");
+    }
+    let (status, v) = call_json(&app(), "POST", "/plan", vec![0xff_u8, 0xfe]).await;
+    assert_eq!(status, 400);
+    assert!(v["error"].as_str().unwrap().contains("UTF-8"));
+}
+
+#[tokio::test]
+async fn too_large_is_413_and_too_many_sites_422() {
+    let small = router(Limits {
+        max_body: 100,
+        max_sites: 3,
+        ..Limits::default()
+    });
+    let (status, v) = call_json(&small, "POST", "/plan", "x".repeat(101)).await;
+    assert_eq!(status, 413, "{v}");
+    assert!(v["error"].as_str().unwrap().contains("100 bytes"));
+    let sites: Vec<Value> = (1..=4).map(|i| json!({"id": i, "x": i, "y": 0})).collect();
+    let big = json!({"depot": {"id": 0, "x": 0, "y": 0}, "sites": sites, "robots": [{"capacity": 9}]});
+    let roomy = router(Limits {
+        max_sites: 3,
+        ..Limits::default()
+    });
+    let (status, v) = call_json(&roomy, "POST", "/plan", big.to_string()).await;
+    assert_eq!(status, 422, "{v}");
+    assert!(v["error"].as_str().unwrap().starts_with("sites:"));
+}
+
+/// A `.vrp` with an explicit matrix has no coordinates: the paper's sweep cannot run (422),
+/// savings can.
+#[tokio::test]
+async fn an_impossible_request_is_422() {
+    let vrp = "NAME: m\nTYPE: CVRP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: FULL_MATRIX\nCAPACITY: 10\nEDGE_WEIGHT_SECTION\n0 2 3\n2 0 4\n3 4 0\nDEMAND_SECTION\n1 0\n2 3\n3 4\nDEPOT_SECTION\n1\n-1\nEOF\n";
+    let (status, v) = call_json(&app(), "POST", "/plan?method=paper", vrp).await;
+    assert_eq!(status, 422, "{v}");
+    assert!(v["error"].as_str().unwrap().contains("coordinates"));
+    let (status, v) = call_json(&app(), "POST", "/plan?method=savings", vrp).await;
+    assert_eq!(status, 200, "{v}");
+    assert_eq!(v["total_distance"], 9.0);
+}
+
+/// A solver that holds its slot until released, recording the options it was given.
+fn holding_solver(release: Arc<AtomicBool>, seen: Arc<Mutex<Vec<Options>>>) -> Solver {
+    Arc::new(move |inst, opts| {
+        seen.lock().unwrap().push(opts.clone());
+        let stop = opts.stop.clone().unwrap();
+        while !release.load(Ordering::SeqCst) && !stop.load(Ordering::SeqCst) {
+            std::thread::sleep(Duration::from_millis(2));
+        }
+        solve::solve(inst, &Options::method(Method::Savings))
+    })
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn busy_is_503_and_nothing_is_dropped() {
+    let release = Arc::new(AtomicBool::new(false));
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let limits = Limits {
+        max_solves: 1,
+        max_waiting: 1,
+        queue_wait: Duration::from_secs(5),
+        max_time: Duration::from_secs(3),
+        ..Limits::default()
+    };
+    let service = Arc::new(Service::with_solver(limits, holding_solver(release.clone(), seen.clone())));
+    let app = router_for(service.clone());
+    let mission = example("inspection-plane.json");
+    let first = tokio::spawn({
+        let (app, m) = (app.clone(), mission.clone());
+        async move { call_json(&app, "POST", "/plan?time_limit=1000", m).await }
+    });
+    while service.gate.stats().running == 0 {
+        tokio::time::sleep(Duration::from_millis(2)).await;
+    }
+    let second = tokio::spawn({
+        let (app, m) = (app.clone(), mission.clone());
+        async move { call_json(&app, "POST", "/plan", m).await }
+    });
+    while service.gate.stats().waiting == 0 {
+        tokio::time::sleep(Duration::from_millis(2)).await;
+    }
+    let (status, v) = call_json(&app, "POST", "/plan", mission.clone()).await;
+    assert_eq!(status, 503, "{v}");
+    assert!(v["error"].as_str().unwrap().starts_with("busy"));
+    release.store(true, Ordering::SeqCst);
+    assert_eq!(first.await.unwrap().0, 200);
+    assert_eq!(second.await.unwrap().0, 200);
+    let s = service.gate.stats();
+    assert_eq!((s.finished, s.refused, s.running, s.waiting), (2, 1, 0, 0));
+    // The time limit asked for (1000 s) was capped at the service's 3 s.
+    let limits: Vec<_> = seen.lock().unwrap().iter().map(|o| o.time_limit).collect();
+    assert_eq!(limits, vec![Some(Duration::from_secs(3)), Some(Duration::from_secs(2))]);
+}
+
+/// A client that closes its connection stops its solve.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_client_that_disconnects_cancels_its_solve() {
+    use tokio::io::AsyncWriteExt;
+    let release = Arc::new(AtomicBool::new(false));
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let service = Arc::new(Service::with_solver(Limits::default(), holding_solver(release, seen)));
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let addr = listener.local_addr().unwrap();
+    let app = router_for(service.clone());
+    let (tx, rx) = tokio::sync::oneshot::channel::<()>();
+    let server = tokio::spawn(roboroute_server::serve(listener, app, async {
+        rx.await.ok();
+    }));
+    let body = example("inspection-plane.json");
+    let mut sock = tokio::net::TcpStream::connect(addr).await.unwrap();
+    let head = format!(
+        "POST /plan HTTP/1.1\r\nhost: x\r\ncontent-type: application/json\r\ncontent-length: {}\r\n\r\n",
+        body.len()
+    );
+    sock.write_all(head.as_bytes()).await.unwrap();
+    sock.write_all(body.as_bytes()).await.unwrap();
+    while service.gate.stats().running == 0 {
+        tokio::time::sleep(Duration::from_millis(2)).await;
+    }
+    drop(sock);
+    let mut stopped = false;
+    for _ in 0..500 {
+        let s = service.gate.stats();
+        if s.running == 0 && s.finished == 1 {
+            stopped = true;
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(5)).await;
+    }
+    assert!(stopped, "the solve did not stop: {:?}", service.gate.stats());
+    assert_eq!(service.gate.stats().cancelled, 1);
+    tx.send(()).unwrap();
+    server.await.unwrap().unwrap();
+}
+
+#[tokio::test]
+async fn viewer_page_assets_and_examples() {
+    let (status, kind, body) = call(&app(), "GET", "/", "").await;
+    assert_eq!(status, 200);
+    assert!(kind.starts_with("text/html") && body.contains("<html"));
+    for (path, kind_want) in [("/viewer.js", "text/javascript"), ("/viewer.css", "text/css")] {
+        let (status, kind, _) = call(&app(), "GET", path, "").await;
+        assert_eq!((status.as_u16(), kind.starts_with(kind_want)), (200, true), "{path}");
+    }
+    let (_, v) = call_json(&app(), "GET", "/examples", "").await;
+    assert_eq!(v, json!(["inspection-plane.json", "network-aisles.json"]));
+    let (status, _, text) = call(&app(), "GET", "/examples/network-aisles.json", "").await;
+    assert_eq!((status.as_u16(), text), (200, example("network-aisles.json")));
+    let (status, v) = call_json(&app(), "GET", "/examples/nope.json", "").await;
+    assert_eq!(status, 404);
+    assert!(v["error"].as_str().unwrap().contains("nope.json"));
+    let (status, v) = call_json(&app(), "GET", "/nowhere", "").await;
+    assert_eq!(status, 404);
+    assert!(v["error"].as_str().unwrap().contains("/nowhere"));
+}
