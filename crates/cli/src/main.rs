@@ -9,6 +9,7 @@ mod args;
 mod check;
 mod demo;
 mod progress;
+mod serve;
 mod solve;
 
 use clap::{Parser, Subcommand};
@@ -30,6 +31,8 @@ enum Command {
     Check(check::CheckArgs),
     /// Run the seed paper's Eil22 scenarios on the embedded instance and draw them.
     Demo(demo::DemoArgs),
+    /// Serve the planner over HTTP with a web viewer (loopback by default).
+    Serve(serve::ServeArgs),
 }
 
 fn main() {
@@ -38,6 +41,7 @@ fn main() {
         Command::Solve(a) => solve::run(a),
         Command::Check(a) => check::run(a),
         Command::Demo(a) => demo::run(a),
+        Command::Serve(a) => serve::run(a),
     };
     match result {
         Ok(code) => std::process::exit(code),

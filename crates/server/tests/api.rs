@@ -224,3 +224,38 @@ async fn viewer_page_assets_and_examples() {
     assert_eq!(status, 404);
     assert!(v["error"].as_str().unwrap().contains("/nowhere"));
 }
+
+#[tokio::test]
+async fn checks_a_plan_and_finds_a_tampered_one() {
+    let mission: Value = serde_json::from_str(&example("inspection-plane.json")).unwrap();
+    let (_, plan) = call_json(&app(), "POST", "/plan?method=sweep", mission.to_string()).await;
+    let body = json!({"mission": mission, "plan": plan}).to_string();
+    let (status, v) = call_json(&app(), "POST", "/check", body).await;
+    assert_eq!(status, 200, "{v}");
+    assert_eq!((v["valid"].as_bool(), v["complete"].as_bool()), (Some(true), Some(true)), "{v}");
+    assert_eq!(v["routes"].as_array().unwrap().len(), plan["routes"].as_array().unwrap().len());
+    let mut bad = plan.clone();
+    bad["total_distance"] = json!(1.0);
+    let moved = bad["routes"][0]["sites"].as_array_mut().unwrap().pop().unwrap();
+    bad["routes"][1]["sites"].as_array_mut().unwrap().push(moved.clone());
+    bad["routes"][1]["sites"].as_array_mut().unwrap().push(moved);
+    let (status, v) = call_json(&app(), "POST", "/check", json!({"mission": mission, "plan": bad}).to_string()).await;
+    assert_eq!(status, 200, "{v}");
+    assert_eq!(v["valid"], false);
+    let violations: Vec<&str> = v["violations"].as_array().unwrap().iter().filter_map(|x| x.as_str()).collect();
+    assert!(violations.iter().any(|m| m.contains("total_distance") || m.contains("total distance")), "{violations:?}");
+    assert!(violations.len() >= 2, "{violations:?}");
+}
+
+#[tokio::test]
+async fn check_errors_name_the_field() {
+    let mission: Value = serde_json::from_str(&example("inspection-plane.json")).unwrap();
+    let body = format!("{{\"mission\": {mission},\n\"plan\": {{\"routes\": [{{\"sites\": [true]}}]}}}}");
+    let (status, v) = call_json(&app(), "POST", "/check", body).await;
+    assert_eq!(status, 400, "{v}");
+    let msg = v["error"].as_str().unwrap();
+    assert!(msg.starts_with("plan:2:") && msg.contains("routes[0].sites[0]"), "{msg}");
+    let (status, v) = call_json(&app(), "POST", "/check", json!({"plan": {}}).to_string()).await;
+    assert_eq!(status, 400);
+    assert!(v["error"].as_str().unwrap().contains("mission"), "{v}");
+}
