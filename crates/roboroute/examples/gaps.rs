@@ -44,7 +44,14 @@ fn main() {
         } else if a.len() == 1 {
             let mut v: Vec<String> = std::fs::read_dir(lib.join(a).join("Instances"))
                 .expect("set directory")
-                .filter_map(|e| e.ok()?.file_name().into_string().ok()?.strip_suffix(".vrp").map(String::from))
+                .filter_map(|e| {
+                    e.ok()?
+                        .file_name()
+                        .into_string()
+                        .ok()?
+                        .strip_suffix(".vrp")
+                        .map(String::from)
+                })
                 .collect();
             v.sort();
             names.extend(v);
@@ -56,8 +63,14 @@ fn main() {
     for name in &names {
         let set = name.split('-').next().unwrap();
         let path = lib.join(set).join("Instances").join(format!("{name}.vrp"));
-        let sol = std::fs::read_to_string(lib.join(set).join("Solutions").join(format!("{name}.sol"))).unwrap_or_default();
-        let bks: f64 = sol.lines().rev().find_map(|l| l.strip_prefix("Cost")?.trim().parse().ok()).unwrap_or(f64::NAN);
+        let sol =
+            std::fs::read_to_string(lib.join(set).join("Solutions").join(format!("{name}.sol")))
+                .unwrap_or_default();
+        let bks: f64 = sol
+            .lines()
+            .rev()
+            .find_map(|l| l.strip_prefix("Cost")?.trim().parse().ok())
+            .unwrap_or(f64::NAN);
         let mut o = Overrides::default();
         if fixed {
             o.robots = name.rsplit("-k").next().and_then(|k| k.parse().ok());
@@ -67,9 +80,17 @@ fn main() {
         }
         let inst = formats::load(&path, &o).expect("instance");
         let mut opts = Options::method(Method::Best);
-        opts.time_limit = if iters.is_some() { None } else { Some(Duration::from_secs_f64(secs)) };
+        opts.time_limit = if iters.is_some() {
+            None
+        } else {
+            Some(Duration::from_secs_f64(secs))
+        };
         opts.iterations = iters;
-        opts.crossings = if avoid { Crossings::Avoid } else { Crossings::Allow };
+        opts.crossings = if avoid {
+            Crossings::Avoid
+        } else {
+            Crossings::Allow
+        };
         let t = Instant::now();
         let plan = solve::solve(&inst, &opts).expect("plan");
         let el = t.elapsed().as_secs_f64();

@@ -6,7 +6,11 @@
 pub enum Error {
     /// A line-based file (TSPLIB `.vrp`, CVRPLIB `.sol`, MovingAI `.map`) is malformed.
     #[error("{file}:{line}: {message}")]
-    Format { file: String, line: usize, message: String },
+    Format {
+        file: String,
+        line: usize,
+        message: String,
+    },
     /// A file is malformed or inconsistent as a whole (JSON fields, missing sections).
     #[error("{file}: {message}")]
     Input { file: String, message: String },
@@ -28,11 +32,18 @@ pub type Result<T> = std::result::Result<T, Error>;
 impl Error {
     /// A format error at `line` (1-based) of `file`.
     pub fn at(file: &str, line: usize, message: impl Into<String>) -> Self {
-        Error::Format { file: file.to_string(), line, message: message.into() }
+        Error::Format {
+            file: file.to_string(),
+            line,
+            message: message.into(),
+        }
     }
 
     /// An error about `file` as a whole.
     pub fn input(file: &str, message: impl Into<String>) -> Self {
-        Error::Input { file: file.to_string(), message: message.into() }
+        Error::Input {
+            file: file.to_string(),
+            message: message.into(),
+        }
     }
 }

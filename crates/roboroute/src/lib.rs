@@ -19,6 +19,7 @@
 //! assert_eq!(report.total_distance, 16.0);
 //! ```
 
+pub mod bench;
 pub mod check;
 pub mod construct;
 pub mod error;

@@ -81,9 +81,14 @@ impl Report {
             let travel_energy = robot.travel_energy_rate * distance;
             feasible &= robot.fits(r.sites.len(), task_energy, distance);
             let legs = inst.network.as_ref().map(|e| {
-                let stops: Vec<usize> =
-                    std::iter::once(0).chain(r.sites.iter().copied()).chain([0]).collect();
-                stops.windows(2).map(|w| e.leg(w[0], w[1]).unwrap_or_default()).collect()
+                let stops: Vec<usize> = std::iter::once(0)
+                    .chain(r.sites.iter().copied())
+                    .chain([0])
+                    .collect();
+                stops
+                    .windows(2)
+                    .map(|w| e.leg(w[0], w[1]).unwrap_or_default())
+                    .collect()
             });
             routes.push(RouteReport {
                 robot_index: r.robot,
@@ -96,7 +101,8 @@ impl Report {
                 legs,
             });
         }
-        let crossings = polylines(inst, &routes).map(|(depot, lines)| count_crossings(depot, &lines));
+        let crossings =
+            polylines(inst, &routes).map(|(depot, lines)| count_crossings(depot, &lines));
         let mut unassigned = inst.excluded.clone();
         unassigned.extend(plan.unassigned.iter().map(|(i, reason)| Excluded {
             id: inst.nodes[*i].id.clone(),
@@ -146,7 +152,13 @@ fn polylines(inst: &Instance, routes: &[RouteReport]) -> Option<(Point, Vec<Vec<
     let pos = |i: usize| inst.nodes[i].pos.unwrap_or(Point::new(0.0, 0.0));
     let lines = routes
         .iter()
-        .map(|r| std::iter::once(0).chain(r.sites.iter().copied()).chain([0]).map(pos).collect())
+        .map(|r| {
+            std::iter::once(0)
+                .chain(r.sites.iter().copied())
+                .chain([0])
+                .map(pos)
+                .collect()
+        })
         .collect();
     Some((pos(0), lines))
 }

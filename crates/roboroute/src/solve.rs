@@ -101,7 +101,8 @@ pub fn solve_observed(
         r.sites.iter_mut().for_each(|s| *s = keep[*s]);
     }
     plan.unassigned.iter_mut().for_each(|(s, _)| *s = keep[*s]);
-    plan.unassigned.extend(screened.into_iter().zip(dropped).map(|(_, d)| d));
+    plan.unassigned
+        .extend(screened.into_iter().zip(dropped).map(|(_, d)| d));
     plan.unassigned.sort_by_key(|(s, _)| *s);
     Ok(plan)
 }

@@ -1,1 +1,2 @@
-pub fn ballou() {} pub fn ballou_reference() {}
+pub fn ballou() {}
+pub fn ballou_reference() {}

@@ -1,1 +1,4 @@
-pub fn paper(inst: &crate::model::Instance) -> crate::plan::Plan { let _ = inst; todo!() }
+pub fn paper(inst: &crate::model::Instance) -> crate::plan::Plan {
+    let _ = inst;
+    todo!()
+}

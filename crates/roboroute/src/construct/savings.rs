@@ -1,1 +1,4 @@
-pub fn savings(inst: &crate::model::Instance) -> crate::plan::Plan { let _ = inst; todo!() }
+pub fn savings(inst: &crate::model::Instance) -> crate::plan::Plan {
+    let _ = inst;
+    todo!()
+}

@@ -1,1 +1,4 @@
-pub fn sweep(inst: &crate::model::Instance) -> crate::plan::Plan { let _ = inst; todo!() }
+pub fn sweep(inst: &crate::model::Instance) -> crate::plan::Plan {
+    let _ = inst;
+    todo!()
+}

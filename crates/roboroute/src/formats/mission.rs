@@ -9,7 +9,9 @@
 use crate::error::{Error, Result};
 use crate::formats::Overrides;
 use crate::graph::{Arc, ArcStatus, Embedding, Network, dijkstra};
-use crate::model::{Convention, Distances, Excluded, Fleet, Id, Instance, Node, Point, Reason, Robot};
+use crate::model::{
+    Convention, Distances, Excluded, Fleet, Id, Instance, Node, Point, Reason, Robot,
+};
 use rayon::prelude::*;
 use serde::Deserialize;
 use std::collections::HashMap;
@@ -135,24 +137,40 @@ pub fn parse(text: &str, file: &str) -> Result<Mission> {
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
         let inner = e.into_inner();
-        let at = if path == "." { String::new() } else { format!("{path}: ") };
+        let at = if path == "." {
+            String::new()
+        } else {
+            format!("{path}: ")
+        };
         Error::at(file, inner.line(), format!("{at}{inner}"))
     })
 }
 
 fn finite(file: &str, what: String, v: f64) -> Result<f64> {
-    if v.is_finite() { Ok(v) } else { Err(Error::input(file, format!("{what} is not finite"))) }
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::input(file, format!("{what} is not finite")))
+    }
 }
 
 fn nonneg(file: &str, what: String, v: f64) -> Result<f64> {
     let v = finite(file, what.clone(), v)?;
-    if v < 0.0 { Err(Error::input(file, format!("{what} is negative ({v})"))) } else { Ok(v) }
+    if v < 0.0 {
+        Err(Error::input(file, format!("{what} is negative ({v})")))
+    } else {
+        Ok(v)
+    }
 }
 
 impl Mission {
     /// The robots, with `count` expanded and the overrides applied.
     fn fleet(&self, file: &str, o: &Overrides) -> Result<Fleet> {
-        let alpha = nonneg(file, "travel_energy_rate".into(), self.travel_energy_rate.unwrap_or(0.0))?;
+        let alpha = nonneg(
+            file,
+            "travel_energy_rate".into(),
+            self.travel_energy_rate.unwrap_or(0.0),
+        )?;
         let mut robots = Vec::new();
         for (k, r) in self.robots.iter().enumerate() {
             let at = |f: &str| format!("robots[{k}].{f}");
@@ -166,14 +184,24 @@ impl Mission {
                 let mut robot = Robot {
                     id,
                     capacity: nonneg(file, at("capacity"), r.capacity)?,
-                    travel_energy_rate: nonneg(file, at("travel_energy_rate"), r.travel_energy_rate.unwrap_or(alpha))?,
+                    travel_energy_rate: nonneg(
+                        file,
+                        at("travel_energy_rate"),
+                        r.travel_energy_rate.unwrap_or(alpha),
+                    )?,
                     reserve: nonneg(file, at("reserve"), r.reserve)?,
                     max_sites: r.max_sites,
-                    max_distance: r.max_distance.map(|d| nonneg(file, at("max_distance"), d)).transpose()?,
+                    max_distance: r
+                        .max_distance
+                        .map(|d| nonneg(file, at("max_distance"), d))
+                        .transpose()?,
                 };
                 o.apply(&mut robot);
                 if robot.capacity <= 0.0 {
-                    return Err(Error::input(file, format!("{}: capacity must be positive", at("capacity"))));
+                    return Err(Error::input(
+                        file,
+                        format!("{}: capacity must be positive", at("capacity")),
+                    ));
                 }
                 robots.push(robot);
             }
@@ -183,7 +211,13 @@ impl Mission {
         }
         if let Some(m) = o.robots {
             if m > robots.len() {
-                return Err(Error::input(file, format!("--robots {m}: the mission lists only {} robots", robots.len())));
+                return Err(Error::input(
+                    file,
+                    format!(
+                        "--robots {m}: the mission lists only {} robots",
+                        robots.len()
+                    ),
+                ));
             }
             robots.truncate(m);
         }
@@ -191,7 +225,12 @@ impl Mission {
     }
 
     /// Builds the instance: positions, distances (Euclidean or shortest paths), fleet.
-    pub fn instance(&self, file: &str, _dir: Option<&std::path::Path>, o: &Overrides) -> Result<Instance> {
+    pub fn instance(
+        &self,
+        file: &str,
+        _dir: Option<&std::path::Path>,
+        o: &Overrides,
+    ) -> Result<Instance> {
         let fleet = self.fleet(file, o)?;
         let depot_id = Id::from(&self.depot.id);
         let mut seen: HashMap<Id, usize> = HashMap::new();
@@ -199,22 +238,42 @@ impl Mission {
         for (k, s) in self.sites.iter().enumerate() {
             let id = Id::from(&s.id);
             if seen.insert(id.clone(), k).is_some() {
-                return Err(Error::input(file, format!("sites[{k}].id: `{id}` is used twice")));
+                return Err(Error::input(
+                    file,
+                    format!("sites[{k}].id: `{id}` is used twice"),
+                ));
             }
             nonneg(file, format!("sites[{k}].task_energy"), s.task_energy)?;
         }
-        let name = self.name.clone().unwrap_or_else(|| file.rsplit('/').next().unwrap_or(file).to_string());
+        let name = self
+            .name
+            .clone()
+            .unwrap_or_else(|| file.rsplit('/').next().unwrap_or(file).to_string());
         match &self.network {
             None => {
                 let xy = |what: String, x: Option<f64>, y: Option<f64>| -> Result<Point> {
                     match (x, y) {
-                        (Some(x), Some(y)) => Ok(Point::new(finite(file, format!("{what}.x"), x)?, finite(file, format!("{what}.y"), y)?)),
-                        _ => Err(Error::input(file, format!("{what}: x and y are needed when the mission has no network"))),
+                        (Some(x), Some(y)) => Ok(Point::new(
+                            finite(file, format!("{what}.x"), x)?,
+                            finite(file, format!("{what}.y"), y)?,
+                        )),
+                        _ => Err(Error::input(
+                            file,
+                            format!("{what}: x and y are needed when the mission has no network"),
+                        )),
                     }
                 };
-                let mut nodes = vec![Node { id: depot_id, pos: Some(xy("depot".into(), self.depot.x, self.depot.y)?), task_energy: 0.0 }];
+                let mut nodes = vec![Node {
+                    id: depot_id,
+                    pos: Some(xy("depot".into(), self.depot.x, self.depot.y)?),
+                    task_energy: 0.0,
+                }];
                 for (k, s) in self.sites.iter().enumerate() {
-                    nodes.push(Node { id: Id::from(&s.id), pos: Some(xy(format!("sites[{k}]"), s.x, s.y)?), task_energy: s.task_energy });
+                    nodes.push(Node {
+                        id: Id::from(&s.id),
+                        pos: Some(xy(format!("sites[{k}]"), s.x, s.y)?),
+                        task_energy: s.task_energy,
+                    });
                 }
                 let convention = match (o.distance, self.distance) {
                     (Some(c), _) => c,
@@ -222,22 +281,45 @@ impl Mission {
                     _ => Convention::Exact,
                 };
                 let pos = nodes.iter().filter_map(|n| n.pos).collect();
-                Ok(Instance { name, nodes, fleet, dist: Distances::Euclidean { pos, convention }, excluded: Vec::new(), network: None })
+                Ok(Instance {
+                    name,
+                    nodes,
+                    fleet,
+                    dist: Distances::Euclidean { pos, convention },
+                    excluded: Vec::new(),
+                    network: None,
+                })
             }
             Some(net) => {
                 let (network, index) = build_network(net, file)?;
                 let place = |what: String, id: &Id| -> Result<u32> {
-                    index.get(id).copied().ok_or_else(|| Error::input(file, format!("{what}: `{id}` is not a network node")))
+                    index.get(id).copied().ok_or_else(|| {
+                        Error::input(file, format!("{what}: `{id}` is not a network node"))
+                    })
                 };
                 let mut node_of = vec![place("depot.id".into(), &depot_id)?];
-                let mut nodes = vec![Node { id: depot_id, pos: Some(network.pos(node_of[0])), task_energy: 0.0 }];
+                let mut nodes = vec![Node {
+                    id: depot_id,
+                    pos: Some(network.pos(node_of[0])),
+                    task_energy: 0.0,
+                }];
                 for (k, s) in self.sites.iter().enumerate() {
                     let id = Id::from(&s.id);
                     let v = place(format!("sites[{k}].id"), &id)?;
                     node_of.push(v);
-                    nodes.push(Node { id, pos: Some(network.pos(v)), task_energy: s.task_energy });
+                    nodes.push(Node {
+                        id,
+                        pos: Some(network.pos(v)),
+                        task_energy: s.task_energy,
+                    });
                 }
-                Ok(on_network(name, nodes, fleet, Shared::new(network), node_of))
+                Ok(on_network(
+                    name,
+                    nodes,
+                    fleet,
+                    Shared::new(network),
+                    node_of,
+                ))
             }
         }
     }
@@ -250,16 +332,24 @@ fn build_network(net: &NetworkSpec, file: &str) -> Result<(Network, HashMap<Id, 
     for (k, n) in net.nodes.iter().enumerate() {
         let id = Id::from(&n.id);
         if index.insert(id.clone(), k as u32).is_some() {
-            return Err(Error::input(file, format!("network.nodes[{k}].id: `{id}` is used twice")));
+            return Err(Error::input(
+                file,
+                format!("network.nodes[{k}].id: `{id}` is used twice"),
+            ));
         }
         ids.push(id);
-        pos.push(Point::new(finite(file, format!("network.nodes[{k}].x"), n.x)?, finite(file, format!("network.nodes[{k}].y"), n.y)?));
+        pos.push(Point::new(
+            finite(file, format!("network.nodes[{k}].x"), n.x)?,
+            finite(file, format!("network.nodes[{k}].y"), n.y)?,
+        ));
     }
     let mut arcs = Vec::new();
     for (k, a) in net.arcs.iter().enumerate() {
         let end = |f: &str, id: &IdSpec| -> Result<u32> {
             let id = Id::from(id);
-            index.get(&id).copied().ok_or_else(|| Error::input(file, format!("network.arcs[{k}].{f}: `{id}` is not a node")))
+            index.get(&id).copied().ok_or_else(|| {
+                Error::input(file, format!("network.arcs[{k}].{f}: `{id}` is not a node"))
+            })
         };
         let (from, to) = (end("from", &a.from)?, end("to", &a.to)?);
         let length = match a.length {
@@ -271,7 +361,12 @@ fn build_network(net: &NetworkSpec, file: &str) -> Result<(Network, HashMap<Id, 
             StatusSpec::OneWay => ArcStatus::OneWay,
             StatusSpec::Closed => ArcStatus::Closed,
         };
-        arcs.push(Arc { from, to, length, status });
+        arcs.push(Arc {
+            from,
+            to,
+            length,
+            status,
+        });
     }
     Ok((Network::new(ids, pos, &arcs), index))
 }
@@ -279,7 +374,13 @@ fn build_network(net: &NetworkSpec, file: &str) -> Result<(Network, HashMap<Id, 
 /// An instance whose distances are shortest paths on `network` between the instance nodes
 /// (`node_of[i]` is the network node of instance node `i`, the depot first). One Dijkstra per
 /// terminal, in parallel; sites that cannot be reached from the depot and back are excluded.
-pub fn on_network(name: String, nodes: Vec<Node>, fleet: Fleet, network: Shared<Network>, node_of: Vec<u32>) -> Instance {
+pub fn on_network(
+    name: String,
+    nodes: Vec<Node>,
+    fleet: Fleet,
+    network: Shared<Network>,
+    node_of: Vec<u32>,
+) -> Instance {
     let t = node_of.len();
     let rows: Vec<Vec<f64>> = node_of
         .par_iter()

@@ -47,7 +47,9 @@ impl Overrides {
 
     /// Checks the values a user can get wrong.
     pub fn validate(&self) -> Result<()> {
-        let bad = |what: &str, v: f64| Error::Invalid(format!("{what} must be a finite number >= 0, not {v}"));
+        let bad = |what: &str, v: f64| {
+            Error::Invalid(format!("{what} must be a finite number >= 0, not {v}"))
+        };
         for (what, v) in [
             ("capacity", self.capacity),
             ("travel-energy", self.travel_energy_rate),
@@ -70,15 +72,30 @@ impl Overrides {
 /// Reads the instance at `path`: a JSON mission when the text starts with `{`, else a `.vrp`.
 pub fn load(path: &std::path::Path, o: &Overrides) -> Result<Instance> {
     let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|source| Error::Io { file: file.clone(), source })?;
-    let text = String::from_utf8(bytes)
-        .map_err(|e| Error::input(&file, format!("not a text file (invalid UTF-8 at byte {})", e.utf8_error().valid_up_to())))?;
+    let bytes = std::fs::read(path).map_err(|source| Error::Io {
+        file: file.clone(),
+        source,
+    })?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        Error::input(
+            &file,
+            format!(
+                "not a text file (invalid UTF-8 at byte {})",
+                e.utf8_error().valid_up_to()
+            ),
+        )
+    })?;
     load_text(&text, &file, path.parent(), o)
 }
 
 /// Reads an instance from `text`; `file` names it in messages and `dir` resolves relative files
 /// a mission refers to.
-pub fn load_text(text: &str, file: &str, dir: Option<&std::path::Path>, o: &Overrides) -> Result<Instance> {
+pub fn load_text(
+    text: &str,
+    file: &str,
+    dir: Option<&std::path::Path>,
+    o: &Overrides,
+) -> Result<Instance> {
     o.validate()?;
     if text.trim_start().starts_with('{') {
         mission::parse(text, file)?.instance(file, dir, o)
@@ -90,18 +107,27 @@ pub fn load_text(text: &str, file: &str, dir: Option<&std::path::Path>, o: &Over
 /// Builds an instance from a parsed `.vrp`: identical robots with the file's CAPACITY (or the
 /// override), an unlimited fleet unless `robots` fixes it, rounded distances unless `exact`.
 pub fn from_vrp(v: vrp::VrpFile, file: &str, o: &Overrides) -> Result<Instance> {
-    let capacity = o.capacity.or(v.capacity).ok_or_else(|| {
-        Error::input(file, "no CAPACITY in the file; give one with --capacity")
-    })?;
+    let capacity = o
+        .capacity
+        .or(v.capacity)
+        .ok_or_else(|| Error::input(file, "no CAPACITY in the file; give one with --capacity"))?;
     if capacity <= 0.0 {
-        return Err(Error::input(file, format!("capacity is {capacity}; it must be positive")));
+        return Err(Error::input(
+            file,
+            format!("capacity is {capacity}; it must be positive"),
+        ));
     }
     let mut robot = Robot::new(Id::Num(1), capacity, 0.0);
     o.apply(&mut robot);
     robot.capacity = capacity;
     let fleet = match o.robots {
         Some(m) => Fleet::fixed(
-            (1..=m as u64).map(|k| Robot { id: Id::Num(k), ..robot.clone() }).collect(),
+            (1..=m as u64)
+                .map(|k| Robot {
+                    id: Id::Num(k),
+                    ..robot.clone()
+                })
+                .collect(),
         ),
         None => Fleet::unlimited(robot),
     };
@@ -119,5 +145,12 @@ pub fn from_vrp(v: vrp::VrpFile, file: &str, o: &Overrides) -> Result<Instance> 
             task_energy: if i == 0 { 0.0 } else { v.demand[i] },
         })
         .collect();
-    Ok(Instance { name: v.name, nodes, fleet, dist, excluded: Vec::new(), network: None })
+    Ok(Instance {
+        name: v.name,
+        nodes,
+        fleet,
+        dist,
+        excluded: Vec::new(),
+        network: None,
+    })
 }

@@ -51,14 +51,27 @@ impl Lines<'_> {
     fn num(&self, line: usize, tok: &str, what: &str) -> Result<f64> {
         match tok.parse::<f64>() {
             Ok(v) if v.is_finite() => Ok(v),
-            Ok(_) => Err(Error::at(self.file, line, format!("{what} `{tok}` is not finite"))),
-            Err(_) => Err(Error::at(self.file, line, format!("{what} `{tok}` is not a number"))),
+            Ok(_) => Err(Error::at(
+                self.file,
+                line,
+                format!("{what} `{tok}` is not finite"),
+            )),
+            Err(_) => Err(Error::at(
+                self.file,
+                line,
+                format!("{what} `{tok}` is not a number"),
+            )),
         }
     }
 
     fn id(&self, line: usize, tok: &str) -> Result<u64> {
-        tok.parse::<u64>()
-            .map_err(|_| Error::at(self.file, line, format!("node id `{tok}` is not a whole number")))
+        tok.parse::<u64>().map_err(|_| {
+            Error::at(
+                self.file,
+                line,
+                format!("node id `{tok}` is not a whole number"),
+            )
+        })
     }
 }
 
@@ -142,7 +155,11 @@ pub fn parse(text: &str, file: &str) -> Result<VrpFile> {
         let toks: Vec<&str> = t.split_whitespace().collect();
         match section {
             Section::Header => {
-                return Err(Error::at(file, line, format!("unexpected line `{}`", short(t))));
+                return Err(Error::at(
+                    file,
+                    line,
+                    format!("unexpected line `{}`", short(t)),
+                ));
             }
             Section::Coords | Section::Display => {
                 if toks.len() < 3 {
@@ -150,8 +167,12 @@ pub fn parse(text: &str, file: &str) -> Result<VrpFile> {
                 }
                 let id = p.id(line, toks[0])?;
                 let pt = Point::new(p.num(line, toks[1], "x")?, p.num(line, toks[2], "y")?);
-                if section == Section::Coords { &mut coords } else { &mut display }
-                    .push((line, id, pt));
+                if section == Section::Coords {
+                    &mut coords
+                } else {
+                    &mut display
+                }
+                .push((line, id, pt));
             }
             Section::Demand => {
                 if toks.len() != 2 {
@@ -185,25 +206,48 @@ pub fn parse(text: &str, file: &str) -> Result<VrpFile> {
     let end = last_line.max(1);
     let dim = dimension.ok_or_else(|| Error::at(file, end, "no DIMENSION in the header"))?;
     if dim == 0 {
-        return Err(Error::at(file, end, "DIMENSION is 0: the instance has no depot"));
+        return Err(Error::at(
+            file,
+            end,
+            "DIMENSION is 0: the instance has no depot",
+        ));
     }
-    let wt = weight_type.ok_or_else(|| Error::at(file, end, "no EDGE_WEIGHT_TYPE in the header"))?;
+    let wt =
+        weight_type.ok_or_else(|| Error::at(file, end, "no EDGE_WEIGHT_TYPE in the header"))?;
     if wt != "EUC_2D" && wt != "EXPLICIT" {
-        return Err(Error::at(file, end, format!("EDGE_WEIGHT_TYPE `{wt}` is not supported (EUC_2D, EXPLICIT)")));
+        return Err(Error::at(
+            file,
+            end,
+            format!("EDGE_WEIGHT_TYPE `{wt}` is not supported (EUC_2D, EXPLICIT)"),
+        ));
     }
     if demands.is_empty() {
-        return Err(Error::at(file, end, "no DEMAND_SECTION (the file may be truncated)"));
+        return Err(Error::at(
+            file,
+            end,
+            "no DEMAND_SECTION (the file may be truncated)",
+        ));
     }
     if demands.len() != dim {
-        return Err(Error::at(file, demands.last().map_or(end, |d| d.0),
-            format!("DEMAND_SECTION has {} lines, DIMENSION says {dim}", demands.len())));
+        return Err(Error::at(
+            file,
+            demands.last().map_or(end, |d| d.0),
+            format!(
+                "DEMAND_SECTION has {} lines, DIMENSION says {dim}",
+                demands.len()
+            ),
+        ));
     }
     // Node ids in DEMAND_SECTION order define the nodes.
     let file_ids: Vec<u64> = demands.iter().map(|d| d.1).collect();
     let mut seen = std::collections::HashMap::new();
     for &(line, id, _) in &demands {
         if let Some(prev) = seen.insert(id, line) {
-            return Err(Error::at(file, line, format!("node {id} appears twice (first on line {prev})")));
+            return Err(Error::at(
+                file,
+                line,
+                format!("node {id} appears twice (first on line {prev})"),
+            ));
         }
     }
     if !depot_section_seen {
@@ -220,26 +264,41 @@ pub fn parse(text: &str, file: &str) -> Result<VrpFile> {
         .ok_or_else(|| Error::at(file, dline, format!("depot {depot} is not a node")))?;
     let mut order: Vec<usize> = vec![depot_at];
     order.extend((0..dim).filter(|&i| i != depot_at));
-    let index: std::collections::HashMap<u64, usize> =
-        file_ids.iter().enumerate().map(|(k, &id)| (id, k)).collect();
+    let index: std::collections::HashMap<u64, usize> = file_ids
+        .iter()
+        .enumerate()
+        .map(|(k, &id)| (id, k))
+        .collect();
     let place = |rows: &[(usize, u64, Point)], what: &str| -> Result<Option<Vec<Point>>> {
         if rows.is_empty() {
             return Ok(None);
         }
         if rows.len() != dim {
-            return Err(Error::at(file, rows.last().map_or(end, |r| r.0),
-                format!("{what} has {} lines, DIMENSION says {dim}", rows.len())));
+            return Err(Error::at(
+                file,
+                rows.last().map_or(end, |r| r.0),
+                format!("{what} has {} lines, DIMENSION says {dim}", rows.len()),
+            ));
         }
         let mut out = vec![None; dim];
         for &(line, id, pt) in rows {
             let k = *index.get(&id).ok_or_else(|| {
-                Error::at(file, line, format!("node {id} has coordinates but no demand"))
+                Error::at(
+                    file,
+                    line,
+                    format!("node {id} has coordinates but no demand"),
+                )
             })?;
             if out[k].replace(pt).is_some() {
                 return Err(Error::at(file, line, format!("node {id} appears twice")));
             }
         }
-        Ok(Some(order.iter().map(|&k| out[k].unwrap_or(Point::new(0.0, 0.0))).collect()))
+        Ok(Some(
+            order
+                .iter()
+                .map(|&k| out[k].unwrap_or(Point::new(0.0, 0.0)))
+                .collect(),
+        ))
     };
     let pos = match place(&coords, "NODE_COORD_SECTION")? {
         Some(p) => Some(p),
@@ -252,8 +311,8 @@ pub fn parse(text: &str, file: &str) -> Result<VrpFile> {
         Weights::Euclidean
     } else {
         let fmt = weight_format.unwrap_or_else(|| "FULL_MATRIX".into());
-        let full = expand(&weights, dim, &fmt)
-            .map_err(|m| Error::at(file, weights_line.max(1), m))?;
+        let full =
+            expand(&weights, dim, &fmt).map_err(|m| Error::at(file, weights_line.max(1), m))?;
         let mut m = vec![0.0; dim * dim];
         for (a, &i) in order.iter().enumerate() {
             for (b, &j) in order.iter().enumerate() {
@@ -263,7 +322,11 @@ pub fn parse(text: &str, file: &str) -> Result<VrpFile> {
         Weights::Matrix(m)
     };
     Ok(VrpFile {
-        name: if name.is_empty() { file.rsplit('/').next().unwrap_or(file).to_string() } else { name },
+        name: if name.is_empty() {
+            file.rsplit('/').next().unwrap_or(file).to_string()
+        } else {
+            name
+        },
         ids: order.iter().map(|&k| Id::Num(file_ids[k])).collect(),
         pos,
         demand: order.iter().map(|&k| demands[k].2).collect(),
@@ -297,7 +360,10 @@ fn expand(w: &[f64], n: usize, fmt: &str) -> std::result::Result<Vec<f64>, Strin
         _ => return Err(format!("EDGE_WEIGHT_FORMAT `{fmt}` is not supported")),
     };
     if w.len() != want {
-        return Err(format!("EDGE_WEIGHT_SECTION has {} weights, {fmt} of DIMENSION {n} needs {want}", w.len()));
+        return Err(format!(
+            "EDGE_WEIGHT_SECTION has {} weights, {fmt} of DIMENSION {n} needs {want}",
+            w.len()
+        ));
     }
     let mut m = vec![0.0; n * n];
     let mut it = w.iter().copied();
@@ -307,9 +373,15 @@ fn expand(w: &[f64], n: usize, fmt: &str) -> std::result::Result<Vec<f64>, Strin
     };
     match fmt {
         "FULL_MATRIX" => return Ok(w.to_vec()),
-        "LOWER_ROW" => (1..n).for_each(|i| (0..i).for_each(|j| set(i, j, it.next().unwrap_or(0.0)))),
-        "UPPER_ROW" => (0..n).for_each(|i| (i + 1..n).for_each(|j| set(i, j, it.next().unwrap_or(0.0)))),
-        "LOWER_DIAG_ROW" => (0..n).for_each(|i| (0..=i).for_each(|j| set(i, j, it.next().unwrap_or(0.0)))),
+        "LOWER_ROW" => {
+            (1..n).for_each(|i| (0..i).for_each(|j| set(i, j, it.next().unwrap_or(0.0))))
+        }
+        "UPPER_ROW" => {
+            (0..n).for_each(|i| (i + 1..n).for_each(|j| set(i, j, it.next().unwrap_or(0.0))))
+        }
+        "LOWER_DIAG_ROW" => {
+            (0..n).for_each(|i| (0..=i).for_each(|j| set(i, j, it.next().unwrap_or(0.0))))
+        }
         _ => (0..n).for_each(|i| (i..n).for_each(|j| set(i, j, it.next().unwrap_or(0.0)))),
     }
     Ok(m)
@@ -331,7 +403,9 @@ mod tests {
 
     #[test]
     fn tabs_and_odd_spacing_in_headers() {
-        let t = SMALL.replace("DIMENSION : 3", "DIMENSION:\t 3").replace("CAPACITY : 10", "CAPACITY :\t10\t");
+        let t = SMALL
+            .replace("DIMENSION : 3", "DIMENSION:\t 3")
+            .replace("CAPACITY : 10", "CAPACITY :\t10\t");
         assert_eq!(parse(&t, "t.vrp").unwrap().capacity, Some(10.0));
     }
 
@@ -359,16 +433,46 @@ mod tests {
         let e = parse(&bad, "t.vrp").unwrap_err().to_string();
         assert!(e.starts_with("t.vrp:8:"), "{e}");
         let nan = SMALL.replace("2 3 4", "2 NaN 4");
-        assert!(parse(&nan, "t.vrp").unwrap_err().to_string().contains("not finite"));
+        assert!(
+            parse(&nan, "t.vrp")
+                .unwrap_err()
+                .to_string()
+                .contains("not finite")
+        );
         let neg = SMALL.replace("2 4\n", "2 -4\n");
-        assert!(parse(&neg, "t.vrp").unwrap_err().to_string().contains("negative"));
+        assert!(
+            parse(&neg, "t.vrp")
+                .unwrap_err()
+                .to_string()
+                .contains("negative")
+        );
         let dup = SMALL.replace("3 5\n", "2 5\n");
-        assert!(parse(&dup, "t.vrp").unwrap_err().to_string().contains("twice"));
+        assert!(
+            parse(&dup, "t.vrp")
+                .unwrap_err()
+                .to_string()
+                .contains("twice")
+        );
         let dim = SMALL.replace("DIMENSION : 3", "DIMENSION : 4");
-        assert!(parse(&dim, "t.vrp").unwrap_err().to_string().contains("DIMENSION"));
+        assert!(
+            parse(&dim, "t.vrp")
+                .unwrap_err()
+                .to_string()
+                .contains("DIMENSION")
+        );
         let nodepot = SMALL.split("DEPOT_SECTION").next().unwrap().to_string();
-        assert!(parse(&nodepot, "t.vrp").unwrap_err().to_string().contains("DEPOT_SECTION"));
+        assert!(
+            parse(&nodepot, "t.vrp")
+                .unwrap_err()
+                .to_string()
+                .contains("DEPOT_SECTION")
+        );
         assert!(parse("", "t.vrp").is_err());
-        assert!(parse(&SMALL.replace("EUC_2D", "GEO"), "t.vrp").unwrap_err().to_string().contains("GEO"));
+        assert!(
+            parse(&SMALL.replace("EUC_2D", "GEO"), "t.vrp")
+                .unwrap_err()
+                .to_string()
+                .contains("GEO")
+        );
     }
 }

@@ -32,7 +32,12 @@ fn on_segment(a: Point, b: Point, p: Point) -> bool {
 
 /// Whether closed segments `a-b` and `c-d` share a point other than `depot`.
 pub fn segments_cross(a: Point, b: Point, c: Point, d: Point, depot: Point) -> bool {
-    let (o1, o2, o3, o4) = (orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b));
+    let (o1, o2, o3, o4) = (
+        orient(a, b, c),
+        orient(a, b, d),
+        orient(c, d, a),
+        orient(c, d, b),
+    );
     let proper = ((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0))
         && ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0));
     if proper {
@@ -71,7 +76,13 @@ pub fn count_crossings(depot: Point, routes: &[Vec<Point>]) -> usize {
             if w[0] == w[1] {
                 continue;
             }
-            segs.push(Seg { route: r, a: w[0], b: w[1], xmin: w[0].x.min(w[1].x), xmax: w[0].x.max(w[1].x) });
+            segs.push(Seg {
+                route: r,
+                a: w[0],
+                b: w[1],
+                xmin: w[0].x.min(w[1].x),
+                xmax: w[0].x.max(w[1].x),
+            });
         }
     }
     segs.sort_by(|s, t| s.xmin.total_cmp(&t.xmin));
@@ -117,7 +128,13 @@ mod tests {
     #[test]
     fn a_site_on_another_robots_segment_counts() {
         let o = p(9.0, 9.0);
-        assert!(segments_cross(p(0.0, 0.0), p(2.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), o));
+        assert!(segments_cross(
+            p(0.0, 0.0),
+            p(2.0, 0.0),
+            p(1.0, 0.0),
+            p(1.0, 1.0),
+            o
+        ));
     }
 
     #[test]

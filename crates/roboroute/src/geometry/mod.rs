@@ -10,7 +10,11 @@ use crate::model::Point;
 /// Polar angle of `p` around `origin`, counter-clockwise from the +x axis (y up), in `[0, 2 pi)`.
 pub fn polar_angle(origin: Point, p: Point) -> f64 {
     let a = (p.y - origin.y).atan2(p.x - origin.x);
-    if a < 0.0 { a + std::f64::consts::TAU } else { a }
+    if a < 0.0 {
+        a + std::f64::consts::TAU
+    } else {
+        a
+    }
 }
 
 #[cfg(test)]

@@ -65,7 +65,13 @@ impl Network {
             lengths[slot] = l;
             fill[f as usize] += 1;
         }
-        Network { ids, pos, offsets, targets, lengths }
+        Network {
+            ids,
+            pos,
+            offsets,
+            targets,
+            lengths,
+        }
     }
 
     /// Number of nodes.
@@ -96,8 +102,14 @@ impl Network {
     /// The arcs leaving `v`: `(target, length)`.
     #[inline]
     pub fn out(&self, v: u32) -> impl Iterator<Item = (u32, f64)> + '_ {
-        let (a, b) = (self.offsets[v as usize] as usize, self.offsets[v as usize + 1] as usize);
-        self.targets[a..b].iter().copied().zip(self.lengths[a..b].iter().copied())
+        let (a, b) = (
+            self.offsets[v as usize] as usize,
+            self.offsets[v as usize + 1] as usize,
+        );
+        self.targets[a..b]
+            .iter()
+            .copied()
+            .zip(self.lengths[a..b].iter().copied())
     }
 
     /// Every directed arc `(from, to, length)`.
@@ -140,9 +152,24 @@ mod tests {
         let ids = (0..3).map(Id::Num).collect();
         let pos = vec![Point::new(0.0, 0.0); 3];
         let arcs = [
-            Arc { from: 0, to: 1, length: 1.0, status: ArcStatus::TwoWay },
-            Arc { from: 1, to: 2, length: 1.0, status: ArcStatus::OneWay },
-            Arc { from: 2, to: 0, length: 1.0, status: ArcStatus::Closed },
+            Arc {
+                from: 0,
+                to: 1,
+                length: 1.0,
+                status: ArcStatus::TwoWay,
+            },
+            Arc {
+                from: 1,
+                to: 2,
+                length: 1.0,
+                status: ArcStatus::OneWay,
+            },
+            Arc {
+                from: 2,
+                to: 0,
+                length: 1.0,
+                status: ArcStatus::Closed,
+            },
         ];
         let net = Network::new(ids, pos, &arcs);
         assert_eq!(net.arc_count(), 3);

@@ -21,7 +21,10 @@ pub enum Convention {
 #[derive(Clone, Debug)]
 pub enum Distances {
     /// From coordinates, on the fly.
-    Euclidean { pos: Vec<Point>, convention: Convention },
+    Euclidean {
+        pos: Vec<Point>,
+        convention: Convention,
+    },
     /// A flat row-major `n x n` matrix (`n` nodes, depot first).
     Matrix { n: usize, d: Vec<f64> },
 }
@@ -92,8 +95,15 @@ mod tests {
 
     #[test]
     fn rounded_is_tsplib_nint() {
-        let pos = vec![Point::new(0.0, 0.0), Point::new(3.0, 4.0), Point::new(1.0, 1.0)];
-        let d = Distances::Euclidean { pos, convention: Convention::Rounded };
+        let pos = vec![
+            Point::new(0.0, 0.0),
+            Point::new(3.0, 4.0),
+            Point::new(1.0, 1.0),
+        ];
+        let d = Distances::Euclidean {
+            pos,
+            convention: Convention::Rounded,
+        };
         assert_eq!(d.get(0, 1), 5.0);
         assert_eq!(d.get(0, 2), 1.0); // sqrt 2 = 1.414 -> 1
         assert_eq!(d.get(1, 2), 4.0); // sqrt 13 = 3.606 -> 4
@@ -101,7 +111,10 @@ mod tests {
 
     #[test]
     fn subset_of_a_matrix_keeps_asymmetry() {
-        let d = Distances::Matrix { n: 3, d: vec![0., 1., 2., 3., 0., 4., 5., 6., 0.] };
+        let d = Distances::Matrix {
+            n: 3,
+            d: vec![0., 1., 2., 3., 0., 4., 5., 6., 0.],
+        };
         let s = d.subset(&[0, 2]);
         assert_eq!((s.get(0, 1), s.get(1, 0)), (2.0, 5.0));
         assert!(!s.is_symmetric());

@@ -39,7 +39,10 @@ impl std::fmt::Display for LimitBroken {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             LimitBroken::Energy { energy, bound } => {
-                write!(f, "energy {energy:.6} exceeds capacity less reserve {bound:.6}")
+                write!(
+                    f,
+                    "energy {energy:.6} exceeds capacity less reserve {bound:.6}"
+                )
             }
             LimitBroken::Sites { sites, bound } => {
                 write!(f, "{sites} sites exceed max_sites {bound}")
@@ -85,7 +88,10 @@ impl Robot {
     pub fn broken(&self, sites: usize, task: f64, distance: f64) -> Option<LimitBroken> {
         let energy = self.energy(task, distance);
         if !within(energy, self.usable()) {
-            return Some(LimitBroken::Energy { energy, bound: self.usable() });
+            return Some(LimitBroken::Energy {
+                energy,
+                bound: self.usable(),
+            });
         }
         if let Some(bound) = self.max_sites
             && sites > bound
@@ -117,12 +123,18 @@ pub struct Fleet {
 impl Fleet {
     /// Exactly these robots (the paper's `m` robots, possibly different).
     pub fn fixed(robots: Vec<Robot>) -> Self {
-        Fleet { robots, unlimited: false }
+        Fleet {
+            robots,
+            unlimited: false,
+        }
     }
 
     /// As many robots like `robot` as needed (the default for CVRPLIB instances).
     pub fn unlimited(robot: Robot) -> Self {
-        Fleet { robots: vec![robot], unlimited: true }
+        Fleet {
+            robots: vec![robot],
+            unlimited: true,
+        }
     }
 
     /// `Some(m)` for a fixed fleet of `m` robots, `None` for an unlimited one.
@@ -179,7 +191,10 @@ mod tests {
         let mut r = Robot::new(Id::Num(1), 100.0, 2.0);
         assert!(r.fits(3, 60.0, 20.0));
         r.reserve = 1.0;
-        assert!(matches!(r.broken(3, 60.0, 20.0), Some(LimitBroken::Energy { .. })));
+        assert!(matches!(
+            r.broken(3, 60.0, 20.0),
+            Some(LimitBroken::Energy { .. })
+        ));
     }
 
     #[test]
@@ -188,8 +203,14 @@ mod tests {
         r.max_sites = Some(2);
         r.max_distance = Some(10.0);
         assert!(r.fits(2, 0.0, 10.0));
-        assert_eq!(r.broken(3, 0.0, 1.0), Some(LimitBroken::Sites { sites: 3, bound: 2 }));
-        assert!(matches!(r.broken(1, 0.0, 10.1), Some(LimitBroken::Distance { .. })));
+        assert_eq!(
+            r.broken(3, 0.0, 1.0),
+            Some(LimitBroken::Sites { sites: 3, bound: 2 })
+        );
+        assert!(matches!(
+            r.broken(1, 0.0, 10.1),
+            Some(LimitBroken::Distance { .. })
+        ));
     }
 
     #[test]

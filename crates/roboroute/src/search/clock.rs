@@ -31,18 +31,26 @@ impl<'o> Clock<'o> {
         stop: Option<Arc<AtomicBool>>,
         observer: &'o mut dyn FnMut(&Status),
     ) -> Self {
-        Clock { start: Instant::now(), limit, iterations, stop, observer, last: Duration::ZERO, iteration: 0, best: None }
-    }
-
-    /// Time since the start.
-    pub(crate) fn elapsed(&self) -> Duration {
-        self.start.elapsed()
+        Clock {
+            start: Instant::now(),
+            limit,
+            iterations,
+            stop,
+            observer,
+            last: Duration::ZERO,
+            iteration: 0,
+            best: None,
+        }
     }
 
     /// Whether the time is up or a stop was asked for (never true by time under an iteration
     /// limit alone).
     pub(crate) fn out_of_time(&self) -> bool {
-        if self.stop.as_ref().is_some_and(|s| s.load(Ordering::Relaxed)) {
+        if self
+            .stop
+            .as_ref()
+            .is_some_and(|s| s.load(Ordering::Relaxed))
+        {
             return true;
         }
         self.limit.is_some_and(|l| self.start.elapsed() >= l)
@@ -55,9 +63,17 @@ impl<'o> Clock<'o> {
 
     /// Fraction of the budget spent, in `[0, 1]`.
     pub(crate) fn fraction(&self) -> f64 {
-        let by_time = self.limit.map(|l| self.start.elapsed().as_secs_f64() / l.as_secs_f64().max(1e-9));
-        let by_iter = self.iterations.map(|n| self.iteration as f64 / (n.max(1)) as f64);
-        by_time.into_iter().chain(by_iter).fold(0.0f64, f64::max).min(1.0)
+        let by_time = self
+            .limit
+            .map(|l| self.start.elapsed().as_secs_f64() / l.as_secs_f64().max(1e-9));
+        let by_iter = self
+            .iterations
+            .map(|n| self.iteration as f64 / (n.max(1)) as f64);
+        by_time
+            .into_iter()
+            .chain(by_iter)
+            .fold(0.0f64, f64::max)
+            .min(1.0)
     }
 
     /// Tells the observer how things go, at most every 250 ms (or at once with `force`).
@@ -65,7 +81,12 @@ impl<'o> Clock<'o> {
         let now = self.start.elapsed();
         if force || now >= self.last + REPORT_EVERY {
             self.last = now;
-            let s = Status { elapsed: now, iterations: self.iteration, fraction: self.fraction(), best: self.best };
+            let s = Status {
+                elapsed: now,
+                iterations: self.iteration,
+                fraction: self.fraction(),
+                best: self.best,
+            };
             (self.observer)(&s);
         }
     }

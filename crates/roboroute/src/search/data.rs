@@ -19,8 +19,15 @@ const TOLERANCE: f64 = 0.5e-9;
 /// Fixed-point distances.
 #[derive(Clone, Debug)]
 pub(crate) enum Dist {
-    Dense { n: usize, d: Vec<i64> },
-    Coords { pos: Vec<Point>, scale: f64, rounded: bool },
+    Dense {
+        n: usize,
+        d: Vec<i64>,
+    },
+    Coords {
+        pos: Vec<Point>,
+        scale: f64,
+        rounded: bool,
+    },
 }
 
 impl Dist {
@@ -29,7 +36,11 @@ impl Dist {
     pub(crate) fn get(&self, i: usize, j: usize) -> i64 {
         match self {
             Dist::Dense { n, d } => d[i * n + j],
-            Dist::Coords { pos, scale, rounded } => coord_dist(pos[i], pos[j], *scale, *rounded),
+            Dist::Coords {
+                pos,
+                scale,
+                rounded,
+            } => coord_dist(pos[i], pos[j], *scale, *rounded),
         }
     }
 }
@@ -37,7 +48,11 @@ impl Dist {
 #[inline(always)]
 fn coord_dist(a: Point, b: Point, scale: f64, rounded: bool) -> i64 {
     let d = ((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)).sqrt();
-    if rounded { (d + 0.5).floor() as i64 } else { (d * scale).round() as i64 }
+    if rounded {
+        (d + 0.5).floor() as i64
+    } else {
+        (d * scale).round() as i64
+    }
 }
 
 /// The robot behind one route slot, with its limits in the search's units.
@@ -67,7 +82,11 @@ pub(crate) struct Penalty {
 impl Penalty {
     /// The same penalties multiplied by `f`.
     pub(crate) fn times(&self, f: f64) -> Penalty {
-        Penalty { energy: self.energy * f, dist: self.dist * f, sites: self.sites * f }
+        Penalty {
+            energy: self.energy * f,
+            dist: self.dist * f,
+            sites: self.sites * f,
+        }
     }
 }
 
@@ -163,15 +182,30 @@ impl Data {
                     lo = lo.min(p.x.min(p.y));
                     hi = hi.max(p.x.max(p.y));
                 }
-                let scale = if rounded { 1.0 } else { scale_for(2.0 * (hi - lo).max(1.0), false) };
-                let c = Dist::Coords { pos: pos.clone(), scale, rounded };
-                let d = if nodes <= DENSE_MAX { densify(&c, nodes) } else { c };
+                let scale = if rounded {
+                    1.0
+                } else {
+                    scale_for(2.0 * (hi - lo).max(1.0), false)
+                };
+                let c = Dist::Coords {
+                    pos: pos.clone(),
+                    scale,
+                    rounded,
+                };
+                let d = if nodes <= DENSE_MAX {
+                    densify(&c, nodes)
+                } else {
+                    c
+                };
                 (d, scale, true)
             }
             Distances::Matrix { n, d } => {
                 let max = d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
                 let scale = scale_for(max.max(1.0), d.iter().all(|v| v.fract() == 0.0));
-                let m = Dist::Dense { n: *n, d: d.iter().map(|v| (v * scale).round() as i64).collect() };
+                let m = Dist::Dense {
+                    n: *n,
+                    d: d.iter().map(|v| (v * scale).round() as i64).collect(),
+                };
                 (m, scale, inst.dist.is_symmetric())
             }
         };
@@ -187,24 +221,50 @@ impl Data {
                 .collect()
         });
         let near = neighbours(&dist, inst, nodes, k);
-        let big_dist = (1..nodes).map(|i| dist.get(0, i).max(dist.get(i, 0))).max().unwrap_or(1).max(1);
+        let big_dist = (1..nodes)
+            .map(|i| dist.get(0, i).max(dist.get(i, 0)))
+            .max()
+            .unwrap_or(1)
+            .max(1);
         let robots = inst.fleet.listed();
-        let amax = robots.iter().map(|r| r.travel_energy_rate).fold(0.0, f64::max);
-        let uniform = robots.iter().all(|r| r.travel_energy_rate == robots[0].travel_energy_rate);
+        let amax = robots
+            .iter()
+            .map(|r| r.travel_energy_rate)
+            .fold(0.0, f64::max);
+        let uniform = robots
+            .iter()
+            .all(|r| r.travel_energy_rate == robots[0].travel_energy_rate);
         let slot = |robot: usize| {
             let r = inst.fleet.robot(robot).expect("slot within the fleet");
             let u = r.usable();
             Slot {
                 robot,
-                weight: if uniform { 1 } else { 1 + (1000.0 * r.travel_energy_rate / amax).round() as i64 },
+                weight: if uniform {
+                    1
+                } else {
+                    1 + (1000.0 * r.travel_energy_rate / amax).round() as i64
+                },
                 alpha: r.travel_energy_rate / scale,
                 usable: u + TOLERANCE * u.abs().max(1.0),
                 max_sites: r.max_sites.unwrap_or(usize::MAX),
-                max_dist: r.max_distance.map_or(i64::MAX, |m| (m * scale * (1.0 + 1e-12)).floor() as i64),
+                max_dist: r
+                    .max_distance
+                    .map_or(i64::MAX, |m| (m * scale * (1.0 + 1e-12)).floor() as i64),
             }
         };
         let slots = (0..slots).map(slot).collect();
-        Data { nodes, dist, scale, task, near, angle, symmetric, slots, unlimited: inst.fleet.is_unlimited(), big_dist }
+        Data {
+            nodes,
+            dist,
+            scale,
+            task,
+            near,
+            angle,
+            symmetric,
+            slots,
+            unlimited: inst.fleet.is_unlimited(),
+            big_dist,
+        }
     }
 
     /// Distance from node `i` to node `j` in fixed point.
@@ -224,7 +284,11 @@ impl Data {
         let amax = self.slots.iter().map(|s| s.alpha).fold(0.0f64, f64::max);
         let unit = max_task.max(amax * self.big_dist as f64).max(1e-9);
         let b = self.big_dist as f64;
-        Penalty { energy: (b / unit).clamp(0.1, 1e6), dist: 1.0, sites: b.max(1.0) }
+        Penalty {
+            energy: (b / unit).clamp(0.1, 1e6),
+            dist: 1.0,
+            sites: b.max(1.0),
+        }
     }
 }
 
@@ -252,7 +316,11 @@ fn neighbours(dist: &Dist, inst: &Instance, nodes: usize, k: usize) -> Vec<Vec<u
     let mut cand: Vec<(i64, u32)> = Vec::with_capacity(nodes);
     for (i, out) in near.iter_mut().enumerate().skip(1) {
         cand.clear();
-        cand.extend((1..nodes).filter(|&j| j != i).map(|j| (dist.get(i, j).min(dist.get(j, i)), j as u32)));
+        cand.extend(
+            (1..nodes)
+                .filter(|&j| j != i)
+                .map(|j| (dist.get(i, j).min(dist.get(j, i)), j as u32)),
+        );
         cand.select_nth_unstable(k - 1);
         cand.truncate(k);
         cand.sort_unstable();

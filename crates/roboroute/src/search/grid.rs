@@ -8,7 +8,11 @@ use crate::model::{Instance, Point};
 /// The `k` nearest sites (Euclidean) of every site; index 0 (the depot) gets an empty list.
 pub(crate) fn neighbours(inst: &Instance, k: usize) -> Vec<Vec<u32>> {
     let nodes = inst.nodes.len();
-    let pos: Vec<Point> = inst.nodes.iter().map(|n| n.pos.unwrap_or(Point::new(0.0, 0.0))).collect();
+    let pos: Vec<Point> = inst
+        .nodes
+        .iter()
+        .map(|n| n.pos.unwrap_or(Point::new(0.0, 0.0)))
+        .collect();
     let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
     for p in &pos[1..] {
         (x0, y0, x1, y1) = (x0.min(p.x), y0.min(p.y), x1.max(p.x), y1.max(p.y));
@@ -47,7 +51,8 @@ pub(crate) fn neighbours(inst: &Instance, k: usize) -> Vec<Vec<u32>> {
             let (ly, hy) = (cy.saturating_sub(ring), (cy + ring).min(side - 1));
             for gy in ly..=hy {
                 for gx in lx..=hx {
-                    let on_ring = gx + ring == cx || gx == cx + ring || gy + ring == cy || gy == cy + ring;
+                    let on_ring =
+                        gx + ring == cx || gx == cx + ring || gy + ring == cy || gy == cy + ring;
                     if !on_ring {
                         continue;
                     }

@@ -46,7 +46,14 @@ struct Run<'a, 'c, 'o> {
 }
 
 /// Runs the genetic search from the `seeds` (site lists per slot) until the clock says stop.
-pub(crate) fn run(data: &Data, settings: &Settings, seeds: &[Vec<Vec<u32>>], clock: &mut Clock, sink: &mut dyn Sink, seed: u64) {
+pub(crate) fn run(
+    data: &Data,
+    settings: &Settings,
+    seeds: &[Vec<Vec<u32>>],
+    clock: &mut Clock,
+    sink: &mut dyn Sink,
+    seed: u64,
+) {
     let mut r = Run {
         data,
         ls: Ls::new(data, settings.makespan),
@@ -77,8 +84,12 @@ pub(crate) fn run(data: &Data, settings: &Settings, seeds: &[Vec<Vec<u32>>], clo
             ox(&a, &b, &mut r.rng)
         };
         let routes = split(data, &r.pen, &child, data.slots.len());
-        since = if r.educate(&routes, sink) { 0 } else { since + 1 };
-        if r.clock.iteration % PENALTY_EVERY == 0 {
+        since = if r.educate(&routes, sink) {
+            0
+        } else {
+            since + 1
+        };
+        if r.clock.iteration.is_multiple_of(PENALTY_EVERY) {
             r.manage_penalties();
         }
         if since >= RESTART_AFTER {
@@ -155,10 +166,6 @@ impl Run<'_, '_, '_> {
             } else if frac > TARGET_FEASIBLE + 0.05 {
                 *p = (*p * 0.85).max(0.1);
             }
-        }
-        if std::env::var_os("RR_DEBUG").is_some() {
-            let f = self.hist.iter().filter(|h| h[0]).count();
-            eprintln!("it {} pen {:?} feas {} pop {}", self.clock.iteration, self.pen, f, self.pop.len());
         }
         self.hist.clear();
         if pen != self.pen {

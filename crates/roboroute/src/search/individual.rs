@@ -36,7 +36,11 @@ pub(crate) const MAKESPAN_WEIGHT: f64 = 1000.0;
 
 /// Penalised cost of `routes` under `pen`.
 pub(crate) fn evaluate(data: &Data, pen: &Penalty, routes: &[Vec<u32>], makespan: bool) -> Cost {
-    let mut c = Cost { feasible: true, kept: [true; 3], ..Default::default() };
+    let mut c = Cost {
+        feasible: true,
+        kept: [true; 3],
+        ..Default::default()
+    };
     let mut longest = 0.0f64;
     for (k, r) in routes.iter().enumerate() {
         if r.is_empty() {
@@ -97,8 +101,17 @@ impl Indiv {
             .map(|(k, r)| (barycentre_angle(data, r), k))
             .collect();
         order.sort_unstable();
-        let tour = order.iter().flat_map(|&(_, k)| routes[k].iter().copied()).collect();
-        Indiv { routes, tour, cost, succ, pred }
+        let tour = order
+            .iter()
+            .flat_map(|&(_, k)| routes[k].iter().copied())
+            .collect();
+        Indiv {
+            routes,
+            tour,
+            cost,
+            succ,
+            pred,
+        }
     }
 
     /// Re-evaluates the cost under new penalties.

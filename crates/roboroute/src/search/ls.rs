@@ -65,7 +65,8 @@ impl Sector {
         }
     }
     pub(crate) fn overlap(&self, o: &Sector) -> bool {
-        pmod(o.start - self.start) <= pmod(self.end - self.start) || pmod(self.start - o.start) <= pmod(o.end - o.start)
+        pmod(o.start - self.start) <= pmod(self.end - self.start)
+            || pmod(self.start - o.start) <= pmod(o.end - o.start)
     }
 }
 
@@ -109,6 +110,9 @@ pub(crate) struct Ls<'a> {
     /// Cache of `ins` per (route, site), with the move count when computed (empty: no cache).
     pub(crate) cache: Vec<[(i64, u32); 3]>,
     pub(crate) cache_when: Vec<u64>,
+    /// SWAP* scratch: the stops and edge lengths of the route inserted into.
+    pub(crate) pb_stops: Vec<u32>,
+    pub(crate) pb_edges: Vec<i64>,
     /// With `Crossings::Avoid`: moves may not add crossings between routes.
     pub(crate) guard: Option<super::uncross::Guard>,
     /// Applied moves (for tests and benchmarks).
@@ -145,9 +149,19 @@ impl<'a> Ls<'a> {
             swap_star: d.angle.is_some(),
             top: [(0.0, u32::MAX); 3],
             ins: vec![[(0, 0); 3]; n],
-            cache: if r * n <= CACHE_MAX { vec![[(0, 0); 3]; r * n] } else { Vec::new() },
-            cache_when: if r * n <= CACHE_MAX { vec![0; r * n] } else { Vec::new() },
+            cache: if r * n <= CACHE_MAX {
+                vec![[(0, 0); 3]; r * n]
+            } else {
+                Vec::new()
+            },
+            cache_when: if r * n <= CACHE_MAX {
+                vec![0; r * n]
+            } else {
+                Vec::new()
+            },
             guard: None,
+            pb_stops: Vec::with_capacity(n),
+            pb_edges: Vec::with_capacity(n),
             applied: 0,
             evaluated: 0,
         }
@@ -156,7 +170,11 @@ impl<'a> Ls<'a> {
     /// Instance node of LS node `a` (depot nodes are 0).
     #[inline(always)]
     pub(crate) fn site(&self, a: u32) -> usize {
-        if (a as usize) < self.d.nodes { a as usize } else { 0 }
+        if (a as usize) < self.d.nodes {
+            a as usize
+        } else {
+            0
+        }
     }
 
     /// Distance between LS nodes.
@@ -194,7 +212,9 @@ impl<'a> Ls<'a> {
 
     /// Routes as site lists, one per slot.
     pub(crate) fn export(&self) -> Vec<Vec<u32>> {
-        (0..self.routes.len()).map(|k| self.route_sites(k)).collect()
+        (0..self.routes.len())
+            .map(|k| self.route_sites(k))
+            .collect()
     }
 
     /// Sites of route `k` in order.
@@ -224,7 +244,12 @@ impl<'a> Ls<'a> {
         let mut prev = start;
         let (mut dist, mut task, mut rev) = (0i64, 0.0f64, 0i64);
         let mut sector = Sector::default();
-        self.nodes[start as usize] = Node { site: 0, route: k as u32, tested: self.nodes[start as usize].tested, ..Default::default() };
+        self.nodes[start as usize] = Node {
+            site: 0,
+            route: k as u32,
+            tested: self.nodes[start as usize].tested,
+            ..Default::default()
+        };
         for (i, &s) in seq.iter().enumerate() {
             let (a, b) = (self.nodes[prev as usize].site as usize, s as usize);
             dist += self.d.d(a, b);
@@ -241,7 +266,10 @@ impl<'a> Ls<'a> {
             self.nodes[prev as usize].next = s;
             if let Some(ang) = &self.d.angle {
                 if i == 0 {
-                    sector = Sector { start: ang[b], end: ang[b] };
+                    sector = Sector {
+                        start: ang[b],
+                        end: ang[b],
+                    };
                 } else {
                     sector.extend(ang[b]);
                 }
@@ -253,10 +281,24 @@ impl<'a> Ls<'a> {
         rev += self.d.d(0, last) - self.d.d(last, 0);
         self.nodes[prev as usize].next = end;
         let e = &mut self.nodes[end as usize];
-        *e = Node { site: 0, prev, route: k as u32, pos: seq.len() as u32 + 1, cum_dist: dist, cum_task: task, cum_rev: rev, ..Default::default() };
+        *e = Node {
+            site: 0,
+            prev,
+            route: k as u32,
+            pos: seq.len() as u32 + 1,
+            cum_dist: dist,
+            cum_task: task,
+            cum_rev: rev,
+            ..Default::default()
+        };
         if seq.is_empty() {
             self.nodes[start as usize].next = end;
-            self.nodes[end as usize] = Node { prev: start, route: k as u32, pos: 1, ..Default::default() };
+            self.nodes[end as usize] = Node {
+                prev: start,
+                route: k as u32,
+                pos: 1,
+                ..Default::default()
+            };
             dist = 0;
             self.empty_hint = self.empty_hint.min(k);
         }
@@ -303,20 +345,38 @@ impl<'a> Ls<'a> {
     /// values `oa` and `ob` (`b == a` for a move within one route).
     #[inline]
     fn makespan_delta(&self, a: usize, oa: f64, b: usize, ob: f64) -> f64 {
-        let other = self.top.iter().find(|t| t.1 as usize != a && t.1 as usize != b).map_or(0.0, |t| t.0);
+        let other = self
+            .top
+            .iter()
+            .find(|t| t.1 as usize != a && t.1 as usize != b)
+            .map_or(0.0, |t| t.0);
         MAKESPAN_WEIGHT * (other.max(oa).max(ob) - self.top[0].0)
     }
 
     /// Cost change when route `a` becomes (dist, task, sites) `na` and route `b` becomes `nb`.
     #[inline(always)]
-    pub(crate) fn delta2(&self, a: usize, na: (i64, f64, usize), b: usize, nb: (i64, f64, usize)) -> f64 {
+    pub(crate) fn delta2(
+        &self,
+        a: usize,
+        na: (i64, f64, usize),
+        b: usize,
+        nb: (i64, f64, usize),
+    ) -> f64 {
         let (sa, sb) = (&self.d.slots[a], &self.d.slots[b]);
         let ca = sa.cost(&self.pen, na.0, na.1, na.2);
         let cb = sb.cost(&self.pen, nb.0, nb.1, nb.2);
         let mut delta = ca - self.routes[a].pcost + cb - self.routes[b].pcost;
         if self.makespan {
-            let oa = if na.2 == 0 { 0.0 } else { (sa.weight * na.0) as f64 };
-            let ob = if nb.2 == 0 { 0.0 } else { (sb.weight * nb.0) as f64 };
+            let oa = if na.2 == 0 {
+                0.0
+            } else {
+                (sa.weight * na.0) as f64
+            };
+            let ob = if nb.2 == 0 {
+                0.0
+            } else {
+                (sb.weight * nb.0) as f64
+            };
             delta += self.makespan_delta(a, oa, b, ob);
         }
         delta
@@ -328,7 +388,8 @@ impl<'a> Ls<'a> {
         let sa = &self.d.slots[a];
         let mut delta = sa.cost(&self.pen, na.0, na.1, na.2) - self.routes[a].pcost;
         if self.makespan {
-            delta += self.makespan_delta(a, (sa.weight * na.0) as f64, a, (sa.weight * na.0) as f64);
+            delta +=
+                self.makespan_delta(a, (sa.weight * na.0) as f64, a, (sa.weight * na.0) as f64);
         }
         delta
     }
@@ -341,14 +402,22 @@ impl<'a> Ls<'a> {
             return false;
         }
         let w = (self.d.slots[a].weight * dda + self.d.slots[b].weight * ddb) as f64;
-        let pens = if a == b { self.routes[a].penalty } else { self.routes[a].penalty + self.routes[b].penalty };
+        let pens = if a == b {
+            self.routes[a].penalty
+        } else {
+            self.routes[a].penalty + self.routes[b].penalty
+        };
         w - pens > -EPS
     }
 
     /// Total penalised cost of the current routes (with the makespan term).
     pub(crate) fn total(&self) -> f64 {
         let sum: f64 = self.routes.iter().map(|r| r.pcost).sum();
-        if self.makespan { sum + MAKESPAN_WEIGHT * self.top[0].0 } else { sum }
+        if self.makespan {
+            sum + MAKESPAN_WEIGHT * self.top[0].0
+        } else {
+            sum
+        }
     }
 
     /// Rewrites routes `a` (from `ba`) and `b` (from `bb`, when `b != a`) and checks the
@@ -357,7 +426,11 @@ impl<'a> Ls<'a> {
         if self.guard.is_some() && !self.guard_allows(a, b) {
             return false;
         }
-        let before = if cfg!(debug_assertions) { self.total() } else { 0.0 };
+        let before = if cfg!(debug_assertions) {
+            self.total()
+        } else {
+            0.0
+        };
         self.moves += 1;
         self.applied += 1;
         self.improved = true;
@@ -374,7 +447,10 @@ impl<'a> Ls<'a> {
             self.check();
             let after = self.total();
             let tol = 1e-6 * before.abs().max(1.0);
-            debug_assert!((after - before - delta).abs() <= tol, "{what}: delta {delta} but cost went {before} -> {after}");
+            debug_assert!(
+                (after - before - delta).abs() <= tol,
+                "{what}: delta {delta} but cost went {before} -> {after}"
+            );
         }
         let _ = (delta, what);
         true
@@ -429,7 +505,7 @@ impl<'a> Ls<'a> {
             self.improved = false;
             for oi in 0..self.order.len() {
                 ticks += 1;
-                if ticks % 64 == 0 && stop() {
+                if ticks.is_multiple_of(64) && stop() {
                     return;
                 }
                 let u = self.order[oi];
@@ -438,8 +514,12 @@ impl<'a> Ls<'a> {
                 let nl = self.near[u as usize].len();
                 for vi in 0..nl {
                     let v = self.near[u as usize][vi];
-                    let (ru, rv) = (self.nodes[u as usize].route as usize, self.nodes[v as usize].route as usize);
-                    if loop_id == 0 || self.routes[ru].modified.max(self.routes[rv].modified) > last {
+                    let (ru, rv) = (
+                        self.nodes[u as usize].route as usize,
+                        self.nodes[v as usize].route as usize,
+                    );
+                    if loop_id == 0 || self.routes[ru].modified.max(self.routes[rv].modified) > last
+                    {
                         self.evaluated += 1;
                         if self.pair_moves(u, v) {
                             continue;

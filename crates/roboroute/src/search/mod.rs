@@ -28,9 +28,9 @@ mod repair;
 mod rng;
 mod split;
 mod swapstar;
-mod uncross;
 #[cfg(test)]
 mod tests;
+mod uncross;
 
 use crate::model::{Instance, Point};
 use crate::plan::{Plan, Route};
@@ -104,7 +104,12 @@ pub fn default_time_limit(sites: usize) -> Duration {
 /// let plan = search::run(&inst, &params, None, &mut |_| {});
 /// assert!(roboroute::plan::Report::new(&inst, &plan).feasible);
 /// ```
-pub fn run(inst: &Instance, params: &Params, initial: Option<&Plan>, observer: &mut dyn FnMut(&Status)) -> Plan {
+pub fn run(
+    inst: &Instance,
+    params: &Params,
+    initial: Option<&Plan>,
+    observer: &mut dyn FnMut(&Status),
+) -> Plan {
     let n = inst.n_sites();
     if n == 0 {
         return Plan::default();
@@ -131,15 +136,24 @@ pub fn run(inst: &Instance, params: &Params, initial: Option<&Plan>, observer: &
     let mut keep = Keeper::new(inst, &data, avoid, makespan);
     use hgs::Sink;
     keep.offer(&Indiv::new(&data, &pen, sweep, makespan));
-    let settings = hgs::Settings { sizes: Default::default(), makespan };
+    let settings = hgs::Settings {
+        sizes: Default::default(),
+        makespan,
+    };
     if avoid {
         // The genetic search gets 85% of a time limit; the crossing-free finish the rest.
         clock.limit = limit.map(|l| l.mul_f64(AVOID_SEARCH_SHARE));
     }
     hgs::run(&data, &settings, &seeds, &mut clock, &mut keep, params.seed);
     clock.limit = limit;
-    let chosen = if avoid { uncross::finish(inst, &data, &mut keep, &mut clock, makespan, params.seed) } else { keep.best.clone() };
-    let chosen = chosen.or_else(|| keep.best.clone()).or_else(|| keep.any.clone());
+    let chosen = if avoid {
+        uncross::finish(inst, &data, &mut keep, &mut clock, makespan, params.seed)
+    } else {
+        keep.best.clone()
+    };
+    let chosen = chosen
+        .or_else(|| keep.best.clone())
+        .or_else(|| keep.any.clone());
     clock.report(true);
     to_plan(inst, &data, chosen)
 }
@@ -158,11 +172,19 @@ fn polar_tour(inst: &Instance) -> Vec<u32> {
             (crate::geometry::polar_angle(o, p), o.dist(&p), i as u32)
         })
         .collect();
-    a.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)).then(x.2.cmp(&y.2)));
+    a.sort_by(|x, y| {
+        x.0.total_cmp(&y.0)
+            .then(x.1.total_cmp(&y.1))
+            .then(x.2.cmp(&y.2))
+    });
     let mut start = 0;
     let mut widest = -1.0;
     for i in 0..n {
-        let prev = if i == 0 { a[n - 1].0 - std::f64::consts::TAU } else { a[i - 1].0 };
+        let prev = if i == 0 {
+            a[n - 1].0 - std::f64::consts::TAU
+        } else {
+            a[i - 1].0
+        };
         if a[i].0 - prev > widest {
             widest = a[i].0 - prev;
             start = i;
@@ -180,10 +202,17 @@ fn slot_count(inst: &Instance, probe: &data::Data, polar: &[u32]) -> usize {
     }
     let r = &inst.fleet.listed()[0];
     let total: f64 = (1..=n).map(|i| inst.task(i)).sum();
-    let by_energy = if r.usable() > 0.0 { (total / r.usable()).ceil() as usize } else { n };
+    let by_energy = if r.usable() > 0.0 {
+        (total / r.usable()).ceil() as usize
+    } else {
+        n
+    };
     let by_sites = r.max_sites.map_or(1, |m| n.div_ceil(m.max(1)));
     let lb = by_energy.max(by_sites).max(1);
-    let greedy = split::split(probe, &probe.initial_penalty().times(1e6), polar, n).iter().filter(|r| !r.is_empty()).count();
+    let greedy = split::split(probe, &probe.initial_penalty().times(1e6), polar, n)
+        .iter()
+        .filter(|r| !r.is_empty())
+        .count();
     (lb * 13 / 10 + 3).max(greedy + 2).min(n)
 }
 
@@ -209,8 +238,8 @@ fn from_plan(data: &data::Data, plan: &Plan) -> Vec<Vec<u32>> {
             }
         }
     }
-    for s in 1..data.nodes {
-        if !seen[s] {
+    for (s, &served) in seen.iter().enumerate().skip(1) {
+        if !served {
             let (mut best, mut at) = (i64::MAX, (0, 0));
             for (k, r) in routes.iter().enumerate() {
                 for i in 0..=r.len() {
@@ -241,7 +270,13 @@ fn to_plan(inst: &Instance, data: &data::Data, indiv: Option<Indiv>) -> Plan {
         .map(|(k, r)| (data.slots[k].robot, r.iter().map(|&s| s as usize).collect()))
         .collect();
     let unassigned = repair::repair(inst, &mut routes);
-    Plan { routes: routes.into_iter().map(|(robot, sites)| Route { robot, sites }).collect(), unassigned }
+    Plan {
+        routes: routes
+            .into_iter()
+            .map(|(robot, sites)| Route { robot, sites })
+            .collect(),
+        unassigned,
+    }
 }
 
 /// Keeps the best solutions the search produces.
@@ -260,7 +295,15 @@ pub(crate) struct Keeper<'a> {
 
 impl<'a> Keeper<'a> {
     fn new(inst: &'a Instance, data: &'a data::Data, avoid: bool, makespan: bool) -> Self {
-        Keeper { inst, data, best: None, any: None, crossfree: None, avoid, makespan }
+        Keeper {
+            inst,
+            data,
+            best: None,
+            any: None,
+            crossfree: None,
+            avoid,
+            makespan,
+        }
     }
 
     /// Number of crossings between the routes of `routes`.
@@ -273,18 +316,30 @@ impl hgs::Sink for Keeper<'_> {
     fn offer(&mut self, indiv: &Indiv) -> bool {
         let _ = self.makespan;
         if !indiv.cost.feasible {
-            if self.best.is_none() && self.any.as_ref().is_none_or(|a| indiv.cost.penalised < a.cost.penalised) {
+            if self.best.is_none()
+                && self
+                    .any
+                    .as_ref()
+                    .is_none_or(|a| indiv.cost.penalised < a.cost.penalised)
+            {
                 self.any = Some(indiv.clone());
             }
             return false;
         }
         if self.avoid
-            && self.crossfree.as_ref().is_none_or(|c| indiv.cost.objective < c.cost.objective)
+            && self
+                .crossfree
+                .as_ref()
+                .is_none_or(|c| indiv.cost.objective < c.cost.objective)
             && self.crossings(&indiv.routes) == 0
         {
             self.crossfree = Some(indiv.clone());
         }
-        if self.best.as_ref().is_none_or(|b| indiv.cost.objective < b.cost.objective) {
+        if self
+            .best
+            .as_ref()
+            .is_none_or(|b| indiv.cost.objective < b.cost.objective)
+        {
             self.best = Some(indiv.clone());
             return true;
         }
@@ -300,11 +355,64 @@ impl hgs::Sink for Keeper<'_> {
             .filter(|(_, r)| !r.is_empty())
             .map(|(k, r)| {
                 let task: f64 = r.iter().map(|&s| self.data.task[s as usize]).sum();
-                let dist = self.inst.route_distance(&r.iter().map(|&s| s as usize).collect::<Vec<_>>());
+                let dist = self
+                    .inst
+                    .route_distance(&r.iter().map(|&s| s as usize).collect::<Vec<_>>());
                 let alpha = self.data.slots[k].alpha * self.data.scale;
-                if alpha > 0.0 { task + alpha * dist } else { dist }
+                if alpha > 0.0 {
+                    task + alpha * dist
+                } else {
+                    dist
+                }
             })
             .sum();
         Some(energy)
+    }
+}
+
+/// What one local search did (see `LocalSearchBench`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LocalSearchStats {
+    /// Pairs (site, neighbour) whose moves were evaluated.
+    pub evaluated: u64,
+    /// Moves applied.
+    pub applied: u64,
+    /// Total distance at the local optimum (fixed point).
+    pub distance: i64,
+}
+
+/// One local search from a random giant tour, for benchmarks of the search's speed: the
+/// instance's search data are built once by `new`, `run` is what is timed.
+pub struct LocalSearchBench {
+    data: data::Data,
+}
+
+impl LocalSearchBench {
+    /// Prepares `inst` (fixed-point distances, neighbours, route slots).
+    pub fn new(inst: &Instance) -> Self {
+        let probe = data::Data::new(inst, 1, 0);
+        let slots = slot_count(inst, &probe, &polar_tour(inst));
+        LocalSearchBench {
+            data: data::Data::new(inst, slots, GRANULAR),
+        }
+    }
+
+    /// Splits a random giant tour (from `seed`) and runs the local search to a local optimum.
+    pub fn run(&self, seed: u64) -> LocalSearchStats {
+        let d = &self.data;
+        let mut rng = rng::Rng::new(seed);
+        let mut tour: Vec<u32> = (1..d.nodes as u32).collect();
+        rng.shuffle(&mut tour);
+        let pen = d.initial_penalty();
+        let routes = split::split(d, &pen, &tour, d.slots.len());
+        let mut ls = ls::Ls::new(d, false);
+        ls.load(&routes);
+        ls.run(&mut rng, pen, &mut || false);
+        let distance = ls.routes.iter().map(|r| r.dist).sum();
+        LocalSearchStats {
+            evaluated: ls.evaluated,
+            applied: ls.applied,
+            distance,
+        }
     }
 }

@@ -54,7 +54,12 @@ impl Ls<'_> {
         let (ru, rv) = (nu.route as usize, nv.route as usize);
         let (len, rem, ins, tseg) = if kind == 1 {
             let rem = self.dd(pu, x) - self.dd(pu, u) - self.dd(u, x);
-            (1, rem, self.dd(v, u) + self.dd(u, y) - self.dd(v, y), self.t(u))
+            (
+                1,
+                rem,
+                self.dd(v, u) + self.dd(u, y) - self.dd(v, y),
+                self.t(u),
+            )
         } else {
             if self.is_depot(x) || v == x {
                 return false;
@@ -63,7 +68,12 @@ impl Ls<'_> {
             let base = self.dd(pu, nx) - self.dd(pu, u) - self.dd(x, nx);
             if kind == 2 {
                 let ux = self.dd(u, x);
-                (2, base - ux, self.dd(v, u) + ux + self.dd(x, y) - self.dd(v, y), self.t(u) + self.t(x))
+                (
+                    2,
+                    base - ux,
+                    self.dd(v, u) + ux + self.dd(x, y) - self.dd(v, y),
+                    self.t(u) + self.t(x),
+                )
             } else {
                 let ins = self.dd(v, x) + self.dd(x, u) + self.dd(u, y) - self.dd(v, y);
                 (2, base - self.dd(u, x), ins, self.t(u) + self.t(x))
@@ -74,7 +84,12 @@ impl Ls<'_> {
         }
         let (a, b) = (&self.routes[ru], &self.routes[rv]);
         let delta = if ru != rv {
-            self.delta2(ru, (a.dist + rem, a.task - tseg, a.sites - len), rv, (b.dist + ins, b.task + tseg, b.sites + len))
+            self.delta2(
+                ru,
+                (a.dist + rem, a.task - tseg, a.sites - len),
+                rv,
+                (b.dist + ins, b.task + tseg, b.sites + len),
+            )
         } else {
             self.delta1(ru, (a.dist + rem + ins, a.task, a.sites))
         };
@@ -123,7 +138,12 @@ impl Ls<'_> {
         let (a, b) = (&self.routes[ru], &self.routes[rv]);
         let (tu, tv) = (self.t(u), self.t(v));
         let delta = if ru != rv {
-            self.delta2(ru, (a.dist + ddu, a.task - tu + tv, a.sites), rv, (b.dist + ddv, b.task - tv + tu, b.sites))
+            self.delta2(
+                ru,
+                (a.dist + ddu, a.task - tu + tv, a.sites),
+                rv,
+                (b.dist + ddv, b.task - tv + tu, b.sites),
+            )
         } else {
             self.delta1(ru, (a.dist + ddu + ddv, a.task, a.sites))
         };
@@ -164,7 +184,12 @@ impl Ls<'_> {
         let (a, b) = (&self.routes[ru], &self.routes[rv]);
         let (tp, tv) = (self.t(u) + self.t(x), self.t(v));
         let delta = if ru != rv {
-            self.delta2(ru, (a.dist + ddu, a.task - tp + tv, a.sites - 1), rv, (b.dist + ddv, b.task - tv + tp, b.sites + 1))
+            self.delta2(
+                ru,
+                (a.dist + ddu, a.task - tp + tv, a.sites - 1),
+                rv,
+                (b.dist + ddv, b.task - tv + tp, b.sites + 1),
+            )
         } else {
             self.delta1(ru, (a.dist + ddu + ddv, a.task, a.sites))
         };
@@ -224,7 +249,12 @@ impl Ls<'_> {
         let (a, b) = (&self.routes[ru], &self.routes[rv]);
         let (tp, tq) = (self.t(u) + self.t(x), self.t(v) + self.t(y));
         let delta = if ru != rv {
-            self.delta2(ru, (a.dist + ddu, a.task - tp + tq, a.sites), rv, (b.dist + ddv, b.task - tq + tp, b.sites))
+            self.delta2(
+                ru,
+                (a.dist + ddu, a.task - tp + tq, a.sites),
+                rv,
+                (b.dist + ddv, b.task - tq + tp, b.sites),
+            )
         } else {
             self.delta1(ru, (a.dist + ddu + ddv, a.task, a.sites))
         };
@@ -282,7 +312,8 @@ impl Ls<'_> {
         let (a, b) = (&self.routes[ru], &self.routes[rv]);
         let rev_u = self.nodes[a.end as usize].cum_rev;
         let da = nu.cum_dist + self.dd(u, v) + nv.cum_dist + nv.cum_rev;
-        let db = (a.dist - nx.cum_dist) + (rev_u - nx.cum_rev) + self.dd(x, y) + (b.dist - ny.cum_dist);
+        let db =
+            (a.dist - nx.cum_dist) + (rev_u - nx.cum_rev) + self.dd(x, y) + (b.dist - ny.cum_dist);
         let sa = (nu.pos + nv.pos) as usize;
         let sb = a.sites + b.sites - sa;
         let db = if sb == 0 { 0 } else { db };
@@ -321,7 +352,11 @@ impl Ls<'_> {
         let sa = nu.pos as usize + b.sites - nv.pos as usize;
         let sb = nv.pos as usize + a.sites - nu.pos as usize;
         let da = nu.cum_dist + self.dd(u, y) + b.dist - ny.cum_dist;
-        let db = if sb == 0 { 0 } else { nv.cum_dist + self.dd(v, x) + a.dist - nx.cum_dist };
+        let db = if sb == 0 {
+            0
+        } else {
+            nv.cum_dist + self.dd(v, x) + a.dist - nx.cum_dist
+        };
         if self.hopeless(ru, da - a.dist, rv, db - b.dist) {
             return false;
         }

@@ -20,7 +20,12 @@ pub(crate) struct Sizes {
 
 impl Default for Sizes {
     fn default() -> Self {
-        Sizes { mu: 25, lambda: 40, elite: 4, close: 5 }
+        Sizes {
+            mu: 25,
+            lambda: 40,
+            elite: 4,
+            close: 5,
+        }
     }
 }
 
@@ -41,7 +46,11 @@ pub(crate) struct Population {
 
 impl Population {
     pub(crate) fn new(sizes: Sizes) -> Self {
-        Population { sub: [Vec::new(), Vec::new()], next_id: 0, sizes }
+        Population {
+            sub: [Vec::new(), Vec::new()],
+            next_id: 0,
+            sizes,
+        }
     }
 
     /// Number of members in both subpopulations.
@@ -59,7 +68,12 @@ impl Population {
         let s = if indiv.cost.feasible { 0 } else { 1 };
         let id = self.next_id;
         self.next_id += 1;
-        let mut m = Member { indiv, id, close: Vec::new(), fitness: 0.0 };
+        let mut m = Member {
+            indiv,
+            id,
+            close: Vec::new(),
+            fitness: 0.0,
+        };
         for other in self.sub[s].iter_mut() {
             let dist = m.indiv.broken_pairs(&other.indiv);
             insert_sorted(&mut other.close, (dist, id));
@@ -108,13 +122,21 @@ impl Population {
             self.sub[s][0].fitness = 0.0;
             return;
         }
-        let mut rank: Vec<(f64, usize)> = self.sub[s].iter().enumerate().map(|(i, m)| (-self.diversity(m), i)).collect();
+        let mut rank: Vec<(f64, usize)> = self.sub[s]
+            .iter()
+            .enumerate()
+            .map(|(i, m)| (-self.diversity(m), i))
+            .collect();
         rank.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
         let elite = self.sizes.elite as f64;
         for (pos, &(_, i)) in rank.iter().enumerate() {
             let div_rank = pos as f64 / (n - 1) as f64;
             let fit_rank = i as f64 / (n - 1) as f64;
-            self.sub[s][i].fitness = if n <= self.sizes.elite { fit_rank } else { fit_rank + (1.0 - elite / n as f64) * div_rank };
+            self.sub[s][i].fitness = if n <= self.sizes.elite {
+                fit_rank
+            } else {
+                fit_rank + (1.0 - elite / n as f64) * div_rank
+            };
         }
     }
 
@@ -123,7 +145,13 @@ impl Population {
         self.update_fitness(0);
         self.update_fitness(1);
         let n = self.len();
-        let pick = |i: usize| if i < self.sub[0].len() { (0, i) } else { (1, i - self.sub[0].len()) };
+        let pick = |i: usize| {
+            if i < self.sub[0].len() {
+                (0, i)
+            } else {
+                (1, i - self.sub[0].len())
+            }
+        };
         let (a, b) = (pick(rng.below(n)), pick(rng.below(n)));
         let (fa, fb) = (self.sub[a.0][a.1].fitness, self.sub[b.0][b.1].fitness);
         let w = if fa <= fb { a } else { b };
@@ -136,11 +164,6 @@ impl Population {
             m.indiv.reprice(data, pen, makespan);
         }
         self.sub[1].sort_by(|a, b| a.indiv.cost.penalised.total_cmp(&b.indiv.cost.penalised));
-    }
-
-    /// The best feasible members (cheapest first), at most `k`.
-    pub(crate) fn best_feasible(&self, k: usize) -> impl Iterator<Item = &Indiv> {
-        self.sub[0].iter().take(k).map(|m| &m.indiv)
     }
 }
 

@@ -13,11 +13,20 @@ fn gain(inst: &Instance, a: usize, s: usize, b: usize) -> f64 {
 
 /// Whether robot `robot` may drive `sites`.
 fn fits(inst: &Instance, robot: usize, sites: &[usize]) -> bool {
-    inst.fleet.robot(robot).is_some_and(|r| r.fits(sites.len(), inst.route_task(sites), inst.route_distance(sites)))
+    inst.fleet.robot(robot).is_some_and(|r| {
+        r.fits(
+            sites.len(),
+            inst.route_task(sites),
+            inst.route_distance(sites),
+        )
+    })
 }
 
 /// Routes `(robot, sites)` made feasible; returns the sites left out.
-pub(crate) fn repair(inst: &Instance, routes: &mut Vec<(usize, Vec<usize>)>) -> Vec<(usize, Reason)> {
+pub(crate) fn repair(
+    inst: &Instance,
+    routes: &mut Vec<(usize, Vec<usize>)>,
+) -> Vec<(usize, Reason)> {
     let mut out: Vec<usize> = Vec::new();
     for (robot, sites) in routes.iter_mut() {
         let Some(r) = inst.fleet.robot(*robot) else {
@@ -60,7 +69,11 @@ pub(crate) fn repair(inst: &Instance, routes: &mut Vec<(usize, Vec<usize>)>) -> 
         match best {
             Some((_, k, i)) => routes[k].1.insert(i, s),
             None => {
-                let used: Vec<usize> = routes.iter().filter(|r| !r.1.is_empty()).map(|r| r.0).collect();
+                let used: Vec<usize> = routes
+                    .iter()
+                    .filter(|r| !r.1.is_empty())
+                    .map(|r| r.0)
+                    .collect();
                 let free = match inst.fleet.size() {
                     Some(m) => (0..m).find(|k| !used.contains(k)),
                     None => (0..).find(|k| !routes.iter().any(|r| r.0 == *k)),

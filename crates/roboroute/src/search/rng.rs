@@ -20,7 +20,9 @@ impl Rng {
             x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
             x ^ (x >> 31)
         };
-        Rng { s: [next(), next(), next(), next()] }
+        Rng {
+            s: [next(), next(), next(), next()],
+        }
     }
 
     /// The next 64 random bits.
@@ -41,12 +43,6 @@ impl Rng {
     #[inline]
     pub(crate) fn below(&mut self, n: usize) -> usize {
         ((self.next_u64() as u128 * n as u128) >> 64) as usize
-    }
-
-    /// A uniform number in `[0, 1)`.
-    #[inline]
-    pub(crate) fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     }
 
     /// Shuffles `v` in place (Fisher-Yates).
@@ -70,6 +66,5 @@ mod tests {
         }
         assert_ne!(Rng::new(1).next_u64(), Rng::new(2).next_u64());
         assert!((0..1000).all(|_| a.below(13) < 13));
-        assert!((0..1000).all(|_| (0.0..1.0).contains(&a.unit())));
     }
 }

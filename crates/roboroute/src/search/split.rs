@@ -39,7 +39,14 @@ pub(crate) fn split(data: &Data, pen: &Penalty, tour: &[u32], slots: usize) -> V
 /// Candidate routes `tour[i..j]` for `j` beyond `i`, with their penalised cost in slot `s`,
 /// until the route is well over its limits.
 #[inline]
-fn extend(data: &Data, pen: &Penalty, tour: &[u32], i: usize, s: usize, mut f: impl FnMut(usize, f64)) {
+fn extend(
+    data: &Data,
+    pen: &Penalty,
+    tour: &[u32],
+    i: usize,
+    s: usize,
+    mut f: impl FnMut(usize, f64),
+) {
     let slot = &data.slots[s];
     let (mut dist, mut task, mut prev) = (0i64, 0.0f64, 0usize);
     for (j, &node) in tour.iter().enumerate().skip(i) {
@@ -113,7 +120,9 @@ fn layered(data: &Data, pen: &Penalty, tour: &[u32], routes: &mut [Vec<u32>]) {
     }
     // Routes cut at 1.5 times the limits may not reach the end with few slots: fall back to
     // putting the rest on the last route.
-    let best = (1..=m).filter(|&k| pot[k * w + n].is_finite()).min_by(|&a, &b| pot[a * w + n].total_cmp(&pot[b * w + n]));
+    let best = (1..=m)
+        .filter(|&k| pot[k * w + n].is_finite())
+        .min_by(|&a, &b| pot[a * w + n].total_cmp(&pot[b * w + n]));
     let Some(mut k) = best else {
         let per = n.div_ceil(m);
         for (r, chunk) in tour.chunks(per).enumerate() {

@@ -25,10 +25,27 @@ impl Ls<'_> {
         let (ra, rb) = (self.routes[a], self.routes[b]);
         let cached = !self.cache_when.is_empty();
         let sym = self.d.symmetric;
+        // Route b as flat arrays (stops with the depot at both ends, and edge lengths), so that
+        // the inner loop reads memory in order instead of chasing links.
+        let mut stops = std::mem::take(&mut self.pb_stops);
+        let mut edges = std::mem::take(&mut self.pb_edges);
+        stops.clear();
+        edges.clear();
+        stops.push(0u32);
+        let mut p = self.nodes[rb.start as usize].next;
+        while p != rb.end {
+            stops.push(p);
+            p = self.nodes[p as usize].next;
+        }
+        stops.push(0);
+        for w in stops.windows(2) {
+            edges.push(self.d.d(w[0] as usize, w[1] as usize));
+        }
         let mut u = self.nodes[ra.start as usize].next;
         while u != ra.end {
             let nu = self.nodes[u as usize];
-            self.nodes[u as usize].removal = self.dd(nu.prev, nu.next) - self.dd(nu.prev, u) - self.dd(u, nu.next);
+            self.nodes[u as usize].removal =
+                self.dd(nu.prev, nu.next) - self.dd(nu.prev, u) - self.dd(u, nu.next);
             let at = b * self.d.nodes + u as usize;
             if cached && self.cache_when[at] >= rb.modified {
                 self.ins[u as usize] = self.cache[at];
@@ -36,18 +53,22 @@ impl Ls<'_> {
                 continue;
             }
             let mut best = [(i64::MAX, 0u32); 3];
-            let mut p = rb.start;
-            // Row `u` of the matrix (cache-friendly); on symmetric distances d(p, u) is the
-            // previous d(u, q); the edge p-q comes from the cached prefix distances.
-            let mut d_up = self.dd(u, p);
-            while p != rb.end {
-                let q = self.nodes[p as usize].next;
-                let d_uq = self.dd(u, q);
-                let d_pu = if sym { d_up } else { self.dd(p, u) };
-                let c = d_pu + d_uq - (self.nodes[q as usize].cum_dist - self.nodes[p as usize].cum_dist);
+            let su = u as usize;
+            // Row `u` of the matrix; on symmetric distances d(p, u) is the previous d(u, q).
+            let mut d_up = self.d.d(su, 0);
+            for i in 0..edges.len() {
+                let q = stops[i + 1] as usize;
+                let d_uq = self.d.d(su, q);
+                let d_pu = if sym {
+                    d_up
+                } else {
+                    self.d.d(stops[i] as usize, su)
+                };
+                let c = d_pu + d_uq - edges[i];
                 d_up = d_uq;
                 if c < best[2].0 {
-                    best[2] = (c, p);
+                    let node = if i == 0 { rb.start } else { stops[i] };
+                    best[2] = (c, node);
                     if best[2].0 < best[1].0 {
                         best.swap(1, 2);
                         if best[1].0 < best[0].0 {
@@ -55,7 +76,6 @@ impl Ls<'_> {
                         }
                     }
                 }
-                p = q;
             }
             self.ins[u as usize] = best;
             if cached {
@@ -64,6 +84,8 @@ impl Ls<'_> {
             }
             u = nu.next;
         }
+        self.pb_stops = stops;
+        self.pb_edges = edges;
     }
 
     /// Cheapest insertion of `v` (of the other route) into `u`'s route once `u` is removed:
@@ -90,7 +112,13 @@ impl Ls<'_> {
         self.preprocess(a, b);
         self.preprocess(b, a);
         let (ra, rb) = (self.routes[a], self.routes[b]);
-        let mut best = Best { delta: -EPS, u: 0, v: 0, pos_v: 0, pos_u: 0 };
+        let mut best = Best {
+            delta: -EPS,
+            u: 0,
+            v: 0,
+            pos_v: 0,
+            pos_u: 0,
+        };
         let mut u = self.nodes[ra.start as usize].next;
         while u != ra.end {
             let (nu, tu) = (self.nodes[u as usize], self.d.task[u as usize]);
@@ -98,13 +126,29 @@ impl Ls<'_> {
             while v != rb.end {
                 let (nv, tv) = (self.nodes[v as usize], self.d.task[v as usize]);
                 let (ta, tb) = (ra.task - tu + tv, rb.task - tv + tu);
-                let lb = self.delta2(a, (ra.dist + nu.removal, ta, ra.sites), b, (rb.dist + nv.removal, tb, rb.sites));
+                let lb = self.delta2(
+                    a,
+                    (ra.dist + nu.removal, ta, ra.sites),
+                    b,
+                    (rb.dist + nv.removal, tb, rb.sites),
+                );
                 if lb < best.delta {
                     let (cv, pv) = self.insert_without(v, u);
                     let (cu, pu) = self.insert_without(u, v);
-                    let delta = self.delta2(a, (ra.dist + nu.removal + cv, ta, ra.sites), b, (rb.dist + nv.removal + cu, tb, rb.sites));
+                    let delta = self.delta2(
+                        a,
+                        (ra.dist + nu.removal + cv, ta, ra.sites),
+                        b,
+                        (rb.dist + nv.removal + cu, tb, rb.sites),
+                    );
                     if delta < best.delta {
-                        best = Best { delta, u, v, pos_v: pv, pos_u: pu };
+                        best = Best {
+                            delta,
+                            u,
+                            v,
+                            pos_v: pv,
+                            pos_u: pu,
+                        };
                     }
                 }
                 v = nv.next;
@@ -112,9 +156,20 @@ impl Ls<'_> {
             // Relocation of u into b.
             let (c, p) = self.ins[u as usize][0];
             if c != i64::MAX {
-                let delta = self.delta2(a, (ra.dist + nu.removal, ra.task - tu, ra.sites - 1), b, (rb.dist + c, rb.task + tu, rb.sites + 1));
+                let delta = self.delta2(
+                    a,
+                    (ra.dist + nu.removal, ra.task - tu, ra.sites - 1),
+                    b,
+                    (rb.dist + c, rb.task + tu, rb.sites + 1),
+                );
                 if delta < best.delta {
-                    best = Best { delta, u, v: 0, pos_v: 0, pos_u: p };
+                    best = Best {
+                        delta,
+                        u,
+                        v: 0,
+                        pos_v: 0,
+                        pos_u: p,
+                    };
                 }
             }
             u = nu.next;
@@ -125,9 +180,20 @@ impl Ls<'_> {
             let tv = self.d.task[v as usize];
             let (c, p) = self.ins[v as usize][0];
             if c != i64::MAX {
-                let delta = self.delta2(a, (ra.dist + c, ra.task + tv, ra.sites + 1), b, (rb.dist + nv.removal, rb.task - tv, rb.sites - 1));
+                let delta = self.delta2(
+                    a,
+                    (ra.dist + c, ra.task + tv, ra.sites + 1),
+                    b,
+                    (rb.dist + nv.removal, rb.task - tv, rb.sites - 1),
+                );
                 if delta < best.delta {
-                    best = Best { delta, u: 0, v, pos_v: p, pos_u: 0 };
+                    best = Best {
+                        delta,
+                        u: 0,
+                        v,
+                        pos_v: p,
+                        pos_u: 0,
+                    };
                 }
             }
             v = nv.next;

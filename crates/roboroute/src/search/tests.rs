@@ -7,19 +7,49 @@ use super::*;
 use crate::model::{Convention, Distances, Fleet, Id, Node, Robot};
 use proptest::prelude::*;
 
-fn instance(pts: &[(f64, f64, f64)], robots: Vec<Robot>, unlimited: bool, conv: Convention) -> Instance {
+fn instance(
+    pts: &[(f64, f64, f64)],
+    robots: Vec<Robot>,
+    unlimited: bool,
+    conv: Convention,
+) -> Instance {
     let nodes: Vec<Node> = std::iter::once((50.0, 50.0, 0.0))
         .chain(pts.iter().copied())
         .enumerate()
-        .map(|(i, (x, y, t))| Node { id: Id::Num(i as u64), pos: Some(Point::new(x, y)), task_energy: t })
+        .map(|(i, (x, y, t))| Node {
+            id: Id::Num(i as u64),
+            pos: Some(Point::new(x, y)),
+            task_energy: t,
+        })
         .collect();
     let pos = nodes.iter().map(|n| n.pos.unwrap()).collect();
-    let fleet = if unlimited { Fleet::unlimited(robots[0].clone()) } else { Fleet::fixed(robots) };
-    Instance { name: "t".into(), nodes, fleet, dist: Distances::Euclidean { pos, convention: conv }, excluded: vec![], network: None }
+    let fleet = if unlimited {
+        Fleet::unlimited(robots[0].clone())
+    } else {
+        Fleet::fixed(robots)
+    };
+    Instance {
+        name: "t".into(),
+        nodes,
+        fleet,
+        dist: Distances::Euclidean {
+            pos,
+            convention: conv,
+        },
+        excluded: vec![],
+        network: None,
+    }
 }
 
 fn params(seed: u64, iterations: u64, crossings: Crossings, objective: Objective) -> Params {
-    Params { seed, time_limit: None, iterations: Some(iterations), crossings, objective, stop: None }
+    Params {
+        seed,
+        time_limit: None,
+        iterations: Some(iterations),
+        crossings,
+        objective,
+        stop: None,
+    }
 }
 
 /// Every site once, robots valid and distinct, every route within its robot's limits.
@@ -30,12 +60,20 @@ fn assert_valid(inst: &Instance, plan: &Plan) {
         assert!(!r.sites.is_empty());
         let robot = inst.fleet.robot(r.robot).expect("robot of the fleet");
         let (task, dist) = (inst.route_task(&r.sites), inst.route_distance(&r.sites));
-        assert!(robot.fits(r.sites.len(), task, dist), "route {:?} breaks {:?}", r, robot.broken(r.sites.len(), task, dist));
+        assert!(
+            robot.fits(r.sites.len(), task, dist),
+            "route {:?} breaks {:?}",
+            r,
+            robot.broken(r.sites.len(), task, dist)
+        );
         r.sites.iter().for_each(|&s| seen[s] += 1);
         robots.push(r.robot);
     }
     plan.unassigned.iter().for_each(|(s, _)| seen[*s] += 1);
-    assert!(seen[1..].iter().all(|&c| c == 1), "every site exactly once: {seen:?}");
+    assert!(
+        seen[1..].iter().all(|&c| c == 1),
+        "every site exactly once: {seen:?}"
+    );
     robots.sort();
     robots.dedup();
     assert_eq!(robots.len(), plan.routes.len(), "one route per robot");
@@ -45,7 +83,13 @@ fn assert_valid(inst: &Instance, plan: &Plan) {
 }
 
 fn limits() -> impl Strategy<Value = (f64, f64, f64, Option<usize>, Option<f64>)> {
-    (10.0..60.0f64, prop_oneof![Just(0.0), 0.0..0.3f64], prop_oneof![Just(0.0), 0.0..5.0f64], proptest::option::of(2..6usize), proptest::option::of(150.0..400.0f64))
+    (
+        10.0..60.0f64,
+        prop_oneof![Just(0.0), 0.0..0.3f64],
+        prop_oneof![Just(0.0), 0.0..5.0f64],
+        proptest::option::of(2..6usize),
+        proptest::option::of(150.0..400.0f64),
+    )
 }
 
 proptest! {
@@ -90,8 +134,21 @@ proptest! {
 
 #[test]
 fn same_seed_and_iterations_give_the_same_plan() {
-    let pts: Vec<(f64, f64, f64)> = (0..40).map(|i| ((i * 37 % 100) as f64, (i * 61 % 100) as f64, 1.0 + (i % 7) as f64)).collect();
-    let inst = instance(&pts, vec![Robot::new(Id::Num(1), 30.0, 0.0)], true, Convention::Rounded);
+    let pts: Vec<(f64, f64, f64)> = (0..40)
+        .map(|i| {
+            (
+                (i * 37 % 100) as f64,
+                (i * 61 % 100) as f64,
+                1.0 + (i % 7) as f64,
+            )
+        })
+        .collect();
+    let inst = instance(
+        &pts,
+        vec![Robot::new(Id::Num(1), 30.0, 0.0)],
+        true,
+        Convention::Rounded,
+    );
     let p = params(5, 200, Crossings::Allow, Objective::Energy);
     let a = run(&inst, &p, None, &mut |_| {});
     let b = run(&inst, &p, None, &mut |_| {});
@@ -101,8 +158,21 @@ fn same_seed_and_iterations_give_the_same_plan() {
 
 #[test]
 fn local_search_deltas_match_recomputation_and_reach_a_local_optimum() {
-    let pts: Vec<(f64, f64, f64)> = (0..60).map(|i| ((i * 37 % 97) as f64, (i * 53 % 89) as f64, 1.0 + (i % 5) as f64)).collect();
-    let inst = instance(&pts, vec![Robot::new(Id::Num(1), 25.0, 0.0)], true, Convention::Exact);
+    let pts: Vec<(f64, f64, f64)> = (0..60)
+        .map(|i| {
+            (
+                (i * 37 % 97) as f64,
+                (i * 53 % 89) as f64,
+                1.0 + (i % 5) as f64,
+            )
+        })
+        .collect();
+    let inst = instance(
+        &pts,
+        vec![Robot::new(Id::Num(1), 25.0, 0.0)],
+        true,
+        Convention::Exact,
+    );
     let data = data::Data::new(&inst, 20, 10);
     let mut ls = ls::Ls::new(&data, false);
     let mut rng = rng::Rng::new(1);
@@ -116,7 +186,10 @@ fn local_search_deltas_match_recomputation_and_reach_a_local_optimum() {
     assert!(ls.applied > 0 && ls.total() < before);
     let again = ls.applied;
     ls.run(&mut rng, data.initial_penalty(), &mut || false);
-    assert_eq!(ls.applied, again, "a second run from a local optimum applies no move");
+    assert_eq!(
+        ls.applied, again,
+        "a second run from a local optimum applies no move"
+    );
 }
 
 #[test]
@@ -131,11 +204,33 @@ fn asymmetric_distances_keep_deltas_exact() {
             d[i * n + j] = cw.min(3.0 * acw);
         }
     }
-    let nodes = (0..n).map(|i| Node { id: Id::Num(i as u64), pos: None, task_energy: if i == 0 { 0.0 } else { 1.0 } }).collect();
-    let inst = Instance { name: "ring".into(), nodes, fleet: Fleet::unlimited(Robot::new(Id::Num(1), 4.0, 0.0)), dist: Distances::Matrix { n, d }, excluded: vec![], network: None };
-    let plan = run(&inst, &params(1, 100, Crossings::Allow, Objective::Energy), None, &mut |_| {});
+    let nodes = (0..n)
+        .map(|i| Node {
+            id: Id::Num(i as u64),
+            pos: None,
+            task_energy: if i == 0 { 0.0 } else { 1.0 },
+        })
+        .collect();
+    let inst = Instance {
+        name: "ring".into(),
+        nodes,
+        fleet: Fleet::unlimited(Robot::new(Id::Num(1), 4.0, 0.0)),
+        dist: Distances::Matrix { n, d },
+        excluded: vec![],
+        network: None,
+    };
+    let plan = run(
+        &inst,
+        &params(1, 100, Crossings::Allow, Objective::Energy),
+        None,
+        &mut |_| {},
+    );
     assert_valid(&inst, &plan);
-    let total: f64 = plan.routes.iter().map(|r| inst.route_distance(&r.sites)).sum();
+    let total: f64 = plan
+        .routes
+        .iter()
+        .map(|r| inst.route_distance(&r.sites))
+        .sum();
     // Three routes of four sites each, clockwise: 12 + 12 + 12 at best.
     assert_eq!(total, 36.0);
 }
@@ -143,11 +238,28 @@ fn asymmetric_distances_keep_deltas_exact() {
 #[test]
 fn a_fixed_fleet_too_small_leaves_sites_unassigned() {
     let pts: Vec<(f64, f64, f64)> = (0..10).map(|i| (10.0 * i as f64, 20.0, 5.0)).collect();
-    let inst = instance(&pts, vec![Robot::new(Id::Num(1), 20.0, 0.0), Robot::new(Id::Num(2), 10.0, 0.0)], false, Convention::Exact);
-    let plan = run(&inst, &params(1, 50, Crossings::Avoid, Objective::Energy), None, &mut |_| {});
+    let inst = instance(
+        &pts,
+        vec![
+            Robot::new(Id::Num(1), 20.0, 0.0),
+            Robot::new(Id::Num(2), 10.0, 0.0),
+        ],
+        false,
+        Convention::Exact,
+    );
+    let plan = run(
+        &inst,
+        &params(1, 50, Crossings::Avoid, Objective::Energy),
+        None,
+        &mut |_| {},
+    );
     assert_valid(&inst, &plan);
     assert_eq!(plan.unassigned.len(), 4);
-    assert!(plan.unassigned.iter().all(|(_, r)| *r == crate::model::Reason::FleetFull));
+    assert!(
+        plan.unassigned
+            .iter()
+            .all(|(_, r)| *r == crate::model::Reason::FleetFull)
+    );
 }
 
 /// `shared/data/cvrplib`, found by walking up from the crate.
@@ -167,12 +279,27 @@ fn cvrplib() -> Option<std::path::PathBuf> {
 fn golden(name: &str, robots: Option<usize>, iterations: u64) -> f64 {
     let lib = cvrplib().expect("shared/data/cvrplib beside the repository");
     let set = name.split('-').next().unwrap();
-    let o = crate::formats::Overrides { robots, ..Default::default() };
-    let inst = crate::formats::load(&lib.join(set).join("Instances").join(format!("{name}.vrp")), &o).unwrap();
-    let plan = run(&inst, &params(1, iterations, Crossings::Allow, Objective::Energy), None, &mut |_| {});
+    let o = crate::formats::Overrides {
+        robots,
+        ..Default::default()
+    };
+    let inst = crate::formats::load(
+        &lib.join(set).join("Instances").join(format!("{name}.vrp")),
+        &o,
+    )
+    .unwrap();
+    let plan = run(
+        &inst,
+        &params(1, iterations, Crossings::Allow, Objective::Energy),
+        None,
+        &mut |_| {},
+    );
     assert_valid(&inst, &plan);
     assert!(plan.unassigned.is_empty());
-    plan.routes.iter().map(|r| inst.route_distance(&r.sites)).sum()
+    plan.routes
+        .iter()
+        .map(|r| inst.route_distance(&r.sites))
+        .sum()
 }
 
 #[test]

@@ -27,12 +27,21 @@ pub(crate) fn count(inst: &Instance, routes: &[Vec<u32>]) -> usize {
     let lines: Vec<Vec<Point>> = routes
         .iter()
         .filter(|r| !r.is_empty())
-        .map(|r| std::iter::once(0).chain(r.iter().map(|&s| s as usize)).chain([0]).map(pos).collect())
+        .map(|r| {
+            std::iter::once(0)
+                .chain(r.iter().map(|&s| s as usize))
+                .chain([0])
+                .map(pos)
+                .collect()
+        })
         .collect();
     count_crossings(pos(0), &lines)
 }
 
 type Bbox = [f64; 4];
+
+/// A repair: (change of crossings, change of cost, route a, its new sites, route b, its new sites).
+type Candidate = (i64, i64, usize, Vec<u32>, usize, Vec<u32>);
 
 fn overlap(a: &Bbox, b: &Bbox) -> bool {
     a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
@@ -46,7 +55,13 @@ pub(crate) struct Geo {
 
 impl Geo {
     pub(crate) fn new(inst: &Instance) -> Option<Geo> {
-        inst.has_positions().then(|| Geo { pos: inst.nodes.iter().map(|n| n.pos.unwrap_or(Point::new(0.0, 0.0))).collect() })
+        inst.has_positions().then(|| Geo {
+            pos: inst
+                .nodes
+                .iter()
+                .map(|n| n.pos.unwrap_or(Point::new(0.0, 0.0)))
+                .collect(),
+        })
     }
 
     #[inline]
@@ -91,7 +106,12 @@ impl Geo {
             }
             for j in 0..=b.len() {
                 let (r, s) = self.seg(b, j);
-                if r == s || r.x.max(s.x) < sb[0] || r.x.min(s.x) > sb[2] || r.y.max(s.y) < sb[1] || r.y.min(s.y) > sb[3] {
+                if r == s
+                    || r.x.max(s.x) < sb[0]
+                    || r.x.min(s.x) > sb[2]
+                    || r.y.max(s.y) < sb[1]
+                    || r.y.min(s.y) > sb[3]
+                {
                     continue;
                 }
                 n += segments_cross(p, q, r, s, depot) as usize;
@@ -105,7 +125,12 @@ impl Geo {
     fn involving(&self, routes: &[Vec<u32>], a: usize, na: &[u32], b: usize, nb: &[u32]) -> usize {
         let bx = {
             let (x, y) = (self.bbox(na), self.bbox(nb));
-            [x[0].min(y[0]), x[1].min(y[1]), x[2].max(y[2]), x[3].max(y[3])]
+            [
+                x[0].min(y[0]),
+                x[1].min(y[1]),
+                x[2].max(y[2]),
+                x[3].max(y[3]),
+            ]
         };
         let mut n = if a != b { self.pair(na, nb) } else { 0 };
         for (k, r) in routes.iter().enumerate() {
@@ -128,14 +153,21 @@ pub(crate) struct Guard {
 
 impl Guard {
     pub(crate) fn new(geo: Geo) -> Self {
-        Guard { geo, oa: Vec::new(), ob: Vec::new(), other: Vec::new() }
+        Guard {
+            geo,
+            oa: Vec::new(),
+            ob: Vec::new(),
+            other: Vec::new(),
+        }
     }
 }
 
 impl Ls<'_> {
     /// Whether rewriting route `a` as `ba` (and `b` as `bb`) adds no crossing.
     pub(crate) fn guard_allows(&mut self, a: usize, b: usize) -> bool {
-        let Some(mut g) = self.guard.take() else { return true };
+        let Some(mut g) = self.guard.take() else {
+            return true;
+        };
         self.collect(a, &mut g.oa);
         if b != a {
             self.collect(b, &mut g.ob);
@@ -145,8 +177,19 @@ impl Ls<'_> {
         let empty: [u32; 0] = [];
         let nb: &[u32] = if b != a { &self.bb } else { &empty };
         let na: &[u32] = &self.ba;
-        let (mut old, mut new) = if b != a { (g.geo.pair(&g.oa, &g.ob), g.geo.pair(na, nb)) } else { (0, 0) };
-        let union = |x: Bbox, y: Bbox| [x[0].min(y[0]), x[1].min(y[1]), x[2].max(y[2]), x[3].max(y[3])];
+        let (mut old, mut new) = if b != a {
+            (g.geo.pair(&g.oa, &g.ob), g.geo.pair(na, nb))
+        } else {
+            (0, 0)
+        };
+        let union = |x: Bbox, y: Bbox| {
+            [
+                x[0].min(y[0]),
+                x[1].min(y[1]),
+                x[2].max(y[2]),
+                x[3].max(y[3]),
+            ]
+        };
         let bo = union(g.geo.bbox(&g.oa), g.geo.bbox(&g.ob));
         let bn = union(g.geo.bbox(na), g.geo.bbox(nb));
         for k in 0..self.routes.len() {
@@ -213,7 +256,12 @@ fn insert_best(data: &Data, r: &[u32], s: u32) -> Vec<u32> {
 
 /// Greedy removal of crossings from feasible `routes` (one per slot), keeping every limit;
 /// returns the crossings left. Stops early when `stop` says so.
-pub(crate) fn untangle(geo: &Geo, data: &Data, routes: &mut [Vec<u32>], stop: &mut dyn FnMut() -> bool) -> usize {
+pub(crate) fn untangle(
+    geo: &Geo,
+    data: &Data,
+    routes: &mut [Vec<u32>],
+    stop: &mut dyn FnMut() -> bool,
+) -> usize {
     let n = data.sites();
     for _ in 0..4 * n + 10 {
         if stop() {
@@ -244,7 +292,7 @@ pub(crate) fn untangle(geo: &Geo, data: &Data, routes: &mut [Vec<u32>], stop: &m
         if found.is_empty() {
             return 0;
         }
-        let mut best: Option<(i64, i64, usize, Vec<u32>, usize, Vec<u32>)> = None;
+        let mut best: Option<Candidate> = None;
         for &(a, i, b, j) in &found {
             let (ra, rb) = (&routes[a], &routes[b]);
             let old_x = geo.involving(routes, a, ra, b, rb) as i64;
@@ -253,14 +301,23 @@ pub(crate) fn untangle(geo: &Geo, data: &Data, routes: &mut [Vec<u32>], stop: &m
             cands.push(([&ra[..i], &rb[j..]].concat(), [&rb[..j], &ra[i..]].concat()));
             if data.symmetric {
                 let rev = |v: &[u32]| v.iter().rev().copied().collect::<Vec<u32>>();
-                cands.push(([&ra[..i], &rev(&rb[..j])[..]].concat(), [&rev(&ra[i..])[..], &rb[j..]].concat()));
+                cands.push((
+                    [&ra[..i], &rev(&rb[..j])[..]].concat(),
+                    [&rev(&ra[i..])[..], &rb[j..]].concat(),
+                ));
             }
-            for &e in [i.checked_sub(1), (i < ra.len()).then_some(i)].iter().flatten() {
+            for &e in [i.checked_sub(1), (i < ra.len()).then_some(i)]
+                .iter()
+                .flatten()
+            {
                 let s = ra[e];
                 let na: Vec<u32> = ra.iter().copied().filter(|&x| x != s).collect();
                 cands.push((na, insert_best(data, rb, s)));
             }
-            for &e in [j.checked_sub(1), (j < rb.len()).then_some(j)].iter().flatten() {
+            for &e in [j.checked_sub(1), (j < rb.len()).then_some(j)]
+                .iter()
+                .flatten()
+            {
                 let s = rb[e];
                 let nb: Vec<u32> = rb.iter().copied().filter(|&x| x != s).collect();
                 cands.push((insert_best(data, ra, s), nb));
@@ -279,7 +336,9 @@ pub(crate) fn untangle(geo: &Geo, data: &Data, routes: &mut [Vec<u32>], stop: &m
                 }
             }
         }
-        let Some((_, _, a, na, b, nb)) = best else { break };
+        let Some((_, _, a, na, b, nb)) = best else {
+            break;
+        };
         routes[a] = na;
         routes[b] = nb;
     }
@@ -294,11 +353,22 @@ pub(crate) fn untangle(geo: &Geo, data: &Data, routes: &mut [Vec<u32>], stop: &m
 
 /// The solution to return under `Crossings::Avoid`: the cheapest crossing-free one after
 /// untangling and guarded improvement of the best plans found.
-pub(crate) fn finish(inst: &Instance, data: &Data, keep: &mut Keeper, clock: &mut Clock, makespan: bool, seed: u64) -> Option<Indiv> {
+pub(crate) fn finish(
+    inst: &Instance,
+    data: &Data,
+    keep: &mut Keeper,
+    clock: &mut Clock,
+    makespan: bool,
+    seed: u64,
+) -> Option<Indiv> {
     let Some(geo) = Geo::new(inst) else {
         return keep.best.clone();
     };
-    if keep.best.as_ref().is_some_and(|b| count(inst, &b.routes) == 0) {
+    if keep
+        .best
+        .as_ref()
+        .is_some_and(|b| count(inst, &b.routes) == 0)
+    {
         return keep.best.clone();
     }
     let mut cands: Vec<Vec<Vec<u32>>> = Vec::new();
@@ -317,11 +387,12 @@ pub(crate) fn finish(inst: &Instance, data: &Data, keep: &mut Keeper, clock: &mu
         if !improved.cost.feasible {
             improved = Indiv::new(data, &strict, routes, makespan);
         }
-        if std::env::var_os("RR_DEBUG").is_some() {
-            eprintln!("untangle left {left} cost {} feasible {} crossings {}", improved.cost.objective, improved.cost.feasible, count(inst, &improved.routes));
-        }
+        let _ = left;
         if improved.cost.feasible
-            && keep.crossfree.as_ref().is_none_or(|c| improved.cost.objective < c.cost.objective)
+            && keep
+                .crossfree
+                .as_ref()
+                .is_none_or(|c| improved.cost.objective < c.cost.objective)
             && count(inst, &improved.routes) == 0
         {
             keep.crossfree = Some(improved);

@@ -1,0 +1,60 @@
+//! Speed of the improvement search: one local search from a random giant tour to a local
+//! optimum on X-n101-k25 and X-n1001-k43 (granular neighbourhoods, SWAP*), and the rate of
+//! evaluated moves, printed once per instance. Run with `cargo bench -p roboroute --bench search`.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use roboroute::formats::{self, Overrides};
+use roboroute::search::LocalSearchBench;
+use std::path::PathBuf;
+use std::time::Instant;
+
+fn cvrplib() -> Option<PathBuf> {
+    let mut d = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    loop {
+        if d.join("shared/data/cvrplib").is_dir() {
+            return Some(d.join("shared/data/cvrplib"));
+        }
+        if !d.pop() {
+            return None;
+        }
+    }
+}
+
+fn local_search(c: &mut Criterion) {
+    let Some(lib) = cvrplib() else {
+        eprintln!("shared/data/cvrplib not found: nothing to measure");
+        return;
+    };
+    let mut group = c.benchmark_group("local_search");
+    group.sample_size(10);
+    for name in ["X-n101-k25", "X-n1001-k43"] {
+        let inst = formats::load(
+            &lib.join("X/Instances").join(format!("{name}.vrp")),
+            &Overrides::default(),
+        )
+        .expect("instance");
+        let bench = LocalSearchBench::new(&inst);
+        // Moves per second over a few runs, for the record.
+        let t = Instant::now();
+        let mut evaluated = 0;
+        for seed in 0..3 {
+            evaluated += bench.run(seed).evaluated;
+        }
+        let rate = evaluated as f64 / t.elapsed().as_secs_f64();
+        eprintln!(
+            "{name}: {:.2} M neighbour pairs evaluated per second (each pair tries up to 9 moves)",
+            rate / 1e6
+        );
+        let mut seed = 0;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                seed += 1;
+                bench.run(seed)
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, local_search);
+criterion_main!(benches);

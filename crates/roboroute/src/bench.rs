@@ -1,0 +1,220 @@
+//! The logic of `roboroute bench`: every `.vrp` under the given paths is planned with the given
+//! options, and each plan measured against the instance's best-known cost, read from the last
+//! `Cost N` line of the sibling `../Solutions/NAME.sol` (the CVRPLIB layout). The library only
+//! computes rows; the command line prints them.
+
+use crate::error::{Error, Result};
+use crate::formats::{self, Overrides};
+use crate::plan::Report;
+use crate::solve::{self, Options};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// How to plan each instance.
+#[derive(Clone, Debug)]
+pub struct BenchOptions {
+    /// Method, seed, crossings, objective and limits for every instance.
+    pub solve: Options,
+    /// A time limit proportional to the number of sites (overrides `solve.time_limit`).
+    pub time_per_site: Option<f64>,
+    /// Fix the fleet to the `-kN` of the instance's name.
+    pub robots_from_name: bool,
+    /// Capacity, distance convention and limits applied to every instance.
+    pub overrides: Overrides,
+}
+
+/// One instance's result.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row {
+    pub name: String,
+    pub path: PathBuf,
+    pub sites: usize,
+    /// Total distance of the plan.
+    pub cost: f64,
+    pub energy: f64,
+    pub best_known: Option<f64>,
+    /// `100 * (cost - best_known) / best_known`.
+    pub gap: Option<f64>,
+    pub routes: usize,
+    pub crossings: Option<usize>,
+    pub feasible: bool,
+    pub unassigned: usize,
+    pub seconds: f64,
+}
+
+/// Every `.vrp` file under `paths` (files as given, directories searched recursively), sorted.
+pub fn find_instances(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    let mut out = Vec::new();
+    for p in paths {
+        walk(p, &mut out)?;
+    }
+    out.sort();
+    out.dedup();
+    Ok(out)
+}
+
+fn walk(p: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
+    let io = |e| Error::Io {
+        file: p.display().to_string(),
+        source: e,
+    };
+    if p.is_dir() {
+        for e in std::fs::read_dir(p).map_err(io)? {
+            walk(&e.map_err(io)?.path(), out)?;
+        }
+    } else if p.extension().is_some_and(|e| e == "vrp") {
+        out.push(p.to_path_buf());
+    } else if !p.exists() {
+        return Err(io(std::io::Error::new(
+            std::io::ErrorKind::NotFound,
+            "no such file or directory",
+        )));
+    }
+    Ok(())
+}
+
+/// The best-known cost of the instance at `path`: the last `Cost N` line of
+/// `../Solutions/NAME.sol`, or of `NAME.sol` beside it.
+pub fn best_known(path: &Path) -> Option<f64> {
+    let stem = path.file_stem()?.to_str()?;
+    let dir = path.parent()?;
+    let cands = [
+        dir.parent()
+            .map(|d| d.join("Solutions").join(format!("{stem}.sol"))),
+        Some(dir.join(format!("{stem}.sol"))),
+    ];
+    for c in cands.into_iter().flatten() {
+        if let Ok(text) = std::fs::read_to_string(&c) {
+            return text
+                .lines()
+                .rev()
+                .find_map(|l| l.trim().strip_prefix("Cost")?.trim().parse().ok());
+        }
+    }
+    None
+}
+
+/// The `N` of a `-kN` name (`A-n32-k5` gives 5).
+pub fn fleet_from_name(name: &str) -> Option<usize> {
+    name.rsplit("-k")
+        .next()?
+        .split(|c: char| !c.is_ascii_digit())
+        .next()?
+        .parse()
+        .ok()
+}
+
+/// Plans one instance.
+pub fn run_one(
+    path: &Path,
+    opts: &BenchOptions,
+    observer: &mut dyn FnMut(&solve::Status),
+) -> Result<Row> {
+    let name = path
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("")
+        .to_string();
+    let mut o = opts.overrides.clone();
+    if opts.robots_from_name {
+        o.robots = fleet_from_name(&name).or(o.robots);
+    }
+    let inst = formats::load(path, &o)?;
+    let mut so = opts.solve.clone();
+    if let Some(t) = opts.time_per_site {
+        so.time_limit = Some(Duration::from_secs_f64(t * inst.n_sites() as f64));
+    }
+    let start = Instant::now();
+    let plan = solve::solve_observed(&inst, &so, observer)?;
+    let seconds = start.elapsed().as_secs_f64();
+    let r = Report::new(&inst, &plan);
+    let best = best_known(path);
+    Ok(Row {
+        name,
+        path: path.to_path_buf(),
+        sites: inst.n_sites(),
+        cost: r.total_distance,
+        energy: r.total_energy,
+        gap: best.map(|b| 100.0 * (r.total_distance - b) / b),
+        best_known: best,
+        routes: r.routes.len(),
+        crossings: r.crossings,
+        feasible: r.feasible,
+        unassigned: r.unassigned.len(),
+        seconds,
+    })
+}
+
+/// Plans every instance under `paths`, handing each row to `on_row` as it is done.
+pub fn run(
+    paths: &[PathBuf],
+    opts: &BenchOptions,
+    on_row: &mut dyn FnMut(&Row),
+) -> Result<Vec<Row>> {
+    let mut rows = Vec::new();
+    for p in find_instances(paths)? {
+        let row = run_one(&p, opts, &mut |_| {})?;
+        on_row(&row);
+        rows.push(row);
+    }
+    Ok(rows)
+}
+
+/// Mean gap over the rows that have one.
+pub fn mean_gap(rows: &[Row]) -> Option<f64> {
+    let g: Vec<f64> = rows.iter().filter_map(|r| r.gap).collect();
+    (!g.is_empty()).then(|| g.iter().sum::<f64>() / g.len() as f64)
+}
+
+/// The rows as CSV (a header line first).
+pub fn to_csv(rows: &[Row]) -> String {
+    let mut s = String::from(
+        "instance,sites,cost,best_known,gap_percent,routes,crossings,feasible,unassigned,seconds\n",
+    );
+    let opt = |v: Option<f64>, p: usize| v.map_or(String::new(), |v| format!("{v:.p$}"));
+    for r in rows {
+        s += &format!(
+            "{},{},{:.4},{},{},{},{},{},{},{:.3}\n",
+            r.name,
+            r.sites,
+            r.cost,
+            opt(r.best_known, 2),
+            opt(r.gap, 4),
+            r.routes,
+            r.crossings.map_or(String::new(), |c| c.to_string()),
+            r.feasible,
+            r.unassigned,
+            r.seconds
+        );
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fleet_size_comes_from_the_name() {
+        assert_eq!(fleet_from_name("A-n32-k5"), Some(5));
+        assert_eq!(fleet_from_name("X-n101-k25"), Some(25));
+        assert_eq!(fleet_from_name("Leuven1"), None);
+    }
+
+    #[test]
+    fn best_known_is_the_last_cost_line_of_the_sibling_solution() {
+        let dir = std::env::temp_dir().join(format!("rr-bench-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("Instances")).unwrap();
+        std::fs::create_dir_all(dir.join("Solutions")).unwrap();
+        std::fs::write(dir.join("Instances/T-n3-k1.vrp"), "").unwrap();
+        std::fs::write(
+            dir.join("Solutions/T-n3-k1.sol"),
+            "Route #1: 1 2\nCost 10\nCost 7\n",
+        )
+        .unwrap();
+        let found = find_instances(std::slice::from_ref(&dir)).unwrap();
+        assert_eq!(found.len(), 1);
+        assert_eq!(best_known(&found[0]), Some(7.0));
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+}
