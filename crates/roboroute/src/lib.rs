@@ -24,11 +24,16 @@ pub mod check;
 pub mod construct;
 pub mod error;
 pub mod formats;
+pub mod generate;
 pub mod geometry;
 pub mod graph;
 pub mod model;
 pub mod plan;
+pub mod reproduce;
 pub mod search;
 pub mod solve;
 
 pub use error::{Error, Result};
+
+#[cfg(test)]
+mod testdata;
