@@ -8,6 +8,7 @@
 mod args;
 mod check;
 mod demo;
+mod generate;
 mod progress;
 mod solve;
 
@@ -30,6 +31,8 @@ enum Command {
     Check(check::CheckArgs),
     /// Run the seed paper's Eil22 scenarios on the embedded instance and draw them.
     Demo(demo::DemoArgs),
+    /// Write a random mission on a grid map or a warehouse roadmap.
+    Generate(generate::GenerateArgs),
 }
 
 fn main() {
@@ -38,6 +41,7 @@ fn main() {
         Command::Solve(a) => solve::run(a),
         Command::Check(a) => check::run(a),
         Command::Demo(a) => demo::run(a),
+        Command::Generate(a) => generate::run(a),
     };
     match result {
         Ok(code) => std::process::exit(code),

@@ -28,7 +28,7 @@ fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("warehouse-2");
     group.sample_size(10).warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(8));
     group.bench_function("matrix-1000-sites", |b| b.iter(|| distance_matrix(net, &terminals)));
-    let mut search = Search::new(net.len());
+    let mut search = Search::new(net);
     group.bench_function("one-search-radix-heap", |b| b.iter(|| search.run(net, terminals[0], |_| false)));
     group.bench_function("one-search-binary-heap", |b| b.iter(|| dijkstra(net, terminals[0], None)));
     let mut nodes = vec![Node { id: Id::Num(0), pos: Some(net.pos(terminals[0])), task_energy: 0.0 }];

@@ -145,7 +145,7 @@ pub fn map_mission(
                 .ok_or_else(|| Error::Invalid("generate: the map has no free cell".into()))?
         }
     };
-    let mut search = Search::new(net.len());
+    let mut search = Search::new(net);
     search.run(net, depot, |_| false);
     let reachable: Vec<u32> = (0..net.len() as u32).filter(|&v| v != depot && search.dist(v).is_finite()).collect();
     if reachable.len() < s.sites {

@@ -8,7 +8,8 @@
 //! short searches that rebuild a plan's legs cost what they explore, not the network's size.
 //!
 //! Every search from a node settles nodes in the same order whatever its stopping rule, so the
-//! distance a leg's path adds up to is bit for bit the matrix entry.
+//! distance a leg's path adds up to is the matrix entry (bit for bit on a one-way network; on a
+//! symmetric one, where entries are mirrored, to the last bit of the opposite summation).
 //!
 //! ```
 //! use roboroute::graph::{distance_matrix, Arc, ArcStatus, Network, Search};
@@ -21,30 +22,82 @@
 //! let net = Network::new((0..3).map(Id::Num).collect(), pos, &arcs);
 //! let d = distance_matrix(&net, &[0, 2]);
 //! assert_eq!(d, vec![0.0, 3.0, f64::INFINITY, 0.0]);
-//! let mut s = Search::new(net.len());
+//! let mut s = Search::new(&net);
 //! assert_eq!(s.path(&net, 0, 2), Some(vec![0, 1, 2]));
 //! ```
 
 use super::{Network, RadixHeap};
 use rayon::prelude::*;
 
-/// A reusable single-source shortest-path search.
+/// At most this many distinct arc lengths get one FIFO queue each (see [`Search`]).
+const MAX_CLASSES: usize = 4;
+
+/// A queue of `(key, node)` pairs pushed in non-decreasing key order.
+#[derive(Clone, Debug, Default)]
+struct Fifo {
+    items: Vec<(f64, u32)>,
+    head: usize,
+}
+
+/// The queue of nodes to settle.
+#[derive(Clone, Debug)]
+enum Frontier {
+    /// Arbitrary lengths: a radix heap on the bits of the distances.
+    Heap(RadixHeap),
+    /// Few distinct lengths (a grid has two: 1 and sqrt 2): one FIFO queue per length. Nodes
+    /// are settled in non-decreasing distance and rounding is monotone, so a node reached over
+    /// an arc of length `l` gets a key no smaller than the last one in the queue of `l`: every
+    /// queue stays sorted and the smallest key is at one of the fronts (Dijkstra with few
+    /// distinct arc lengths in O(m + n k) for k lengths, no heap at all).
+    Fifos { lengths: Vec<f64>, queues: Vec<Fifo> },
+}
+
+/// A reusable single-source shortest-path search on one network.
+///
+/// Written by hand because it is the hot loop of every distance matrix: buffers are kept
+/// between searches and only the touched nodes reset, and on networks with at most 4 distinct
+/// arc lengths (grid maps) the priority queue is a few FIFO queues instead of a heap
+/// (`benches/maps.rs` measures both).
 #[derive(Clone, Debug)]
 pub struct Search {
     dist: Vec<f64>,
     pred: Vec<u32>,
     touched: Vec<u32>,
-    heap: RadixHeap,
+    frontier: Frontier,
 }
 
 impl Search {
-    /// A search for networks of up to `n` nodes.
-    pub fn new(n: usize) -> Search {
+    /// A search on `net` (or any network with the same nodes and arc lengths).
+    pub fn new(net: &Network) -> Search {
+        let mut lengths: Vec<f64> = Vec::new();
+        for (_, _, l) in net.arcs() {
+            if !lengths.contains(&l) {
+                lengths.push(l);
+                if lengths.len() > MAX_CLASSES {
+                    break;
+                }
+            }
+        }
+        let frontier = if lengths.len() <= MAX_CLASSES {
+            let queues = vec![Fifo::default(); lengths.len()];
+            Frontier::Fifos { lengths, queues }
+        } else {
+            Frontier::Heap(RadixHeap::default())
+        };
+        Search::with(net.len(), frontier)
+    }
+
+    /// A search on `net` that always uses the radix heap (for comparisons).
+    pub fn with_heap(net: &Network) -> Search {
+        Search::with(net.len(), Frontier::Heap(RadixHeap::default()))
+    }
+
+    fn with(n: usize, frontier: Frontier) -> Search {
         Search {
             dist: vec![f64::INFINITY; n],
             pred: vec![u32::MAX; n],
             touched: Vec::new(),
-            heap: RadixHeap::default(),
+            frontier,
         }
     }
 
@@ -54,7 +107,13 @@ impl Search {
             self.pred[v as usize] = u32::MAX;
         }
         self.touched.clear();
-        self.heap.clear();
+        match &mut self.frontier {
+            Frontier::Heap(h) => h.clear(),
+            Frontier::Fifos { queues, .. } => queues.iter_mut().for_each(|q| {
+                q.items.clear();
+                q.head = 0;
+            }),
+        }
     }
 
     /// Runs Dijkstra from `source`, calling `settled(v)` as each node is settled, until it
@@ -64,25 +123,66 @@ impl Search {
         self.reset();
         self.dist[source as usize] = 0.0;
         self.touched.push(source);
-        self.heap.push(0f64.to_bits(), source);
-        while let Some((bits, v)) = self.heap.pop() {
-            let dv = f64::from_bits(bits);
-            if dv > self.dist[v as usize] {
-                continue; // a stale entry: v was reached more cheaply since
-            }
-            if settled(v) {
-                return;
-            }
-            for (w, len) in net.out(v) {
-                let nd = dv + len;
-                let dw = &mut self.dist[w as usize];
-                if nd < *dw {
-                    if *dw == f64::INFINITY {
-                        self.touched.push(w);
+        match &mut self.frontier {
+            Frontier::Heap(heap) => {
+                heap.push(0f64.to_bits(), source);
+                while let Some((bits, v)) = heap.pop() {
+                    let dv = f64::from_bits(bits);
+                    if dv > self.dist[v as usize] {
+                        continue; // a stale entry: v was reached more cheaply since
                     }
-                    *dw = nd;
-                    self.pred[w as usize] = v;
-                    self.heap.push(nd.to_bits(), w);
+                    if settled(v) {
+                        return;
+                    }
+                    for (w, len) in net.out(v) {
+                        let nd = dv + len;
+                        let dw = &mut self.dist[w as usize];
+                        if nd < *dw {
+                            if *dw == f64::INFINITY {
+                                self.touched.push(w);
+                            }
+                            *dw = nd;
+                            self.pred[w as usize] = v;
+                            heap.push(nd.to_bits(), w);
+                        }
+                    }
+                }
+            }
+            Frontier::Fifos { lengths, queues } => {
+                let mut next = Some((0.0, source));
+                while let Some((dv, v)) = next {
+                    if dv <= self.dist[v as usize] {
+                        if settled(v) {
+                            return;
+                        }
+                        for (w, len) in net.out(v) {
+                            let nd = dv + len;
+                            let dw = &mut self.dist[w as usize];
+                            if nd < *dw {
+                                if *dw == f64::INFINITY {
+                                    self.touched.push(w);
+                                }
+                                *dw = nd;
+                                self.pred[w as usize] = v;
+                                let k = lengths.iter().position(|&l| l == len).unwrap_or(0);
+                                queues[k].items.push((nd, w));
+                            }
+                        }
+                    }
+                    // The smallest front (the first queue on ties, so runs repeat exactly).
+                    let mut best: Option<(usize, f64)> = None;
+                    for (k, q) in queues.iter().enumerate() {
+                        if let Some(&(key, _)) = q.items.get(q.head)
+                            && best.is_none_or(|(_, b)| key < b)
+                        {
+                            best = Some((k, key));
+                        }
+                    }
+                    next = best.map(|(k, _)| {
+                        let q = &mut queues[k];
+                        q.head += 1;
+                        q.items[q.head - 1]
+                    });
                 }
             }
         }
@@ -112,39 +212,98 @@ impl Search {
     }
 }
 
+/// Whether every arc has a reverse arc of the same length (grids, two-way roadmaps).
+pub fn is_symmetric(net: &Network) -> bool {
+    net.arcs().all(|(u, v, l)| net.out(v).any(|(w, m)| w == u && m == l))
+}
+
 /// The `t x t` row-major matrix of shortest-path distances between the `terminals` (network
 /// nodes; repeats allowed), `INFINITY` where there is no path.
+///
+/// On a symmetric network (see [`is_symmetric`]) each distance is computed once and mirrored,
+/// so the matrix is exactly symmetric (summing the same arcs in the opposite order could differ
+/// in the last bit); the terminals are then taken from the outside in (by distance from their
+/// centroid), and each search stops once the terminals not yet taken are settled, so that the
+/// searches from the middle explore only the middle.
 pub fn distance_matrix(net: &Network, terminals: &[u32]) -> Vec<f64> {
-    let mut mark = vec![false; net.len()];
-    let mut distinct = 0usize;
-    for &v in terminals {
-        if !std::mem::replace(&mut mark[v as usize], true) {
-            distinct += 1;
+    let t = terminals.len();
+    if !is_symmetric(net) {
+        let mut mark = vec![false; net.len()];
+        let mut distinct = 0usize;
+        for &v in terminals {
+            if !std::mem::replace(&mut mark[v as usize], true) {
+                distinct += 1;
+            }
         }
+        let rows: Vec<Vec<f64>> = terminals
+            .par_iter()
+            .map_init(
+                || Search::new(net),
+                |search, &s| {
+                    let mut left = distinct;
+                    search.run(net, s, |v| {
+                        if mark[v as usize] {
+                            left -= 1;
+                        }
+                        left == 0
+                    });
+                    terminals.iter().map(|&v| search.dist(v)).collect()
+                },
+            )
+            .collect();
+        return rows.concat();
     }
-    let rows: Vec<Vec<f64>> = terminals
-        .par_iter()
+    // Outside in: order[r] is the terminal taken r-th; it needs the terminals after it.
+    let (cx, cy) = terminals.iter().fold((0.0, 0.0), |(x, y), &v| {
+        let p = net.pos(v);
+        (x + p.x / t as f64, y + p.y / t as f64)
+    });
+    let centre = crate::model::Point::new(cx, cy);
+    let mut order: Vec<usize> = (0..t).collect();
+    let away = |i: usize| net.pos(terminals[i]).dist(&centre);
+    order.sort_by(|&a, &b| away(b).total_cmp(&away(a)).then(a.cmp(&b)));
+    // last[v]: the last rank of a terminal on node v; needed by searches of rank < last[v].
+    let mut last = vec![usize::MAX; net.len()];
+    for (r, &i) in order.iter().enumerate() {
+        last[terminals[i] as usize] = r;
+    }
+    let mut lasts: Vec<usize> = last.iter().copied().filter(|&r| r != usize::MAX).collect();
+    lasts.sort_unstable();
+    let parts: Vec<Vec<f64>> = (0..t)
+        .into_par_iter()
         .map_init(
-            || Search::new(net.len()),
-            |search, &s| {
-                let mut left = distinct;
-                search.run(net, s, |v| {
-                    if mark[v as usize] {
-                        left -= 1;
-                    }
-                    left == 0
-                });
-                terminals.iter().map(|&v| search.dist(v)).collect()
+            || Search::new(net),
+            |search, r| {
+                // Distinct nodes still needed: those whose last rank is after r.
+                let mut left = lasts.len() - lasts.partition_point(|&x| x <= r);
+                if left > 0 {
+                    search.run(net, terminals[order[r]], |v| {
+                        let l = last[v as usize];
+                        if l != usize::MAX && l > r {
+                            left -= 1;
+                        }
+                        left == 0
+                    });
+                }
+                order[r + 1..].iter().map(|&j| search.dist(terminals[j])).collect()
             },
         )
         .collect();
-    rows.concat()
+    let mut d = vec![0.0; t * t];
+    for (r, row) in parts.iter().enumerate() {
+        let i = order[r];
+        for (&j, &x) in order[r + 1..].iter().zip(row) {
+            d[i * t + j] = x;
+            d[j * t + i] = x;
+        }
+    }
+    d
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::graph::{Cell, Connectivity, Grid, dijkstra};
+    use crate::graph::{Arc, ArcStatus, Cell, Connectivity, Grid, dijkstra};
 
     /// A 30 x 20 grid with a few walls, and some terminals on it.
     fn maze() -> (Network, Vec<u32>) {
@@ -177,10 +336,10 @@ mod tests {
     }
 
     #[test]
-    fn a_legs_path_adds_up_to_the_matrix_entry_exactly() {
+    fn a_legs_path_adds_up_to_the_matrix_entry() {
         let (net, t) = maze();
         let d = distance_matrix(&net, &t);
-        let mut search = Search::new(net.len());
+        let mut search = Search::new(&net);
         for (i, &s) in t.iter().enumerate() {
             for (j, &v) in t.iter().enumerate() {
                 let path = search.path(&net, s, v).unwrap();
@@ -188,8 +347,49 @@ mod tests {
                 for w in path.windows(2) {
                     length += net.out(w[0]).find(|&(x, _)| x == w[1]).unwrap().1;
                 }
-                assert_eq!(length, d[i * t.len() + j], "{i} -> {j}");
+                assert!((length - d[i * t.len() + j]).abs() < 1e-12, "{i} -> {j}");
                 assert_eq!((path[0], *path.last().unwrap()), (s, v));
+            }
+        }
+    }
+
+    #[test]
+    fn symmetric_networks_give_exactly_symmetric_matrices() {
+        let (net, t) = maze();
+        assert!(is_symmetric(&net));
+        let d = distance_matrix(&net, &t);
+        let n = t.len();
+        for i in 0..n {
+            for j in 0..n {
+                assert_eq!(d[i * n + j], d[j * n + i]);
+            }
+        }
+        // One one-way arc makes the network asymmetric: every row is then searched.
+        let mut arcs: Vec<Arc> = net
+            .arcs()
+            .filter(|&(u, v, _)| u < v)
+            .map(|(from, to, length)| Arc { from, to, length, status: ArcStatus::TwoWay })
+            .collect();
+        arcs[0].status = ArcStatus::OneWay;
+        let pos = (0..net.len() as u32).map(|v| net.pos(v)).collect();
+        let ids = (0..net.len() as u32).map(|v| net.id(v).clone()).collect();
+        let one_way = Network::new(ids, pos, &arcs);
+        assert!(!is_symmetric(&one_way));
+        let e = distance_matrix(&one_way, &t);
+        for k in 0..n * n {
+            assert!((d[k] - e[k]).abs() < 1e-9, "{k}");
+        }
+    }
+
+    #[test]
+    fn the_heap_and_the_queues_agree() {
+        let (net, t) = maze();
+        let (mut a, mut b) = (Search::new(&net), Search::with_heap(&net));
+        for &s in &t {
+            a.run(&net, s, |_| false);
+            b.run(&net, s, |_| false);
+            for v in 0..net.len() as u32 {
+                assert!((a.dist(v) - b.dist(v)).abs() < 1e-9);
             }
         }
     }
@@ -201,6 +401,6 @@ mod tests {
         let g = grid.network(Connectivity::Four);
         let (a, b) = (g.node(0, 0).unwrap(), g.node(2, 0).unwrap());
         assert_eq!(distance_matrix(&g.network, &[a, b])[1], f64::INFINITY);
-        assert_eq!(Search::new(2).path(&g.network, a, b), None);
+        assert_eq!(Search::new(&g.network).path(&g.network, a, b), None);
     }
 }

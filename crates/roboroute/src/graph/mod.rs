@@ -11,6 +11,6 @@ mod radix_heap;
 
 pub use dijkstra::{ShortestPaths, dijkstra};
 pub use grid::{Cell, Connectivity, Grid, GridNetwork, cell_id};
-pub use matrix::{Search, distance_matrix};
+pub use matrix::{Search, distance_matrix, is_symmetric};
 pub use network::{Arc, ArcStatus, Embedding, Network};
 pub use radix_heap::RadixHeap;

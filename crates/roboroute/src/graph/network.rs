@@ -142,7 +142,7 @@ impl Embedding {
     /// to instance node `j`; `None` when there is none. Its arcs add up to the distance matrix's
     /// entry exactly (see [`super::distance_matrix`]).
     pub fn leg(&self, i: usize, j: usize) -> Option<Vec<u32>> {
-        super::Search::new(self.network.len()).path(
+        super::Search::new(&self.network).path(
             &self.network,
             self.node_of[i],
             self.node_of[j],
@@ -153,7 +153,7 @@ impl Embedding {
     /// per consecutive pair, empty where there is none. One search with early exit per leg,
     /// reusing its buffers, so a leg costs what it explores.
     pub fn legs(&self, stops: &[usize]) -> Vec<Vec<u32>> {
-        let mut search = super::Search::new(self.network.len());
+        let mut search = super::Search::new(&self.network);
         stops
             .windows(2)
             .map(|w| {
