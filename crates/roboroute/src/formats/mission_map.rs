@@ -279,4 +279,31 @@ mod tests {
         assert_eq!(path, ["0,0", "1,0", "2,0", "1,0", "0,0"]);
         assert_eq!(v["routes"][1]["path_length"], 8.0);
     }
+
+    /// On a real warehouse map: every leg of a plan runs between its stops' cells and is as long
+    /// as the distance matrix says, so route distances are path lengths.
+    #[test]
+    fn plan_paths_are_as_long_as_the_matrix_distances() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/warehouse-1-50.json");
+        let inst = crate::formats::load(&path, &Overrides::default()).unwrap();
+        assert_eq!((inst.n_sites(), inst.excluded.len()), (50, 0));
+        assert!(inst.dist.is_symmetric());
+        let e = inst.network.as_ref().unwrap();
+        let plan = crate::solve::solve(&inst, &crate::solve::Options::method(crate::solve::Method::Sweep)).unwrap();
+        let report = Report::new(&inst, &plan);
+        assert!(report.feasible);
+        for r in &report.routes {
+            let stops: Vec<usize> = std::iter::once(0).chain(r.sites.iter().copied()).chain([0]).collect();
+            let legs = r.legs.as_ref().unwrap();
+            assert_eq!(legs.len(), stops.len() - 1);
+            for (leg, w) in legs.iter().zip(stops.windows(2)) {
+                assert_eq!((leg[0], *leg.last().unwrap()), (e.node_of[w[0]], e.node_of[w[1]]));
+                let length: f64 = leg
+                    .windows(2)
+                    .map(|p| e.network.out(p[0]).find(|&(t, _)| t == p[1]).unwrap().1)
+                    .sum();
+                assert!((length - inst.d(w[0], w[1])).abs() < 1e-9, "{length} vs {}", inst.d(w[0], w[1]));
+            }
+        }
+    }
 }
