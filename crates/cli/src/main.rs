@@ -6,8 +6,10 @@
 //! wrong); 2 usage error.
 
 mod args;
+mod bench;
 mod check;
 mod demo;
+mod generate;
 mod progress;
 mod serve;
 mod solve;
@@ -31,6 +33,10 @@ enum Command {
     Check(check::CheckArgs),
     /// Run the seed paper's Eil22 scenarios on the embedded instance and draw them.
     Demo(demo::DemoArgs),
+    /// Plan every `.vrp` under the paths and compare with the best-known costs.
+    Bench(bench::BenchArgs),
+    /// Write a random mission on a grid map or a warehouse roadmap.
+    Generate(generate::GenerateArgs),
     /// Serve the planner over HTTP with a web viewer (loopback by default).
     Serve(serve::ServeArgs),
 }
@@ -41,6 +47,8 @@ fn main() {
         Command::Solve(a) => solve::run(a),
         Command::Check(a) => check::run(a),
         Command::Demo(a) => demo::run(a),
+        Command::Bench(a) => bench::run(a),
+        Command::Generate(a) => generate::run(a),
         Command::Serve(a) => serve::run(a),
     };
     match result {

@@ -40,6 +40,8 @@ pub struct Row {
     pub feasible: bool,
     pub unassigned: usize,
     pub seconds: f64,
+    /// Violations the checker finds in the plan (0 for every plan roboroute returns).
+    pub violations: usize,
 }
 
 /// Every `.vrp` file under `paths` (files as given, directories searched recursively), sorted.
@@ -129,6 +131,9 @@ pub fn run_one(
     let seconds = start.elapsed().as_secs_f64();
     let r = Report::new(&inst, &plan);
     let best = best_known(path);
+    let written = crate::formats::plan_json::write(&inst, &r, "bench");
+    let violations = crate::formats::plan_json::read(&written, &name)
+        .map_or(usize::MAX, |sub| crate::check::check(&inst, &sub).violations.len());
     Ok(Row {
         name,
         path: path.to_path_buf(),
@@ -142,6 +147,7 @@ pub fn run_one(
         feasible: r.feasible,
         unassigned: r.unassigned.len(),
         seconds,
+        violations,
     })
 }
 
@@ -169,12 +175,12 @@ pub fn mean_gap(rows: &[Row]) -> Option<f64> {
 /// The rows as CSV (a header line first).
 pub fn to_csv(rows: &[Row]) -> String {
     let mut s = String::from(
-        "instance,sites,cost,best_known,gap_percent,routes,crossings,feasible,unassigned,seconds\n",
+        "instance,sites,cost,best_known,gap_percent,routes,crossings,feasible,unassigned,seconds,violations\n",
     );
     let opt = |v: Option<f64>, p: usize| v.map_or(String::new(), |v| format!("{v:.p$}"));
     for r in rows {
         s += &format!(
-            "{},{},{:.4},{},{},{},{},{},{},{:.3}\n",
+            "{},{},{:.4},{},{},{},{},{},{},{:.3},{}\n",
             r.name,
             r.sites,
             r.cost,
@@ -184,7 +190,8 @@ pub fn to_csv(rows: &[Row]) -> String {
             r.crossings.map_or(String::new(), |c| c.to_string()),
             r.feasible,
             r.unassigned,
-            r.seconds
+            r.seconds,
+            r.violations
         );
     }
     s
