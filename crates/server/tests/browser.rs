@@ -1,0 +1,171 @@
+//! End to end in headless Chromium: the viewer loads an example mission, plans it through the
+//! service, and draws it; the test reads the page's DOM and compares the routes drawn and the
+//! energies shown with the plan the service gives for the same request.
+//!
+//! Needs Debian's `chromium`; ignored by a plain `cargo test`, run by `.ci/browser-test`
+//! (`cargo test -p roboroute-server --test browser -- --ignored`). Chromium is given only the
+//! loopback address of the service, with its background networking switched off.
+
+use serde_json::{Value, json};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// Starts the service on 127.0.0.1 in a thread of its own; returns its base URL.
+fn start_service() -> String {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let addr = "127.0.0.1:0".parse().unwrap();
+        roboroute_server::serve_blocking(addr, Default::default(), |at| tx.send(at).unwrap())
+            .unwrap();
+    });
+    format!("http://{}", rx.recv_timeout(Duration::from_secs(30)).unwrap())
+}
+
+fn chromium() -> String {
+    std::env::var("CHROMIUM").unwrap_or_else(|_| "chromium".into())
+}
+
+/// The DOM of `url` after its scripts ran (virtual time waits for pending fetches).
+fn dump_dom(url: &str) -> String {
+    let profile = std::env::temp_dir().join(format!("roboroute-chromium-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&profile);
+    let mut child = Command::new(chromium())
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--disable-dev-shm-usage",
+            "--virtual-time-budget=20000",
+            &format!("--user-data-dir={}", profile.display()),
+            "--dump-dom",
+            url,
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("chromium runs (apt-get install chromium)");
+    let out = child.stdout.take().unwrap();
+    let reader = std::thread::spawn(move || std::io::read_to_string(out).unwrap_or_default());
+    let t = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if t.elapsed() > Duration::from_secs(90) {
+            child.kill().ok();
+            panic!("chromium did not finish within 90 s");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let _ = std::fs::remove_dir_all(&profile);
+    reader.join().unwrap()
+}
+
+/// The values of attribute `attr` of every element whose opening tag contains `marker`.
+fn attrs(dom: &str, marker: &str, attr: &str) -> Vec<String> {
+    dom.match_indices(marker)
+        .filter_map(|(i, _)| {
+            let start = dom[..i].rfind('<')?;
+            let tag = &dom[start..start + dom[start..].find('>')?];
+            let key = format!("{attr}=\"");
+            let at = tag.find(&key)? + key.len();
+            Some(tag[at..at + tag[at..].find('"')?].to_string())
+        })
+        .collect()
+}
+
+/// The text of every `<td class="CLASS">`.
+fn cells(dom: &str, class: &str) -> Vec<String> {
+    let open = format!("<td class=\"{class}\">");
+    dom.match_indices(&open)
+        .filter_map(|(i, _)| {
+            let rest = &dom[i + open.len()..];
+            Some(rest[..rest.find("</td>")?].to_string())
+        })
+        .collect()
+}
+
+fn unescape(s: &str) -> String {
+    s.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"").replace("&amp;", "&")
+}
+
+/// The page's own rounding of figures (two decimals).
+fn shown(x: f64) -> f64 {
+    (x * 100.0).round() / 100.0
+}
+
+fn plan_reference(base: &str, example: &str, method: &str) -> Value {
+    let agent: ureq::Agent = ureq::Agent::config_builder().http_status_as_error(false).build().into();
+    let mission: Value = {
+        let mut r = agent.get(format!("{base}/examples/{example}")).call().unwrap();
+        serde_json::from_str(&r.body_mut().read_to_string().unwrap()).unwrap()
+    };
+    let options = json!({"method": method, "crossings": "avoid", "objective": "energy", "time_limit": 1, "seed": 1});
+    let body = json!({"mission": mission, "options": options}).to_string();
+    let mut r = agent.post(format!("{base}/plan")).header("content-type", "application/json").send(&body).unwrap();
+    assert_eq!(r.status(), 200);
+    serde_json::from_str(&r.body_mut().read_to_string().unwrap()).unwrap()
+}
+
+fn check_example(example: &str, method: &str) {
+    let base = start_service();
+    let want = plan_reference(&base, example, method);
+    let dom = dump_dom(&format!("{base}/?example={example}&method={method}&time_limit=1&plan=1"));
+    let state = attrs(&dom, "id=\"status\"", "data-state");
+    assert_eq!(state, vec!["done"], "the page did not finish planning:\n{}", &dom[..dom.len().min(3000)]);
+    let routes = want["routes"].as_array().unwrap();
+    assert!(!routes.is_empty());
+    // One polyline per route, one energy row per route, in the plan's order of robots.
+    let drawn = attrs(&dom, "class=\"route\"", "data-robot");
+    let robots: Vec<String> = routes.iter().map(|r| match &r["robot"] {
+        Value::String(s) => s.clone(),
+        v => v.to_string(),
+    }).collect();
+    assert_eq!(drawn, robots, "routes drawn");
+    // The energies the page holds and shows are the plan's.
+    let energies: Vec<f64> = attrs(&dom, "class=\"energy-row\"", "data-energy").iter().map(|e| e.parse().unwrap()).collect();
+    let plan_energies: Vec<f64> = routes.iter().map(|r| r["energy"].as_f64().unwrap()).collect();
+    assert_eq!(energies, plan_energies, "energies held by the page");
+    let text: Vec<f64> = cells(&dom, "energy").iter().map(|e| e.parse().unwrap()).collect();
+    assert_eq!(text, plan_energies.iter().map(|&e| shown(e)).collect::<Vec<_>>(), "energies shown");
+    let caps: Vec<f64> = cells(&dom, "capacity").iter().map(|e| e.parse().unwrap()).collect();
+    assert_eq!(caps, routes.iter().map(|r| shown(r["capacity"].as_f64().unwrap())).collect::<Vec<_>>());
+    // The crossings shown and the plan JSON offered are the service's.
+    let crossings = dom.split("id=\"crossings\">").nth(1).and_then(|s| s.split('<').next()).unwrap();
+    assert_eq!(crossings, want["crossings"].to_string());
+    let pre = dom.split("id=\"plan-json\">").nth(1).and_then(|s| s.split("</pre>").next()).unwrap();
+    let shown_plan: Value = serde_json::from_str(&unescape(pre)).unwrap();
+    assert_eq!(numbers_as_f64(shown_plan), numbers_as_f64(want.clone()), "plan JSON shown");
+    let sites = attrs(&dom, "class=\"site", "data-site").len();
+    assert_eq!(sites, want_sites(&base, example));
+}
+
+/// `v` with every number as an f64 (the page's JSON writes 1400 where the service wrote 1400.0).
+fn numbers_as_f64(v: Value) -> Value {
+    match v {
+        Value::Number(n) => json!(n.as_f64()),
+        Value::Array(a) => Value::Array(a.into_iter().map(numbers_as_f64).collect()),
+        Value::Object(m) => Value::Object(m.into_iter().map(|(k, x)| (k, numbers_as_f64(x))).collect()),
+        x => x,
+    }
+}
+
+fn want_sites(base: &str, example: &str) -> usize {
+    let mut r = ureq::get(format!("{base}/examples/{example}")).call().unwrap();
+    let m: Value = serde_json::from_str(&r.body_mut().read_to_string().unwrap()).unwrap();
+    m["sites"].as_array().unwrap().len()
+}
+
+#[test]
+#[ignore = "needs chromium; run by .ci/browser-test"]
+fn viewer_plans_the_plane_example() {
+    check_example("inspection-plane.json", "paper");
+}
+
+#[test]
+#[ignore = "needs chromium; run by .ci/browser-test"]
+fn viewer_plans_the_network_example() {
+    check_example("network-aisles.json", "sweep");
+}
