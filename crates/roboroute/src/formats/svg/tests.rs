@@ -5,6 +5,7 @@ use super::*;
 use crate::formats::load_text;
 use crate::model::Reason;
 use crate::plan::Plan;
+use std::collections::HashSet;
 
 /// A small well-formedness check of XML: tags nest and match, attributes are quoted, entities
 /// are the predefined ones or numeric, nothing stray outside the root. Returns the element
@@ -166,15 +167,21 @@ fn legend_shows_each_energy_capacity_and_the_tightest_limit() {
     let (inst, report) = five();
     let svg = render(&inst, &report, "five").unwrap();
     for r in &report.routes {
-        let cell = format!("{} / {}", num(r.energy, 1), num(r.robot.capacity, 1));
+        let cell = format!(
+            "{} / {}",
+            legend::compact(r.energy),
+            legend::compact(r.robot.capacity)
+        );
         assert!(svg.contains(&cell), "{cell} missing");
     }
     // r1 has 2 sites of max_sites 2 at 500 + 10 * 16 = 660 of 1000 energy: sites bind.
     assert!(svg.contains(">660 / 1000<"));
     assert!(svg.contains(">sites 2/2<"));
-    // r2: 25 + 10 * 17 = 195 of 800: energy, no limit shown.
+    // r2: 25 + 10 * 18 = 205 of 800: energy, no limit shown.
     assert_eq!(count(&svg, ">sites "), 1);
-    assert!(svg.contains("1 unassigned sites"));
+    // The totals row.
+    assert!(svg.contains(">865 / 1800<"));
+    assert!(svg.contains("1 unassigned site, hollow grey"));
     assert!(svg.contains("&lt;e&gt;: every robot is full"));
     assert!(svg.contains("crossings 0"));
 }
@@ -279,4 +286,35 @@ fn many_routes_get_distinct_styles_and_large_plans_drop_labels() {
     assert_eq!(count(&svg, "<polyline class=\"route\""), 40);
     assert_eq!(count(&svg, "<circle class=\"site"), 400);
     assert!(!svg.contains("class=\"labels\""));
+}
+
+#[test]
+fn huge_capacities_are_written_compactly() {
+    assert_eq!(legend::compact(1e9), "1e9");
+    assert_eq!(legend::compact(1.25e9), "1.25e9");
+    assert_eq!(legend::compact(25382.088), "25382.1");
+    assert_eq!(legend::compact(7000.0), "7000");
+}
+
+#[test]
+fn an_empty_plan_and_a_single_point_still_draw() {
+    let (inst, _) = five();
+    let plan = Plan {
+        unassigned: (1..=5).map(|i| (i, Reason::FleetFull)).collect(),
+        ..Default::default()
+    };
+    let report = Report::new(&inst, &plan);
+    let svg = render(&inst, &report, "nothing planned").unwrap();
+    well_formed(&svg).unwrap();
+    assert_eq!(count(&svg, "<polyline"), 0);
+    assert_eq!(count(&svg, "<circle class=\"site unassigned\""), 5);
+    assert!(svg.contains("5 unassigned sites, hollow grey"));
+
+    let text = r#"{"depot": {"id": 0, "x": 1, "y": 1}, "sites": [{"id": 1, "x": 1, "y": 1, "task_energy": 2}],
+      "robots": [{"capacity": 10}]}"#;
+    let inst = load_text(text, "point.json", None, &Default::default()).unwrap();
+    let report = Report::new(&inst, &Plan::from_routes(vec![vec![1]]));
+    let svg = render(&inst, &report, "point").unwrap();
+    well_formed(&svg).unwrap();
+    assert!(!svg.contains("NaN") && !svg.contains("inf"), "{svg}");
 }
