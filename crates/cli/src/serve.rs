@@ -24,7 +24,11 @@ pub struct ServeArgs {
     #[arg(long = "time-limit", value_name = "SECONDS", default_value_t = 2.0)]
     pub time_limit: f64,
     /// Cap on the time_limit a request may ask for.
-    #[arg(long = "max-time-limit", value_name = "SECONDS", default_value_t = 60.0)]
+    #[arg(
+        long = "max-time-limit",
+        value_name = "SECONDS",
+        default_value_t = 60.0
+    )]
     pub max_time_limit: f64,
     /// Solves that run at once (default: the number of cores).
     #[arg(long, value_name = "N")]
@@ -32,13 +36,19 @@ pub struct ServeArgs {
     /// Requests that may wait for a solver; more are answered 503.
     #[arg(long, value_name = "N", default_value_t = 64)]
     pub queue: usize,
+    /// Folder of the MovingAI map files that missions may name by file name (none: no maps).
+    #[arg(long = "maps", value_name = "DIR")]
+    pub maps: Option<std::path::PathBuf>,
     /// Longest wait for a solver before a request is answered 503.
     #[arg(long = "queue-wait", value_name = "SECONDS", default_value_t = 10.0)]
     pub queue_wait: f64,
 }
 
 fn seconds(what: &str, s: f64) -> Result<Duration> {
-    anyhow::ensure!(s.is_finite() && s >= 0.0, "{what} must be a number of seconds >= 0");
+    anyhow::ensure!(
+        s.is_finite() && s >= 0.0,
+        "{what} must be a number of seconds >= 0"
+    );
     Ok(Duration::from_secs_f64(s))
 }
 
@@ -56,14 +66,21 @@ impl ServeArgs {
             max_solves: self.solvers.unwrap_or(d.max_solves),
             max_waiting: self.queue,
             queue_wait: seconds("--queue-wait", self.queue_wait)?,
+            map_dir: self.maps.clone(),
         })
     }
 }
 
 pub fn run(a: &ServeArgs) -> Result<i32> {
     let limits = a.limits()?;
+    if let Some(d) = &a.maps {
+        anyhow::ensure!(d.is_dir(), "--maps {}: not a folder", d.display());
+    }
     if !a.addr.ip().is_loopback() {
-        eprintln!("warning: listening on {} beyond loopback; the service has no authentication", a.addr);
+        eprintln!(
+            "warning: listening on {} beyond loopback; the service has no authentication",
+            a.addr
+        );
     }
     roboroute_server::serve_blocking(a.addr, limits, |at| {
         eprintln!("roboroute serve: viewer at http://{at}/ ; POST /plan, /check, /vroom ; GET /health ; Ctrl-C stops");

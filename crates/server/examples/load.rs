@@ -1,10 +1,11 @@
 //! Load test of the planning service, on loopback only: starts the service in this process on
 //! 127.0.0.1 (or targets `--url http://127.0.0.1:PORT` of a running `roboroute serve`), runs N
 //! client threads for T seconds (and at most `--max-requests` requests in all), each posting an
-//! example mission to `/plan` again and again, and reports requests served, refusals (503),
-//! errors, latency percentiles, the resident memory over time, and the service's own counters.
-//! It fails (exit 1) when a request got no answer, an answer was an error other than 503, or the
-//! service's count of finished solves disagrees with the answers.
+//! example mission to `/plan` again and again, and reports requests served, refusals (503; a
+//! refused client waits the 1 s of Retry-After), errors, latency percentiles of the plans, the
+//! resident memory over time and the service's own counters. It fails (exit 1) when a request got
+//! no answer, an answer was an error other than 503, or the service's count of finished solves
+//! disagrees with the answers.
 //!
 //! ```text
 //! cargo run --release -p roboroute-server --example load -- --clients 8 --seconds 20
@@ -53,9 +54,15 @@ fn parse_args() -> Result<Args, String> {
         }
     }
     if let Some(u) = &a.url {
-        let host = u.trim_start_matches("http://").split(['/', ':']).next().unwrap_or("");
+        let host = u
+            .trim_start_matches("http://")
+            .split(['/', ':'])
+            .next()
+            .unwrap_or("");
         if !(host == "localhost" || host == "[::1]" || host.starts_with("127.")) {
-            return Err(format!("--url {u}: only loopback addresses may be load-tested"));
+            return Err(format!(
+                "--url {u}: only loopback addresses may be load-tested"
+            ));
         }
     }
     if !(a.seconds > 0.0 && a.seconds <= 600.0) || a.clients == 0 || a.clients > 256 {
@@ -124,11 +131,17 @@ fn main() {
         .build()
         .into();
     let health = |agent: &ureq::Agent| -> serde_json::Value {
-        let mut r = agent.get(format!("{base}/health")).call().expect("GET /health");
+        let mut r = agent
+            .get(format!("{base}/health"))
+            .call()
+            .expect("GET /health");
         serde_json::from_str(&r.body_mut().read_to_string().unwrap()).unwrap()
     };
     let before = health(&agent)["solvers"].clone();
-    let url = format!("{base}/plan?method={}&time_limit={}", a.method, a.time_limit);
+    let url = format!(
+        "{base}/plan?method={}&time_limit={}",
+        a.method, a.time_limit
+    );
     let tally = Arc::new(Tally::default());
     let deadline = Instant::now() + Duration::from_secs_f64(a.seconds);
     let rss: Arc<Mutex<Vec<(f64, u64)>>> = Arc::new(Mutex::new(vec![(0.0, rss_kib())]));
@@ -138,7 +151,9 @@ fn main() {
         std::thread::spawn(move || {
             while Instant::now() < deadline {
                 std::thread::sleep(Duration::from_millis(500));
-                rss.lock().unwrap().push((started.elapsed().as_secs_f64(), rss_kib()));
+                rss.lock()
+                    .unwrap()
+                    .push((started.elapsed().as_secs_f64(), rss_kib()));
             }
         })
     };
@@ -166,7 +181,9 @@ fn main() {
                             tally.latencies.lock().unwrap().push(took);
                         }
                         Ok((503, _)) => {
+                            // As a well-behaved client does: wait for the Retry-After second.
                             tally.refused.fetch_add(1, Ordering::SeqCst);
+                            std::thread::sleep(Duration::from_secs(1));
                         }
                         other => {
                             tally.errors.fetch_add(1, Ordering::SeqCst);
@@ -194,12 +211,20 @@ fn main() {
     let answered = ok + refused + errors;
     let mut lat = tally.latencies.lock().unwrap().clone();
     lat.sort();
-    let finished = after["finished"].as_u64().unwrap_or(0) - before["finished"].as_u64().unwrap_or(0);
+    let finished =
+        after["finished"].as_u64().unwrap_or(0) - before["finished"].as_u64().unwrap_or(0);
     let rss = rss.lock().unwrap().clone();
     let half = &rss[rss.len() / 2..];
-    let (lo, hi) = half.iter().fold((u64::MAX, 0), |(lo, hi), &(_, r)| (lo.min(r), hi.max(r)));
-    println!("load: {} clients for {:.1} s against {url}", a.clients, wall);
-    println!("requests: {answered} answered of {sent} sent; {ok} planned (200), {refused} refused (503), {errors} errors");
+    let (lo, hi) = half
+        .iter()
+        .fold((u64::MAX, 0), |(lo, hi), &(_, r)| (lo.min(r), hi.max(r)));
+    println!(
+        "load: {} clients for {:.1} s against {url}",
+        a.clients, wall
+    );
+    println!(
+        "requests: {answered} answered of {sent} sent; {ok} planned (200), {refused} refused (503), {errors} errors"
+    );
     println!("throughput: {:.1} plans/s", ok as f64 / wall);
     println!(
         "latency ms: p50 {:.1}, p95 {:.1}, p99 {:.1}, max {:.1}",

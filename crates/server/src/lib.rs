@@ -59,11 +59,14 @@ pub struct Limits {
     pub max_waiting: usize,
     /// How long a request waits for a solver before it is refused with 503.
     pub queue_wait: Duration,
+    /// The folder of the map files that missions may name (by bare file name, `map.file`); with
+    /// none, missions on maps are refused. No other file is ever read for a request.
+    pub map_dir: Option<std::path::PathBuf>,
 }
 
 impl Default for Limits {
     /// 4 MiB bodies, 2000 sites, 50 000 network nodes, 2 s default and 60 s longest search, as
-    /// many solves as cores, 64 waiting for at most 10 s.
+    /// many solves as cores, 64 waiting for at most 10 s, no map files.
     fn default() -> Self {
         Limits {
             max_body: 4 << 20,
@@ -74,6 +77,7 @@ impl Default for Limits {
             max_solves: std::thread::available_parallelism().map_or(2, |n| n.get()),
             max_waiting: 64,
             queue_wait: Duration::from_secs(10),
+            map_dir: None,
         }
     }
 }

@@ -97,9 +97,7 @@ impl PlanOptions {
                 Err(_) => serde_json::Value::String(v),
             };
             if map.insert(k.clone(), value).is_some() {
-                return Err(ApiError::bad(format!(
-                    "query parameter `{k}`: given twice"
-                )));
+                return Err(ApiError::bad(format!("query parameter `{k}`: given twice")));
             }
         }
         from_value(serde_json::Value::Object(map), "query")

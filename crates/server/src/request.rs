@@ -209,8 +209,8 @@ mod tests {
         assert!(e.message.contains("optons"), "{}", e.message);
         let e = PlanRequest::parse("{\"mission\": 3}", &l).unwrap_err();
         assert!(e.message.starts_with("mission:"), "{}", e.message);
-        let e = PlanRequest::parse("{\"mission\": {}, \"options\": {\"seed\": -1}}", &l)
-            .unwrap_err();
+        let e =
+            PlanRequest::parse("{\"mission\": {}, \"options\": {\"seed\": -1}}", &l).unwrap_err();
         assert!(e.message.starts_with("options.seed:"), "{}", e.message);
         let e = PlanRequest::parse("{\"sites\": 3", &l).unwrap_err();
         assert_eq!(e.status, 400);
@@ -225,6 +225,9 @@ mod tests {
             ..Limits::default()
         };
         let e = PlanRequest::parse("{\"sites\": [{}, {}]}", &l).unwrap_err();
-        assert_eq!((e.status.as_u16(), e.message.starts_with("sites:")), (422, true));
+        assert_eq!(
+            (e.status.as_u16(), e.message.starts_with("sites:")),
+            (422, true)
+        );
     }
 }

@@ -63,14 +63,48 @@ async fn health(State(s): Shared) -> Response {
             "max_solves": s.limits.max_solves,
             "max_waiting": s.limits.max_waiting,
             "queue_wait": s.limits.queue_wait.as_secs_f64(),
+            "maps": s.limits.map_dir.is_some(),
         },
     });
     json_response(body.to_string())
 }
 
+/// Refuses a mission whose `map.file` is not a bare file name of the service's map folder, so
+/// that a request can never make the service read any other file.
+fn check_map(text: &str, s: &Service) -> Result<(), ApiError> {
+    if !text.trim_start().starts_with('{') {
+        return Ok(());
+    }
+    let Ok(v) = serde_json::from_str::<serde_json::Value>(text) else {
+        return Ok(()); // the library names the syntax error
+    };
+    let Some(file) = v.get("map").and_then(|m| m.get("file")) else {
+        return Ok(());
+    };
+    let Some(dir) = &s.limits.map_dir else {
+        return Err(ApiError::unprocessable(
+            "map.file: this service serves no map files (start it with --maps DIR)",
+        ));
+    };
+    let name = file.as_str().unwrap_or("");
+    let bare = !name.is_empty()
+        && !name.starts_with('.')
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '-' | '_'));
+    if !bare || !dir.join(name).is_file() {
+        return Err(ApiError::bad(format!(
+            "map.file: `{name}` is not one of this service's map files (a bare file name of its map folder)"
+        )));
+    }
+    Ok(())
+}
+
 /// Loads a mission's text and holds it to the site and node limits.
 pub fn load(text: &str, s: &Service) -> Result<Instance, ApiError> {
-    let inst = formats::load_text(text, "mission", None, &Overrides::default())
+    check_map(text, s)?;
+    let dir = s.limits.map_dir.as_deref();
+    let inst = formats::load_text(text, "mission", dir, &Overrides::default())
         .map_err(ApiError::from_library)?;
     let sites = inst.n_sites() + inst.excluded.len();
     if sites > s.limits.max_sites {
@@ -104,7 +138,10 @@ async fn plan(
     Ok(json_response(out))
 }
 
-async fn check(State(s): Shared, body: Result<Bytes, BytesRejection>) -> Result<Response, ApiError> {
+async fn check(
+    State(s): Shared,
+    body: Result<Bytes, BytesRejection>,
+) -> Result<Response, ApiError> {
     let text = body_text(body, &s.limits)?;
     let req = crate::request::CheckRequest::parse(&text, &s.limits)?;
     let service = s.clone();

@@ -34,7 +34,10 @@ pub const EXAMPLES: &[(&str, &str)] = &[
 /// The viewer's routes.
 pub fn routes() -> Router<Arc<Service>> {
     Router::new()
-        .route("/", get(|| async { page(INDEX, "text/html; charset=utf-8") }))
+        .route(
+            "/",
+            get(|| async { page(INDEX, "text/html; charset=utf-8") }),
+        )
         .route(
             "/viewer.js",
             get(|| async { page(SCRIPT, "text/javascript; charset=utf-8") }),
@@ -89,7 +92,10 @@ mod tests {
         files.sort();
         let mut embedded: Vec<&str> = EXAMPLES.iter().map(|(n, _)| *n).collect();
         embedded.sort();
-        assert_eq!(files, embedded, "add new examples/*.json to viewer::EXAMPLES");
+        assert_eq!(
+            files, embedded,
+            "add new examples/*.json to viewer::EXAMPLES"
+        );
     }
 
     #[test]

@@ -43,9 +43,15 @@ async fn wrapped_options_and_query_parameters() {
     let mission: Value = serde_json::from_str(&example("inspection-plane.json")).unwrap();
     let body = json!({"mission": mission, "options": {"method": "savings"}}).to_string();
     let (status, v) = call_json(&app(), "POST", "/plan", body.clone()).await;
-    assert_eq!((status.as_u16(), v["method"].as_str()), (200, Some("savings")));
+    assert_eq!(
+        (status.as_u16(), v["method"].as_str()),
+        (200, Some("savings"))
+    );
     let (status, v) = call_json(&app(), "POST", "/plan?method=paper", body).await;
-    assert_eq!((status.as_u16(), v["method"].as_str()), (200, Some("paper")));
+    assert_eq!(
+        (status.as_u16(), v["method"].as_str()),
+        (200, Some("paper"))
+    );
     let (_, v) = call_json(&app(), "POST", "/plan", example("network-aisles.json")).await;
     assert_eq!(v["method"], "best");
     assert!(v["routes"][0]["path"].is_array(), "{v}");
@@ -57,13 +63,29 @@ async fn bad_input_is_400_and_names_the_field() {
     let cases = [
         ("/plan", "{\"sites\": 3", "body: invalid JSON"),
         ("/plan", "", "body: empty"),
-        ("/plan", "{\"depot\": {\"id\": 0, \"x\": 0, \"y\": 0}, \"sites\": [], \"robots\": [], \"colour\": 1}", "colour"),
-        ("/plan", "{\"depot\": {\"id\": 0, \"x\": 0, \"y\": 0},\n \"sites\": [{\"id\": 1, \"x\": \"a\", \"y\": 0}], \"robots\": [{\"capacity\": 1}]}", "mission:2:"),
+        (
+            "/plan",
+            "{\"depot\": {\"id\": 0, \"x\": 0, \"y\": 0}, \"sites\": [], \"robots\": [], \"colour\": 1}",
+            "colour",
+        ),
+        (
+            "/plan",
+            "{\"depot\": {\"id\": 0, \"x\": 0, \"y\": 0},\n \"sites\": [{\"id\": 1, \"x\": \"a\", \"y\": 0}], \"robots\": [{\"capacity\": 1}]}",
+            "mission:2:",
+        ),
         ("/plan?method=fastest", "{}", "query.method"),
         ("/plan?time_limit=-2", "{}", "time_limit"),
-        ("/plan", "{\"mission\": {}, \"options\": {\"seeds\": 1}}", "options"),
+        (
+            "/plan",
+            "{\"mission\": {}, \"options\": {\"seeds\": 1}}",
+            "options",
+        ),
         ("/vroom", "[1, 2]", "body"),
-        ("/vroom", "{\"vehicles\": [{\"id\": 1}], \"jobs\": []}", "vehicles[0].start"),
+        (
+            "/vroom",
+            "{\"vehicles\": [{\"id\": 1}], \"jobs\": []}",
+            "vehicles[0].start",
+        ),
     ];
     for (uri, body, want) in cases {
         let (status, v) = call_json(&app(), "POST", uri, body).await;
@@ -87,7 +109,8 @@ async fn too_large_is_413_and_too_many_sites_422() {
     assert_eq!(status, 413, "{v}");
     assert!(v["error"].as_str().unwrap().contains("100 bytes"));
     let sites: Vec<Value> = (1..=4).map(|i| json!({"id": i, "x": i, "y": 0})).collect();
-    let big = json!({"depot": {"id": 0, "x": 0, "y": 0}, "sites": sites, "robots": [{"capacity": 9}]});
+    let big =
+        json!({"depot": {"id": 0, "x": 0, "y": 0}, "sites": sites, "robots": [{"capacity": 9}]});
     let roomy = router(Limits {
         max_sites: 3,
         ..Limits::default()
@@ -133,7 +156,10 @@ async fn busy_is_503_and_nothing_is_dropped() {
         max_time: Duration::from_secs(3),
         ..Limits::default()
     };
-    let service = Arc::new(Service::with_solver(limits, holding_solver(release.clone(), seen.clone())));
+    let service = Arc::new(Service::with_solver(
+        limits,
+        holding_solver(release.clone(), seen.clone()),
+    ));
     let app = router_for(service.clone());
     let mission = example("inspection-plane.json");
     let first = tokio::spawn({
@@ -160,7 +186,10 @@ async fn busy_is_503_and_nothing_is_dropped() {
     assert_eq!((s.finished, s.refused, s.running, s.waiting), (2, 1, 0, 0));
     // The time limit asked for (1000 s) was capped at the service's 3 s.
     let limits: Vec<_> = seen.lock().unwrap().iter().map(|o| o.time_limit).collect();
-    assert_eq!(limits, vec![Some(Duration::from_secs(3)), Some(Duration::from_secs(2))]);
+    assert_eq!(
+        limits,
+        vec![Some(Duration::from_secs(3)), Some(Duration::from_secs(2))]
+    );
 }
 
 /// A client that closes its connection stops its solve.
@@ -169,7 +198,10 @@ async fn a_client_that_disconnects_cancels_its_solve() {
     use tokio::io::AsyncWriteExt;
     let release = Arc::new(AtomicBool::new(false));
     let seen = Arc::new(Mutex::new(Vec::new()));
-    let service = Arc::new(Service::with_solver(Limits::default(), holding_solver(release, seen)));
+    let service = Arc::new(Service::with_solver(
+        Limits::default(),
+        holding_solver(release, seen),
+    ));
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
     let addr = listener.local_addr().unwrap();
     let app = router_for(service.clone());
@@ -198,7 +230,11 @@ async fn a_client_that_disconnects_cancels_its_solve() {
         }
         tokio::time::sleep(Duration::from_millis(5)).await;
     }
-    assert!(stopped, "the solve did not stop: {:?}", service.gate.stats());
+    assert!(
+        stopped,
+        "the solve did not stop: {:?}",
+        service.gate.stats()
+    );
     assert_eq!(service.gate.stats().cancelled, 1);
     tx.send(()).unwrap();
     server.await.unwrap().unwrap();
@@ -209,14 +245,24 @@ async fn viewer_page_assets_and_examples() {
     let (status, kind, body) = call(&app(), "GET", "/", "").await;
     assert_eq!(status, 200);
     assert!(kind.starts_with("text/html") && body.contains("<html"));
-    for (path, kind_want) in [("/viewer.js", "text/javascript"), ("/viewer.css", "text/css")] {
+    for (path, kind_want) in [
+        ("/viewer.js", "text/javascript"),
+        ("/viewer.css", "text/css"),
+    ] {
         let (status, kind, _) = call(&app(), "GET", path, "").await;
-        assert_eq!((status.as_u16(), kind.starts_with(kind_want)), (200, true), "{path}");
+        assert_eq!(
+            (status.as_u16(), kind.starts_with(kind_want)),
+            (200, true),
+            "{path}"
+        );
     }
     let (_, v) = call_json(&app(), "GET", "/examples", "").await;
     assert_eq!(v, json!(["inspection-plane.json", "network-aisles.json"]));
     let (status, _, text) = call(&app(), "GET", "/examples/network-aisles.json", "").await;
-    assert_eq!((status.as_u16(), text), (200, example("network-aisles.json")));
+    assert_eq!(
+        (status.as_u16(), text),
+        (200, example("network-aisles.json"))
+    );
     let (status, v) = call_json(&app(), "GET", "/examples/nope.json", "").await;
     assert_eq!(status, 404);
     assert!(v["error"].as_str().unwrap().contains("nope.json"));
@@ -232,30 +278,115 @@ async fn checks_a_plan_and_finds_a_tampered_one() {
     let body = json!({"mission": mission, "plan": plan}).to_string();
     let (status, v) = call_json(&app(), "POST", "/check", body).await;
     assert_eq!(status, 200, "{v}");
-    assert_eq!((v["valid"].as_bool(), v["complete"].as_bool()), (Some(true), Some(true)), "{v}");
-    assert_eq!(v["routes"].as_array().unwrap().len(), plan["routes"].as_array().unwrap().len());
+    assert_eq!(
+        (v["valid"].as_bool(), v["complete"].as_bool()),
+        (Some(true), Some(true)),
+        "{v}"
+    );
+    assert_eq!(
+        v["routes"].as_array().unwrap().len(),
+        plan["routes"].as_array().unwrap().len()
+    );
     let mut bad = plan.clone();
     bad["total_distance"] = json!(1.0);
-    let moved = bad["routes"][0]["sites"].as_array_mut().unwrap().pop().unwrap();
-    bad["routes"][1]["sites"].as_array_mut().unwrap().push(moved.clone());
-    bad["routes"][1]["sites"].as_array_mut().unwrap().push(moved);
-    let (status, v) = call_json(&app(), "POST", "/check", json!({"mission": mission, "plan": bad}).to_string()).await;
+    let moved = bad["routes"][0]["sites"]
+        .as_array_mut()
+        .unwrap()
+        .pop()
+        .unwrap();
+    bad["routes"][1]["sites"]
+        .as_array_mut()
+        .unwrap()
+        .push(moved.clone());
+    bad["routes"][1]["sites"]
+        .as_array_mut()
+        .unwrap()
+        .push(moved);
+    let (status, v) = call_json(
+        &app(),
+        "POST",
+        "/check",
+        json!({"mission": mission, "plan": bad}).to_string(),
+    )
+    .await;
     assert_eq!(status, 200, "{v}");
     assert_eq!(v["valid"], false);
-    let violations: Vec<&str> = v["violations"].as_array().unwrap().iter().filter_map(|x| x.as_str()).collect();
-    assert!(violations.iter().any(|m| m.contains("total_distance") || m.contains("total distance")), "{violations:?}");
+    let violations: Vec<&str> = v["violations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|x| x.as_str())
+        .collect();
+    assert!(
+        violations
+            .iter()
+            .any(|m| m.contains("total_distance") || m.contains("total distance")),
+        "{violations:?}"
+    );
     assert!(violations.len() >= 2, "{violations:?}");
 }
 
 #[tokio::test]
 async fn check_errors_name_the_field() {
     let mission: Value = serde_json::from_str(&example("inspection-plane.json")).unwrap();
-    let body = format!("{{\"mission\": {mission},\n\"plan\": {{\"routes\": [{{\"sites\": [true]}}]}}}}");
+    let body =
+        format!("{{\"mission\": {mission},\n\"plan\": {{\"routes\": [{{\"sites\": [true]}}]}}}}");
     let (status, v) = call_json(&app(), "POST", "/check", body).await;
     assert_eq!(status, 400, "{v}");
     let msg = v["error"].as_str().unwrap();
-    assert!(msg.starts_with("plan:2:") && msg.contains("routes[0].sites[0]"), "{msg}");
+    assert!(
+        msg.starts_with("plan:2:") && msg.contains("routes[0].sites[0]"),
+        "{msg}"
+    );
     let (status, v) = call_json(&app(), "POST", "/check", json!({"plan": {}}).to_string()).await;
     assert_eq!(status, 400);
     assert!(v["error"].as_str().unwrap().contains("mission"), "{v}");
+}
+
+/// A mission on a map names a file: only bare names of the service's map folder are read.
+#[tokio::test]
+async fn map_files_come_only_from_the_map_folder() {
+    let mission = |file: &str| {
+        json!({"map": {"file": file}, "depot": {"id": "D", "cell": [1, 1]},
+               "sites": [{"id": "a", "cell": [3, 1], "task_energy": 1}],
+               "robots": [{"capacity": 100}]})
+        .to_string()
+    };
+    let (status, v) = call_json(
+        &app(),
+        "POST",
+        "/plan?method=savings",
+        mission("warehouse-20-40-10-2-1.map"),
+    )
+    .await;
+    assert_eq!(status, 422, "{v}");
+    assert!(v["error"].as_str().unwrap().starts_with("map.file"), "{v}");
+    let maps = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../maps");
+    let with_maps = router(Limits {
+        map_dir: Some(maps),
+        ..Limits::default()
+    });
+    for bad in [
+        "/etc/passwd",
+        "../Cargo.toml",
+        "../../maps/warehouse-20-40-10-2-1.map",
+        "nope.map",
+        "",
+    ] {
+        let (status, v) = call_json(&with_maps, "POST", "/plan?method=savings", mission(bad)).await;
+        assert_eq!(status, 400, "{bad}: {v}");
+        assert!(
+            v["error"].as_str().unwrap().starts_with("map.file"),
+            "{bad}: {v}"
+        );
+    }
+    let (status, v) = call_json(
+        &with_maps,
+        "POST",
+        "/plan?method=savings",
+        mission("warehouse-20-40-10-2-1.map"),
+    )
+    .await;
+    assert_eq!(status, 200, "{v}");
+    assert_eq!(v["routes"][0]["sites"], json!(["a"]));
 }

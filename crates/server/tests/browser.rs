@@ -18,7 +18,10 @@ fn start_service() -> String {
         roboroute_server::serve_blocking(addr, Default::default(), |at| tx.send(at).unwrap())
             .unwrap();
     });
-    format!("http://{}", rx.recv_timeout(Duration::from_secs(30)).unwrap())
+    format!(
+        "http://{}",
+        rx.recv_timeout(Duration::from_secs(30)).unwrap()
+    )
 }
 
 fn chromium() -> String {
@@ -88,7 +91,10 @@ fn cells(dom: &str, class: &str) -> Vec<String> {
 }
 
 fn unescape(s: &str) -> String {
-    s.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"").replace("&amp;", "&")
+    s.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&amp;", "&")
 }
 
 /// The page's own rounding of figures (two decimals).
@@ -97,14 +103,24 @@ fn shown(x: f64) -> f64 {
 }
 
 fn plan_reference(base: &str, example: &str, method: &str) -> Value {
-    let agent: ureq::Agent = ureq::Agent::config_builder().http_status_as_error(false).build().into();
+    let agent: ureq::Agent = ureq::Agent::config_builder()
+        .http_status_as_error(false)
+        .build()
+        .into();
     let mission: Value = {
-        let mut r = agent.get(format!("{base}/examples/{example}")).call().unwrap();
+        let mut r = agent
+            .get(format!("{base}/examples/{example}"))
+            .call()
+            .unwrap();
         serde_json::from_str(&r.body_mut().read_to_string().unwrap()).unwrap()
     };
     let options = json!({"method": method, "crossings": "avoid", "objective": "energy", "time_limit": 1, "seed": 1});
     let body = json!({"mission": mission, "options": options}).to_string();
-    let mut r = agent.post(format!("{base}/plan")).header("content-type", "application/json").send(&body).unwrap();
+    let mut r = agent
+        .post(format!("{base}/plan"))
+        .header("content-type", "application/json")
+        .send(&body)
+        .unwrap();
     assert_eq!(r.status(), 200);
     serde_json::from_str(&r.body_mut().read_to_string().unwrap()).unwrap()
 }
@@ -112,32 +128,76 @@ fn plan_reference(base: &str, example: &str, method: &str) -> Value {
 fn check_example(example: &str, method: &str) {
     let base = start_service();
     let want = plan_reference(&base, example, method);
-    let dom = dump_dom(&format!("{base}/?example={example}&method={method}&time_limit=1&plan=1"));
+    let dom = dump_dom(&format!(
+        "{base}/?example={example}&method={method}&time_limit=1&plan=1"
+    ));
     let state = attrs(&dom, "id=\"status\"", "data-state");
-    assert_eq!(state, vec!["done"], "the page did not finish planning:\n{}", &dom[..dom.len().min(3000)]);
+    assert_eq!(
+        state,
+        vec!["done"],
+        "the page did not finish planning:\n{}",
+        &dom[..dom.len().min(3000)]
+    );
     let routes = want["routes"].as_array().unwrap();
     assert!(!routes.is_empty());
     // One polyline per route, one energy row per route, in the plan's order of robots.
     let drawn = attrs(&dom, "class=\"route\"", "data-robot");
-    let robots: Vec<String> = routes.iter().map(|r| match &r["robot"] {
-        Value::String(s) => s.clone(),
-        v => v.to_string(),
-    }).collect();
+    let robots: Vec<String> = routes
+        .iter()
+        .map(|r| match &r["robot"] {
+            Value::String(s) => s.clone(),
+            v => v.to_string(),
+        })
+        .collect();
     assert_eq!(drawn, robots, "routes drawn");
     // The energies the page holds and shows are the plan's.
-    let energies: Vec<f64> = attrs(&dom, "class=\"energy-row\"", "data-energy").iter().map(|e| e.parse().unwrap()).collect();
-    let plan_energies: Vec<f64> = routes.iter().map(|r| r["energy"].as_f64().unwrap()).collect();
+    let energies: Vec<f64> = attrs(&dom, "class=\"energy-row\"", "data-energy")
+        .iter()
+        .map(|e| e.parse().unwrap())
+        .collect();
+    let plan_energies: Vec<f64> = routes
+        .iter()
+        .map(|r| r["energy"].as_f64().unwrap())
+        .collect();
     assert_eq!(energies, plan_energies, "energies held by the page");
-    let text: Vec<f64> = cells(&dom, "energy").iter().map(|e| e.parse().unwrap()).collect();
-    assert_eq!(text, plan_energies.iter().map(|&e| shown(e)).collect::<Vec<_>>(), "energies shown");
-    let caps: Vec<f64> = cells(&dom, "capacity").iter().map(|e| e.parse().unwrap()).collect();
-    assert_eq!(caps, routes.iter().map(|r| shown(r["capacity"].as_f64().unwrap())).collect::<Vec<_>>());
+    let text: Vec<f64> = cells(&dom, "energy")
+        .iter()
+        .map(|e| e.parse().unwrap())
+        .collect();
+    assert_eq!(
+        text,
+        plan_energies.iter().map(|&e| shown(e)).collect::<Vec<_>>(),
+        "energies shown"
+    );
+    let caps: Vec<f64> = cells(&dom, "capacity")
+        .iter()
+        .map(|e| e.parse().unwrap())
+        .collect();
+    assert_eq!(
+        caps,
+        routes
+            .iter()
+            .map(|r| shown(r["capacity"].as_f64().unwrap()))
+            .collect::<Vec<_>>()
+    );
     // The crossings shown and the plan JSON offered are the service's.
-    let crossings = dom.split("id=\"crossings\">").nth(1).and_then(|s| s.split('<').next()).unwrap();
+    let crossings = dom
+        .split("id=\"crossings\">")
+        .nth(1)
+        .and_then(|s| s.split('<').next())
+        .unwrap();
     assert_eq!(crossings, want["crossings"].to_string());
-    let pre = dom.split("id=\"plan-json\">").nth(1).and_then(|s| s.split("</pre>").next()).unwrap();
+    let pre = dom
+        .split("id=\"plan-json\">")
+        .nth(1)
+        .and_then(|s| s.split("</pre>").next())
+        .unwrap();
     let shown_plan: Value = serde_json::from_str(&unescape(pre)).unwrap();
-    assert_eq!(numbers_as_f64(shown_plan), numbers_as_f64(want.clone()), "plan JSON shown");
+    assert_eq!(
+        numbers_as_f64(shown_plan),
+        numbers_as_f64(want.clone()),
+        "plan JSON shown"
+    );
     let sites = attrs(&dom, "class=\"site", "data-site").len();
     assert_eq!(sites, want_sites(&base, example));
 }
@@ -147,13 +207,17 @@ fn numbers_as_f64(v: Value) -> Value {
     match v {
         Value::Number(n) => json!(n.as_f64()),
         Value::Array(a) => Value::Array(a.into_iter().map(numbers_as_f64).collect()),
-        Value::Object(m) => Value::Object(m.into_iter().map(|(k, x)| (k, numbers_as_f64(x))).collect()),
+        Value::Object(m) => {
+            Value::Object(m.into_iter().map(|(k, x)| (k, numbers_as_f64(x))).collect())
+        }
         x => x,
     }
 }
 
 fn want_sites(base: &str, example: &str) -> usize {
-    let mut r = ureq::get(format!("{base}/examples/{example}")).call().unwrap();
+    let mut r = ureq::get(format!("{base}/examples/{example}"))
+        .call()
+        .unwrap();
     let m: Value = serde_json::from_str(&r.body_mut().read_to_string().unwrap()).unwrap();
     m["sites"].as_array().unwrap().len()
 }

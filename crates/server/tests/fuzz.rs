@@ -50,8 +50,15 @@ fn any_json() -> impl Strategy<Value = Value> {
         Just(Value::Null),
         any::<bool>().prop_map(Value::from),
         any::<i64>().prop_map(Value::from),
-        prop_oneof![Just(1e308), Just(-1e308), Just(5e-324), Just(-0.0), Just(0.5), Just(-1.0)]
-            .prop_map(Value::from),
+        prop_oneof![
+            Just(1e308),
+            Just(-1e308),
+            Just(5e-324),
+            Just(-0.0),
+            Just(0.5),
+            Just(-1.0)
+        ]
+        .prop_map(Value::from),
         "[a-z0-9 ]{0,8}".prop_map(Value::from),
     ];
     leaf.prop_recursive(3, 24, 4, |inner| {
@@ -180,7 +187,16 @@ proptest! {
 #[test]
 fn the_seeds_are_valid() {
     for m in missions() {
-        assert_eq!(probe(&format!("/plan?{FAST}"), m.to_string().into_bytes()), 200);
+        assert_eq!(
+            probe(&format!("/plan?{FAST}"), m.to_string().into_bytes()),
+            200
+        );
     }
-    assert_eq!(probe(&format!("/vroom?{FAST}"), vroom_problem().to_string().into_bytes()), 200);
+    assert_eq!(
+        probe(
+            &format!("/vroom?{FAST}"),
+            vroom_problem().to_string().into_bytes()
+        ),
+        200
+    );
 }

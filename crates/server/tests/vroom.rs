@@ -23,7 +23,13 @@ fn assert_covers(sol: &Value, jobs: &[u64]) {
             seen.push(s["id"].as_u64().unwrap());
         }
     }
-    seen.extend(sol["unassigned"].as_array().unwrap().iter().map(|u| u["id"].as_u64().unwrap()));
+    seen.extend(
+        sol["unassigned"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|u| u["id"].as_u64().unwrap()),
+    );
     seen.sort();
     assert_eq!(seen, jobs);
 }
@@ -31,7 +37,13 @@ fn assert_covers(sol: &Value, jobs: &[u64]) {
 #[tokio::test]
 async fn a_matrix_problem_is_solved_in_vroom_shape() {
     // Depot at index 0; four jobs; two vehicles of capacity 5; jobs of 2 or 3 units.
-    let m = [[0, 10, 10, 14, 20], [10, 0, 14, 10, 22], [10, 14, 0, 10, 22], [14, 10, 10, 0, 10], [20, 22, 22, 10, 0]];
+    let m = [
+        [0, 10, 10, 14, 20],
+        [10, 0, 14, 10, 22],
+        [10, 14, 0, 10, 22],
+        [14, 10, 10, 0, 10],
+        [20, 22, 22, 10, 0],
+    ];
     let problem = json!({
         "vehicles": [
             {"id": 11, "start_index": 0, "end_index": 0, "capacity": [5], "description": "van"},
@@ -45,7 +57,8 @@ async fn a_matrix_problem_is_solved_in_vroom_shape() {
         ],
         "matrices": {"car": {"durations": m}}
     });
-    let (status, sol) = call_json(&app(), "POST", "/vroom?method=savings", problem.to_string()).await;
+    let (status, sol) =
+        call_json(&app(), "POST", "/vroom?method=savings", problem.to_string()).await;
     assert_eq!(status, 200, "{sol}");
     assert_eq!(sol["code"], 0);
     assert_covers(&sol, &[1, 2, 3, 4]);
@@ -55,7 +68,10 @@ async fn a_matrix_problem_is_solved_in_vroom_shape() {
     for r in routes {
         // The cost is the sum of the matrix along the steps; loads fall by each delivery.
         let steps = r["steps"].as_array().unwrap();
-        let idx: Vec<usize> = steps.iter().map(|s| s["location_index"].as_u64().unwrap() as usize).collect();
+        let idx: Vec<usize> = steps
+            .iter()
+            .map(|s| s["location_index"].as_u64().unwrap() as usize)
+            .collect();
         let cost: i64 = idx.windows(2).map(|w| m[w[0]][w[1]]).sum();
         assert_eq!(r["cost"], cost, "{r}");
         assert_eq!(r["duration"], cost);
@@ -98,13 +114,31 @@ async fn locations_without_a_matrix_use_great_circles() {
 async fn unsupported_features_are_refused_in_vroom_shape() {
     let veh = json!({"id": 1, "start": [2.0, 48.0], "end": [2.0, 48.0]});
     let cases = [
-        (json!({"vehicles": [veh], "jobs": [{"id": 1, "location": [2.1, 48.1], "time_windows": [[0, 100]]}]}), "jobs[0].time_windows"),
-        (json!({"vehicles": [veh], "jobs": [], "shipments": [{"pickup": {}, "delivery": {}}]}), "shipments"),
-        (json!({"vehicles": [veh, {"id": 2, "start": [3.0, 48.0], "end": [3.0, 48.0]}], "jobs": []}), "vehicles[1].start"),
-        (json!({"vehicles": [veh], "jobs": [{"id": 1, "location": [2.1, 48.1], "colour": 3}]}), "colour"),
+        (
+            json!({"vehicles": [veh], "jobs": [{"id": 1, "location": [2.1, 48.1], "time_windows": [[0, 100]]}]}),
+            "jobs[0].time_windows",
+        ),
+        (
+            json!({"vehicles": [veh], "jobs": [], "shipments": [{"pickup": {}, "delivery": {}}]}),
+            "shipments",
+        ),
+        (
+            json!({"vehicles": [veh, {"id": 2, "start": [3.0, 48.0], "end": [3.0, 48.0]}], "jobs": []}),
+            "vehicles[1].start",
+        ),
+        (
+            json!({"vehicles": [veh], "jobs": [{"id": 1, "location": [2.1, 48.1], "colour": 3}]}),
+            "colour",
+        ),
         (json!({"vehicles": [], "jobs": []}), "vehicles"),
-        (json!({"vehicles": [{"id": 1, "start_index": 0, "end_index": 0}], "jobs": [{"id": 1, "location_index": 5}], "matrix": [[0, 1], [1, 0]]}), "jobs[0].location_index"),
-        (json!({"vehicles": [{"id": 1, "start_index": 0, "end_index": 0}], "jobs": [], "matrix": [[0, 1], [1]]}), "matrices"),
+        (
+            json!({"vehicles": [{"id": 1, "start_index": 0, "end_index": 0}], "jobs": [{"id": 1, "location_index": 5}], "matrix": [[0, 1], [1, 0]]}),
+            "jobs[0].location_index",
+        ),
+        (
+            json!({"vehicles": [{"id": 1, "start_index": 0, "end_index": 0}], "jobs": [], "matrix": [[0, 1], [1]]}),
+            "matrices",
+        ),
     ];
     for (p, field) in cases {
         let (status, sol) = call_json(&app(), "POST", "/vroom", p.to_string()).await;

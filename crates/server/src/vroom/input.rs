@@ -155,12 +155,22 @@ fn check_job(k: usize, j: &Job) -> Result<(), ApiError> {
         return Err(bad(f("time_windows"), "time windows are not supported"));
     }
     if j.service_per_type.is_some() || j.setup_per_type.is_some() {
-        return Err(bad(f("service_per_type"), "per-type times are not supported"));
+        return Err(bad(
+            f("service_per_type"),
+            "per-type times are not supported",
+        ));
     }
     if amount(&j.pickup, f("pickup"))?.is_some_and(|p| p > 0.0) {
-        return Err(bad(f("pickup"), "pickups are not supported (deliveries only)"));
+        return Err(bad(
+            f("pickup"),
+            "pickups are not supported (deliveries only)",
+        ));
     }
-    for (name, v) in [("service", j.service), ("setup", j.setup), ("priority", j.priority)] {
+    for (name, v) in [
+        ("service", j.service),
+        ("setup", j.setup),
+        ("priority", j.priority),
+    ] {
         if !v.is_finite() || v < 0.0 {
             return Err(bad(f(name), "must be a finite number >= 0"));
         }
@@ -174,9 +184,21 @@ fn check_vehicle(k: usize, v: &Vehicle) -> Result<(), ApiError> {
         return Err(bad(f("skills"), "skills are not supported"));
     }
     let rejected = [
-        ("time_window", &v.time_window, "time windows are not supported"),
-        ("max_travel_time", &v.max_travel_time, "travel-time limits are not supported"),
-        ("costs", &v.costs, "vehicle costs are not supported (the cost is the travel)"),
+        (
+            "time_window",
+            &v.time_window,
+            "time windows are not supported",
+        ),
+        (
+            "max_travel_time",
+            &v.max_travel_time,
+            "travel-time limits are not supported",
+        ),
+        (
+            "costs",
+            &v.costs,
+            "vehicle costs are not supported (the cost is the travel)",
+        ),
         ("steps", &v.steps, "imposed steps are not supported"),
     ];
     for (name, val, why) in rejected {
@@ -193,7 +215,8 @@ fn check_vehicle(k: usize, v: &Vehicle) -> Result<(), ApiError> {
     if v.max_distance.is_some_and(|d| !d.is_finite() || d < 0.0) {
         return Err(bad(f("max_distance"), "must be a finite number >= 0"));
     }
-    if (v.start.is_none() && v.start_index.is_none()) || (v.end.is_none() && v.end_index.is_none()) {
+    if (v.start.is_none() && v.start_index.is_none()) || (v.end.is_none() && v.end_index.is_none())
+    {
         return Err(bad(
             f("start"),
             "every vehicle needs a start and an end (open routes are not supported)",
@@ -212,7 +235,10 @@ fn square(m: &[Vec<f64>], field: &str) -> Result<(), ApiError> {
             ));
         }
         if let Some(j) = row.iter().position(|x| !x.is_finite() || *x < 0.0) {
-            return Err(bad(format!("{field}[{i}][{j}]"), "must be a finite number >= 0"));
+            return Err(bad(
+                format!("{field}[{i}][{j}]"),
+                "must be a finite number >= 0",
+            ));
         }
     }
     Ok(())
@@ -221,26 +247,39 @@ fn square(m: &[Vec<f64>], field: &str) -> Result<(), ApiError> {
 /// Converts `problem` into an instance with at most `max_sites` sites.
 pub fn convert(problem: Problem, max_sites: usize) -> Result<Converted, ApiError> {
     if problem.shipments.as_ref().is_some_and(|s| !s.is_empty()) {
-        return Err(bad("shipments".into(), "shipments are not supported (jobs only)"));
+        return Err(bad(
+            "shipments".into(),
+            "shipments are not supported (jobs only)",
+        ));
     }
     if problem.vehicles.is_empty() {
         return Err(bad("vehicles".into(), "the problem has no vehicle"));
     }
     if problem.jobs.len() > max_sites {
-        return Err(crate::request::too_many("jobs", problem.jobs.len(), max_sites));
+        return Err(crate::request::too_many(
+            "jobs",
+            problem.jobs.len(),
+            max_sites,
+        ));
     }
     let mut ids = std::collections::HashSet::new();
     for (k, j) in problem.jobs.iter().enumerate() {
         check_job(k, j)?;
         if !ids.insert(j.id) {
-            return Err(bad(format!("jobs[{k}].id"), &format!("{} is used twice", j.id)));
+            return Err(bad(
+                format!("jobs[{k}].id"),
+                &format!("{} is used twice", j.id),
+            ));
         }
     }
     let mut vids = std::collections::HashSet::new();
     for (k, v) in problem.vehicles.iter().enumerate() {
         check_vehicle(k, v)?;
         if !vids.insert(v.id) {
-            return Err(bad(format!("vehicles[{k}].id"), &format!("{} is used twice", v.id)));
+            return Err(bad(
+                format!("vehicles[{k}].id"),
+                &format!("{} is used twice", v.id),
+            ));
         }
     }
     let v0 = &problem.vehicles[0];
@@ -253,7 +292,10 @@ pub fn convert(problem: Problem, max_sites: usize) -> Result<Converted, ApiError
             ));
         }
         if v.profile != v0.profile {
-            return Err(bad(format!("vehicles[{k}].profile"), "all vehicles must share one profile"));
+            return Err(bad(
+                format!("vehicles[{k}].profile"),
+                "all vehicles must share one profile",
+            ));
         }
     }
     // Task energy per job and the number of amount dimensions.
@@ -283,17 +325,27 @@ pub fn convert(problem: Problem, max_sites: usize) -> Result<Converted, ApiError
         robots.push(r);
     }
     // Positions, when every location is given.
-    let depot_pos = v0.start.map(|p| location(p, "vehicles[0].start".into())).transpose()?;
+    let depot_pos = v0
+        .start
+        .map(|p| location(p, "vehicles[0].start".into()))
+        .transpose()?;
     let mut pos = vec![depot_pos];
     for (k, j) in problem.jobs.iter().enumerate() {
-        pos.push(j.location.map(|p| location(p, format!("jobs[{k}].location"))).transpose()?);
+        pos.push(
+            j.location
+                .map(|p| location(p, format!("jobs[{k}].location")))
+                .transpose()?,
+        );
     }
     // Distances: the cost matrix of the vehicles' profile, or great circles on the locations.
     let profile = v0.profile.clone().unwrap_or_else(|| "car".into());
     let (mut durations, mut distances, mut costs) = (None, None, None);
     if let Some(ms) = &problem.matrices {
         let Some(m) = ms.get(&profile) else {
-            return Err(bad("matrices".into(), &format!("no matrices for profile `{profile}`")));
+            return Err(bad(
+                "matrices".into(),
+                &format!("no matrices for profile `{profile}`"),
+            ));
         };
         durations = m.durations.clone();
         distances = m.distances.clone();
@@ -305,31 +357,46 @@ pub fn convert(problem: Problem, max_sites: usize) -> Result<Converted, ApiError
         }
         durations = Some(m.clone());
     }
-    for (name, m) in [("durations", &durations), ("distances", &distances), ("costs", &costs)] {
+    for (name, m) in [
+        ("durations", &durations),
+        ("distances", &distances),
+        ("costs", &costs),
+    ] {
         if let Some(m) = m {
             square(m, &format!("matrices.{profile}.{name}"))?;
         }
     }
     let n = problem.jobs.len() + 1;
-    let matrix = costs.clone().or_else(|| durations.clone()).or_else(|| distances.clone());
+    let matrix = costs
+        .clone()
+        .or_else(|| durations.clone())
+        .or_else(|| distances.clone());
     let (dist, index) = match matrix {
         Some(m) => {
-            let mut index = vec![v0.start_index.ok_or_else(|| {
-                bad("vehicles[0].start_index".into(), "needed with a matrix")
-            })?];
+            let mut index =
+                vec![v0.start_index.ok_or_else(|| {
+                    bad("vehicles[0].start_index".into(), "needed with a matrix")
+                })?];
             for (k, j) in problem.jobs.iter().enumerate() {
                 index.push(j.location_index.ok_or_else(|| {
                     bad(format!("jobs[{k}].location_index"), "needed with a matrix")
                 })?);
             }
             let sizes = [&durations, &distances, &costs];
-            let len = sizes.iter().filter_map(|m| m.as_ref().map(Vec::len)).min().unwrap_or(0);
+            let len = sizes
+                .iter()
+                .filter_map(|m| m.as_ref().map(Vec::len))
+                .min()
+                .unwrap_or(0);
             if let Some(bad_at) = index.iter().position(|&i| i >= len) {
                 let field = match bad_at {
                     0 => "vehicles[0].start_index".to_string(),
                     k => format!("jobs[{}].location_index", k - 1),
                 };
-                return Err(bad(field, &format!("{} is outside the matrix ({len} rows)", index[bad_at])));
+                return Err(bad(
+                    field,
+                    &format!("{} is outside the matrix ({len} rows)", index[bad_at]),
+                ));
             }
             let mut d = Vec::with_capacity(n * n);
             for &a in &index {
@@ -340,8 +407,15 @@ pub fn convert(problem: Problem, max_sites: usize) -> Result<Converted, ApiError
         None => {
             let Some(all) = pos.iter().copied().collect::<Option<Vec<Point>>>() else {
                 let k = pos.iter().position(Option::is_none).unwrap_or(0);
-                let field = if k == 0 { "vehicles[0].start".into() } else { format!("jobs[{}].location", k - 1) };
-                return Err(bad(field, "a location is needed when the problem has no matrix"));
+                let field = if k == 0 {
+                    "vehicles[0].start".into()
+                } else {
+                    format!("jobs[{}].location", k - 1)
+                };
+                return Err(bad(
+                    field,
+                    "a location is needed when the problem has no matrix",
+                ));
             };
             let mut d = Vec::with_capacity(n * n);
             for a in &all {
@@ -351,9 +425,17 @@ pub fn convert(problem: Problem, max_sites: usize) -> Result<Converted, ApiError
         }
     };
     let has_pos = pos.iter().all(Option::is_some);
-    let mut nodes = vec![Node { id: Id::Name("depot".into()), pos: None, task_energy: 0.0 }];
+    let mut nodes = vec![Node {
+        id: Id::Name("depot".into()),
+        pos: None,
+        task_energy: 0.0,
+    }];
     for (k, j) in problem.jobs.iter().enumerate() {
-        nodes.push(Node { id: Id::Num(j.id), pos: None, task_energy: task[k] });
+        nodes.push(Node {
+            id: Id::Num(j.id),
+            pos: None,
+            task_energy: task[k],
+        });
     }
     if has_pos {
         nodes.iter_mut().zip(&pos).for_each(|(nd, p)| nd.pos = *p);
@@ -366,7 +448,14 @@ pub fn convert(problem: Problem, max_sites: usize) -> Result<Converted, ApiError
         excluded: Vec::new(),
         network: None,
     };
-    Ok(Converted { inst, problem, index, durations, distances, dims })
+    Ok(Converted {
+        inst,
+        problem,
+        index,
+        durations,
+        distances,
+        dims,
+    })
 }
 
 #[cfg(test)]
@@ -374,7 +463,10 @@ mod tests {
     use super::*;
 
     fn parse(v: Value) -> Result<Converted, ApiError> {
-        convert(serde_json::from_value(v).map_err(|e| ApiError::bad(e.to_string()))?, 100)
+        convert(
+            serde_json::from_value(v).map_err(|e| ApiError::bad(e.to_string()))?,
+            100,
+        )
     }
 
     #[test]
@@ -401,20 +493,46 @@ mod tests {
 
     #[test]
     fn unsupported_features_are_named() {
-        let base = |job: Value, veh: Value| {
-            serde_json::json!({"vehicles": [veh], "jobs": [job]})
-        };
+        let base = |job: Value, veh: Value| serde_json::json!({"vehicles": [veh], "jobs": [job]});
         let veh = serde_json::json!({"id": 1, "start": [2.0, 48.0], "end": [2.0, 48.0]});
         let job = serde_json::json!({"id": 1, "location": [2.1, 48.1]});
         assert!(parse(base(job.clone(), veh.clone())).is_ok());
         let cases = [
-            (serde_json::json!({"id": 1, "location": [2.1, 48.1], "time_windows": [[0, 9]]}), veh.clone(), "jobs[0].time_windows"),
-            (serde_json::json!({"id": 1, "location": [2.1, 48.1], "skills": [1]}), veh.clone(), "jobs[0].skills"),
-            (serde_json::json!({"id": 1, "location": [2.1, 48.1], "delivery": [1, 2]}), veh.clone(), "jobs[0].delivery"),
-            (serde_json::json!({"id": 1, "location": [2.1, 48.1], "pickup": [1]}), veh.clone(), "jobs[0].pickup"),
-            (job.clone(), serde_json::json!({"id": 1, "start": [2.0, 48.0]}), "vehicles[0].start"),
-            (job.clone(), serde_json::json!({"id": 1, "start": [2.0, 48.0], "end": [2.0, 48.0], "time_window": [0, 9]}), "vehicles[0].time_window"),
-            (serde_json::json!({"id": 1}), veh.clone(), "jobs[0].location"),
+            (
+                serde_json::json!({"id": 1, "location": [2.1, 48.1], "time_windows": [[0, 9]]}),
+                veh.clone(),
+                "jobs[0].time_windows",
+            ),
+            (
+                serde_json::json!({"id": 1, "location": [2.1, 48.1], "skills": [1]}),
+                veh.clone(),
+                "jobs[0].skills",
+            ),
+            (
+                serde_json::json!({"id": 1, "location": [2.1, 48.1], "delivery": [1, 2]}),
+                veh.clone(),
+                "jobs[0].delivery",
+            ),
+            (
+                serde_json::json!({"id": 1, "location": [2.1, 48.1], "pickup": [1]}),
+                veh.clone(),
+                "jobs[0].pickup",
+            ),
+            (
+                job.clone(),
+                serde_json::json!({"id": 1, "start": [2.0, 48.0]}),
+                "vehicles[0].start",
+            ),
+            (
+                job.clone(),
+                serde_json::json!({"id": 1, "start": [2.0, 48.0], "end": [2.0, 48.0], "time_window": [0, 9]}),
+                "vehicles[0].time_window",
+            ),
+            (
+                serde_json::json!({"id": 1}),
+                veh.clone(),
+                "jobs[0].location",
+            ),
         ];
         for (j, v, field) in cases {
             let e = parse(base(j, v)).err().unwrap();

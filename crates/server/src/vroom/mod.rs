@@ -32,7 +32,12 @@ pub async fn handle(
     if !value.is_object() {
         return Err(ApiError::bad("body: expected a VROOM problem object"));
     }
-    if value.get("jobs").and_then(|j| j.as_array()).map_or(0, Vec::len) > s.limits.max_sites {
+    if value
+        .get("jobs")
+        .and_then(|j| j.as_array())
+        .map_or(0, Vec::len)
+        > s.limits.max_sites
+    {
         let n = value["jobs"].as_array().map_or(0, Vec::len);
         return Err(crate::request::too_many("jobs", n, s.limits.max_sites));
     }

@@ -19,7 +19,11 @@ fn num(x: f64) -> Value {
 
 /// `[x]` with one amount dimension, `[]` with none.
 fn amounts(dims: usize, x: f64) -> Value {
-    if dims == 0 { json!([]) } else { json!([num(x)]) }
+    if dims == 0 {
+        json!([])
+    } else {
+        json!([num(x)])
+    }
 }
 
 /// Running figures along a route.
@@ -68,7 +72,10 @@ pub fn write(c: &Converted, plan: &Plan, times: (u64, u64)) -> Value {
         let load0: f64 = r.sites.iter().map(|&s| inst.task(s)).sum();
         let mut t = Totals::default();
         let mut steps = Vec::new();
-        let stops: Vec<usize> = std::iter::once(0).chain(r.sites.iter().copied()).chain([0]).collect();
+        let stops: Vec<usize> = std::iter::once(0)
+            .chain(r.sites.iter().copied())
+            .chain([0])
+            .collect();
         let mut load = load0;
         for (k, &i) in stops.iter().enumerate() {
             if k > 0 {
@@ -76,9 +83,16 @@ pub fn write(c: &Converted, plan: &Plan, times: (u64, u64)) -> Value {
                 let d = inst.d(a, i);
                 t.cost += d;
                 t.duration += leg(&c.durations, a, i).unwrap_or(0.0);
-                t.distance += leg(&c.distances, a, i).unwrap_or(if c.index.is_none() { d } else { 0.0 });
+                t.distance +=
+                    leg(&c.distances, a, i).unwrap_or(if c.index.is_none() { d } else { 0.0 });
             }
-            let kind = if k == 0 { "start" } else if k + 1 == stops.len() { "end" } else { "job" };
+            let kind = if k == 0 {
+                "start"
+            } else if k + 1 == stops.len() {
+                "end"
+            } else {
+                "job"
+            };
             let mut step = Map::new();
             step.insert("type".into(), json!(kind));
             loc(i, &mut step);

@@ -48,7 +48,11 @@ pub async fn call_json(
     body: impl Into<Body>,
 ) -> (StatusCode, Value) {
     let (status, kind, text) = call(app, method, uri, body).await;
-    assert!(kind.starts_with("application/json"), "{status} {kind}: {text}");
-    let v = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{status}: not JSON ({e}): {text}"));
+    assert!(
+        kind.starts_with("application/json"),
+        "{status} {kind}: {text}"
+    );
+    let v =
+        serde_json::from_str(&text).unwrap_or_else(|e| panic!("{status}: not JSON ({e}): {text}"));
     (status, v)
 }
