@@ -81,10 +81,8 @@ fn expand(e: &Embedding, stops: &[usize]) -> Vec<u32> {
         .chain([0])
         .collect();
     let mut path: Vec<u32> = vec![e.node_of[0]];
-    for w in all.windows(2) {
-        if let Some(leg) = e.leg(w[0], w[1]) {
-            path.extend_from_slice(&leg[1..]);
-        }
+    for leg in e.legs(&all) {
+        path.extend(leg.iter().skip(1));
     }
     path
 }
