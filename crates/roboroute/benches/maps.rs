@@ -16,7 +16,9 @@ use std::sync::Arc;
 use std::time::Duration;
 
 fn map(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../maps").join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../maps")
+        .join(name)
 }
 
 fn benches(c: &mut Criterion) {
@@ -26,21 +28,42 @@ fn benches(c: &mut Criterion) {
     let mut rng = SplitMix64::new(7);
     let terminals: Vec<u32> = (0..1001).map(|_| rng.below(net.len()) as u32).collect();
     let mut group = c.benchmark_group("warehouse-2");
-    group.sample_size(10).warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(8));
-    group.bench_function("matrix-1000-sites", |b| b.iter(|| distance_matrix(net, &terminals)));
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(8));
+    group.bench_function("matrix-1000-sites", |b| {
+        b.iter(|| distance_matrix(net, &terminals))
+    });
     let mut search = Search::new(net);
-    group.bench_function("one-search-radix-heap", |b| b.iter(|| search.run(net, terminals[0], |_| false)));
-    group.bench_function("one-search-binary-heap", |b| b.iter(|| dijkstra(net, terminals[0], None)));
-    let mut nodes = vec![Node { id: Id::Num(0), pos: Some(net.pos(terminals[0])), task_energy: 0.0 }];
+    group.bench_function("one-search-radix-heap", |b| {
+        b.iter(|| search.run(net, terminals[0], |_| false))
+    });
+    group.bench_function("one-search-binary-heap", |b| {
+        b.iter(|| dijkstra(net, terminals[0], None))
+    });
+    let mut nodes = vec![Node {
+        id: Id::Num(0),
+        pos: Some(net.pos(terminals[0])),
+        task_energy: 0.0,
+    }];
     nodes.extend(terminals[1..].iter().enumerate().map(|(k, &v)| Node {
         id: Id::Num(k as u64 + 1),
         pos: Some(net.pos(v)),
         task_energy: 1.0,
     }));
     let fleet = Fleet::fixed(vec![Robot::new(Id::Num(1), 5000.0, 1.0); 20]);
-    let inst = roboroute::formats::mission::on_network("w2".into(), nodes, fleet, Arc::new(net.clone()), terminals.clone());
+    let inst = roboroute::formats::mission::on_network(
+        "w2".into(),
+        nodes,
+        fleet,
+        Arc::new(net.clone()),
+        terminals.clone(),
+    );
     let plan = solve(&inst, &Options::method(Method::Savings)).unwrap();
-    group.bench_function("report-legs-1000-sites", |b| b.iter(|| Report::new(&inst, &plan)));
+    group.bench_function("report-legs-1000-sites", |b| {
+        b.iter(|| Report::new(&inst, &plan))
+    });
     group.finish();
 }
 

@@ -3,7 +3,9 @@
 //! `cargo run --release -p roboroute --example matrix -- MISSION.json`.
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let path = std::env::args().nth(1).ok_or("usage: matrix MISSION.json")?;
+    let path = std::env::args()
+        .nth(1)
+        .ok_or("usage: matrix MISSION.json")?;
     let t = std::time::Instant::now();
     let inst = roboroute::formats::load(std::path::Path::new(&path), &Default::default())?;
     let nodes = inst.network.as_ref().map_or(0, |e| e.network.len());

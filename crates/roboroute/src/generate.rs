@@ -56,7 +56,12 @@ pub struct Settings {
 impl Settings {
     fn check(&self) -> Result<()> {
         let (lo, hi) = self.task_energy;
-        if self.sites == 0 || self.robots == 0 || lo > hi || !(self.travel_energy_rate >= 0.0) {
+        if self.sites == 0
+            || self.robots == 0
+            || lo > hi
+            || self.travel_energy_rate.is_nan()
+            || self.travel_energy_rate < 0.0
+        {
             return Err(Error::Invalid(
                 "generate: need at least one site and one robot, a task-energy range lo <= hi and a rate >= 0".into(),
             ));
@@ -83,15 +88,26 @@ fn capacity(inst: &Instance, robots: usize) -> Result<f64> {
     let n = inst.n_sites();
     let task: f64 = (1..=n).map(|i| inst.task(i)).sum();
     let nearest: f64 = (1..=n)
-        .map(|i| (0..=n).filter(|&j| j != i).map(|j| inst.d(i, j)).fold(f64::INFINITY, f64::min))
+        .map(|i| {
+            (0..=n)
+                .filter(|&j| j != i)
+                .map(|j| inst.d(i, j))
+                .fold(f64::INFINITY, f64::min)
+        })
         .sum();
     let radial: f64 = (1..=n).map(|i| inst.d(0, i) + inst.d(i, 0)).sum::<f64>() / n as f64;
-    let biggest = (1..=n).map(|i| inst.task(i) + alpha * (inst.d(0, i) + inst.d(i, 0))).fold(0.0, f64::max);
-    let mut cap = ((task + alpha * (nearest + radial * robots as f64)) / robots as f64).max(biggest);
+    let biggest = (1..=n)
+        .map(|i| inst.task(i) + alpha * (inst.d(0, i) + inst.d(i, 0)))
+        .fold(0.0, f64::max);
+    let mut cap =
+        ((task + alpha * (nearest + radial * robots as f64)) / robots as f64).max(biggest);
     for _ in 0..60 {
         let c = (cap / 10.0).ceil() * 10.0;
         let mut trial = inst.clone();
-        let robot = Robot { capacity: c, ..inst.fleet.listed()[0].clone() };
+        let robot = Robot {
+            capacity: c,
+            ..inst.fleet.listed()[0].clone()
+        };
         trial.fleet = Fleet::fixed(vec![robot; robots]);
         let plan = solve(&trial, &Options::method(Method::Savings))?;
         if plan.unassigned.is_empty() {
@@ -99,26 +115,45 @@ fn capacity(inst: &Instance, robots: usize) -> Result<f64> {
         }
         cap = c * 1.1;
     }
-    Err(Error::Invalid("generate: found no capacity that serves every site".into()))
+    Err(Error::Invalid(
+        "generate: found no capacity that serves every site".into(),
+    ))
 }
 
 fn placeholder_fleet(s: &Settings) -> Fleet {
-    Fleet::fixed(vec![Robot::new(Id::Name("r".into()), 1.0, s.travel_energy_rate); s.robots])
+    Fleet::fixed(vec![
+        Robot::new(
+            Id::Name("r".into()),
+            1.0,
+            s.travel_energy_rate
+        );
+        s.robots
+    ])
 }
 
 fn task_energies(rng: &mut SplitMix64, s: &Settings) -> Vec<u32> {
     let (lo, hi) = s.task_energy;
-    (0..s.sites).map(|_| lo + rng.below((hi - lo + 1) as usize) as u32).collect()
+    (0..s.sites)
+        .map(|_| lo + rng.below((hi - lo + 1) as usize) as u32)
+        .collect()
 }
 
 fn head(out: &mut String, s: &Settings) {
     let _ = writeln!(out, "{{");
-    let _ = writeln!(out, "  \"name\": {},", serde_json::Value::from(s.name.as_str()));
+    let _ = writeln!(
+        out,
+        "  \"name\": {},",
+        serde_json::Value::from(s.name.as_str())
+    );
 }
 
 fn tail(out: &mut String, s: &Settings, cap: f64) {
     let _ = writeln!(out, "  \"travel_energy_rate\": {},", s.travel_energy_rate);
-    let _ = writeln!(out, "  \"robots\": [{{\"id\": \"r\", \"count\": {}, \"capacity\": {cap}}}],", s.robots);
+    let _ = writeln!(
+        out,
+        "  \"robots\": [{{\"id\": \"r\", \"count\": {}, \"capacity\": {cap}}}],",
+        s.robots
+    );
 }
 
 /// A mission on `grid` (referred to as `map_file` in the mission, relative to where the mission
@@ -135,9 +170,11 @@ pub fn map_mission(
     let g = grid.network(connectivity);
     let net = &g.network;
     let depot = match depot {
-        Some([x, y]) => g
-            .node(x, y)
-            .ok_or_else(|| Error::Invalid(format!("generate: depot cell [{x}, {y}] is not a free cell of the map")))?,
+        Some([x, y]) => g.node(x, y).ok_or_else(|| {
+            Error::Invalid(format!(
+                "generate: depot cell [{x}, {y}] is not a free cell of the map"
+            ))
+        })?,
         None => {
             let aim = Point::new(grid.width() as f64 / 2.0, grid.height() as f64 - 1.0);
             (0..net.len() as u32)
@@ -147,7 +184,9 @@ pub fn map_mission(
     };
     let mut search = Search::new(net);
     search.run(net, depot, |_| false);
-    let reachable: Vec<u32> = (0..net.len() as u32).filter(|&v| v != depot && search.dist(v).is_finite()).collect();
+    let reachable: Vec<u32> = (0..net.len() as u32)
+        .filter(|&v| v != depot && search.dist(v).is_finite())
+        .collect();
     if reachable.len() < s.sites {
         return Err(Error::Invalid(format!(
             "generate: only {} free cells are reachable from the depot; {} sites asked",
@@ -156,15 +195,34 @@ pub fn map_mission(
         )));
     }
     let mut rng = SplitMix64::new(s.seed);
-    let cells: Vec<u32> = sample(&mut rng, reachable.len(), s.sites).into_iter().map(|k| reachable[k]).collect();
+    let cells: Vec<u32> = sample(&mut rng, reachable.len(), s.sites)
+        .into_iter()
+        .map(|k| reachable[k])
+        .collect();
     let tasks = task_energies(&mut rng, s);
-    let mut nodes = vec![Node { id: Id::Name("depot".into()), pos: Some(net.pos(depot)), task_energy: 0.0 }];
+    let mut nodes = vec![Node {
+        id: Id::Name("depot".into()),
+        pos: Some(net.pos(depot)),
+        task_energy: 0.0,
+    }];
     let site_id = |k: usize| format!("s{:0w$}", k + 1, w = s.sites.to_string().len());
     for (k, &v) in cells.iter().enumerate() {
-        nodes.push(Node { id: Id::Name(site_id(k)), pos: Some(net.pos(v)), task_energy: tasks[k] as f64 });
+        nodes.push(Node {
+            id: Id::Name(site_id(k)),
+            pos: Some(net.pos(v)),
+            task_energy: tasks[k] as f64,
+        });
     }
-    let node_of = std::iter::once(depot).chain(cells.iter().copied()).collect();
-    let inst = on_network(s.name.clone(), nodes, placeholder_fleet(s), Shared::new(net.clone()), node_of);
+    let node_of = std::iter::once(depot)
+        .chain(cells.iter().copied())
+        .collect();
+    let inst = on_network(
+        s.name.clone(),
+        nodes,
+        placeholder_fleet(s),
+        Shared::new(net.clone()),
+        node_of,
+    );
     let cap = capacity(&inst, s.robots)?;
     let xy = |v: u32| (net.pos(v).x as i64, net.pos(v).y as i64);
     let mut out = String::new();
@@ -174,15 +232,26 @@ pub fn map_mission(
         Connectivity::Four => 4,
     };
     let file = serde_json::Value::from(map_file);
-    let _ = writeln!(out, "  \"map\": {{\"file\": {file}, \"connectivity\": {c}, \"blocked\": []}},");
+    let _ = writeln!(
+        out,
+        "  \"map\": {{\"file\": {file}, \"connectivity\": {c}, \"blocked\": []}},"
+    );
     let (dx, dy) = xy(depot);
-    let _ = writeln!(out, "  \"depot\": {{\"id\": \"depot\", \"cell\": [{dx}, {dy}]}},");
+    let _ = writeln!(
+        out,
+        "  \"depot\": {{\"id\": \"depot\", \"cell\": [{dx}, {dy}]}},"
+    );
     tail(&mut out, s, cap);
     let _ = writeln!(out, "  \"sites\": [");
     for (k, &v) in cells.iter().enumerate() {
         let (x, y) = xy(v);
         let sep = if k + 1 < cells.len() { "," } else { "" };
-        let _ = writeln!(out, "    {{\"id\": \"{}\", \"cell\": [{x}, {y}], \"task_energy\": {}}}{sep}", site_id(k), tasks[k]);
+        let _ = writeln!(
+            out,
+            "    {{\"id\": \"{}\", \"cell\": [{x}, {y}], \"task_energy\": {}}}{sep}",
+            site_id(k),
+            tasks[k]
+        );
     }
     let _ = writeln!(out, "  ]\n}}");
     Ok(out)
@@ -193,7 +262,13 @@ pub fn map_mission(
 /// alternating in direction except the two outer ones, which are two-way; cross-aisles run along
 /// every `cross`-th row and the first and last rows, two-way, and `closed` of the inner
 /// cross-aisle lanes (a fraction) are closed. Every node can reach every other.
-pub fn roadmap(columns: usize, rows: usize, cross: usize, closed: f64, rng: &mut SplitMix64) -> (Vec<Id>, Vec<Point>, Vec<Arc>) {
+pub fn roadmap(
+    columns: usize,
+    rows: usize,
+    cross: usize,
+    closed: f64,
+    rng: &mut SplitMix64,
+) -> (Vec<Id>, Vec<Point>, Vec<Arc>) {
     let at = |c: usize, r: usize| (r * columns + c) as u32;
     let mut ids = Vec::new();
     let mut pos = Vec::new();
@@ -207,9 +282,22 @@ pub fn roadmap(columns: usize, rows: usize, cross: usize, closed: f64, rng: &mut
     for c in 0..columns {
         let outer = c == 0 || c + 1 == columns;
         for r in 0..rows.saturating_sub(1) {
-            let (from, to) = if c % 2 == 0 { (at(c, r), at(c, r + 1)) } else { (at(c, r + 1), at(c, r)) };
-            let status = if outer { ArcStatus::TwoWay } else { ArcStatus::OneWay };
-            arcs.push(Arc { from, to, length: 1.0, status });
+            let (from, to) = if c % 2 == 0 {
+                (at(c, r), at(c, r + 1))
+            } else {
+                (at(c, r + 1), at(c, r))
+            };
+            let status = if outer {
+                ArcStatus::TwoWay
+            } else {
+                ArcStatus::OneWay
+            };
+            arcs.push(Arc {
+                from,
+                to,
+                length: 1.0,
+                status,
+            });
         }
     }
     for r in 0..rows {
@@ -219,8 +307,17 @@ pub fn roadmap(columns: usize, rows: usize, cross: usize, closed: f64, rng: &mut
         let inner = r != 0 && r + 1 != rows;
         for c in 0..columns.saturating_sub(1) {
             let shut = inner && (rng.next_u64() as f64 / u64::MAX as f64) < closed;
-            let status = if shut { ArcStatus::Closed } else { ArcStatus::TwoWay };
-            arcs.push(Arc { from: at(c, r), to: at(c + 1, r), length: 1.0, status });
+            let status = if shut {
+                ArcStatus::Closed
+            } else {
+                ArcStatus::TwoWay
+            };
+            arcs.push(Arc {
+                from: at(c, r),
+                to: at(c + 1, r),
+                length: 1.0,
+                status,
+            });
         }
     }
     (ids, pos, arcs)
@@ -230,24 +327,44 @@ pub fn roadmap(columns: usize, rows: usize, cross: usize, closed: f64, rng: &mut
 /// first row, `s.sites` sites on distinct random other nodes.
 pub fn roadmap_mission(columns: usize, rows: usize, spacing: f64, s: &Settings) -> Result<String> {
     s.check()?;
-    if columns < 2 || rows < 2 || columns * rows <= s.sites || !(spacing > 0.0) {
+    if columns < 2 || rows < 2 || columns * rows <= s.sites || spacing.is_nan() || spacing <= 0.0 {
         return Err(Error::Invalid("generate: the roadmap needs at least 2 x 2 nodes, more nodes than sites and a positive spacing".into()));
     }
     let mut rng = SplitMix64::new(s.seed);
     let (ids, mut pos, mut arcs) = roadmap(columns, rows, 10, 0.1, &mut rng);
-    pos.iter_mut().for_each(|p| *p = Point::new(p.x * spacing, p.y * spacing));
+    pos.iter_mut()
+        .for_each(|p| *p = Point::new(p.x * spacing, p.y * spacing));
     arcs.iter_mut().for_each(|a| a.length *= spacing);
     let depot = (columns / 2) as u32;
     let others: Vec<u32> = (0..ids.len() as u32).filter(|&v| v != depot).collect();
-    let picks: Vec<u32> = sample(&mut rng, others.len(), s.sites).into_iter().map(|k| others[k]).collect();
+    let picks: Vec<u32> = sample(&mut rng, others.len(), s.sites)
+        .into_iter()
+        .map(|k| others[k])
+        .collect();
     let tasks = task_energies(&mut rng, s);
     let net = Network::new(ids.clone(), pos.clone(), &arcs);
-    let mut nodes = vec![Node { id: ids[depot as usize].clone(), pos: Some(pos[depot as usize]), task_energy: 0.0 }];
+    let mut nodes = vec![Node {
+        id: ids[depot as usize].clone(),
+        pos: Some(pos[depot as usize]),
+        task_energy: 0.0,
+    }];
     for (k, &v) in picks.iter().enumerate() {
-        nodes.push(Node { id: ids[v as usize].clone(), pos: Some(pos[v as usize]), task_energy: tasks[k] as f64 });
+        nodes.push(Node {
+            id: ids[v as usize].clone(),
+            pos: Some(pos[v as usize]),
+            task_energy: tasks[k] as f64,
+        });
     }
-    let node_of = std::iter::once(depot).chain(picks.iter().copied()).collect();
-    let inst = on_network(s.name.clone(), nodes, placeholder_fleet(s), Shared::new(net), node_of);
+    let node_of = std::iter::once(depot)
+        .chain(picks.iter().copied())
+        .collect();
+    let inst = on_network(
+        s.name.clone(),
+        nodes,
+        placeholder_fleet(s),
+        Shared::new(net),
+        node_of,
+    );
     let cap = capacity(&inst, s.robots)?;
     let mut out = String::new();
     head(&mut out, s);
@@ -255,13 +372,21 @@ pub fn roadmap_mission(columns: usize, rows: usize, spacing: f64, s: &Settings) 
     tail(&mut out, s, cap);
     let _ = writeln!(out, "  \"sites\": [");
     for (k, &v) in picks.iter().enumerate() {
-        let _ = writeln!(out, "    {{\"id\": \"{}\", \"task_energy\": {}}},", ids[v as usize], tasks[k]);
+        let _ = writeln!(
+            out,
+            "    {{\"id\": \"{}\", \"task_energy\": {}}},",
+            ids[v as usize], tasks[k]
+        );
     }
     out.truncate(out.len() - 2);
     let _ = writeln!(out, "\n  ],\n  \"network\": {{\n    \"nodes\": [");
     for (v, id) in ids.iter().enumerate() {
         let sep = if v + 1 < ids.len() { "," } else { "" };
-        let _ = writeln!(out, "      {{\"id\": \"{id}\", \"x\": {}, \"y\": {}}}{sep}", pos[v].x, pos[v].y);
+        let _ = writeln!(
+            out,
+            "      {{\"id\": \"{id}\", \"x\": {}, \"y\": {}}}{sep}",
+            pos[v].x, pos[v].y
+        );
     }
     let _ = writeln!(out, "    ],\n    \"arcs\": [");
     for (k, a) in arcs.iter().enumerate() {
@@ -272,7 +397,11 @@ pub fn roadmap_mission(columns: usize, rows: usize, spacing: f64, s: &Settings) 
         };
         let sep = if k + 1 < arcs.len() { "," } else { "" };
         let (f, t) = (&ids[a.from as usize], &ids[a.to as usize]);
-        let _ = writeln!(out, "      {{\"from\": \"{f}\", \"to\": \"{t}\", \"length\": {}, \"status\": \"{status}\"}}{sep}", a.length);
+        let _ = writeln!(
+            out,
+            "      {{\"from\": \"{f}\", \"to\": \"{t}\", \"length\": {}, \"status\": \"{status}\"}}{sep}",
+            a.length
+        );
     }
     let _ = writeln!(out, "    ]\n  }}\n}}");
     Ok(out)
@@ -286,7 +415,14 @@ mod tests {
     use crate::plan::Report;
 
     fn settings(sites: usize, robots: usize) -> Settings {
-        Settings { name: "t".into(), sites, robots, seed: 3, travel_energy_rate: 1.0, task_energy: (10, 50) }
+        Settings {
+            name: "t".into(),
+            sites,
+            robots,
+            seed: 3,
+            travel_energy_rate: 1.0,
+            task_energy: (10, 50),
+        }
     }
 
     #[test]
@@ -298,12 +434,25 @@ mod tests {
         assert_eq!(a, b);
         let mut other = settings(30, 3);
         other.seed = 4;
-        assert_ne!(a, map_mission(&grid, "g.map", Connectivity::Eight, None, &other).unwrap());
+        assert_ne!(
+            a,
+            map_mission(&grid, "g.map", Connectivity::Eight, None, &other).unwrap()
+        );
         let v: serde_json::Value = serde_json::from_str(&a).unwrap();
         assert_eq!(v["sites"].as_array().unwrap().len(), 30);
         assert_eq!(v["depot"]["cell"], serde_json::json!([10, 9]));
-        let err = map_mission(&grid, "g.map", Connectivity::Eight, Some([10, 0]), &settings(3, 1)).unwrap_err();
-        assert!(err.to_string().contains("[10, 0] is not a free cell"), "{err}");
+        let err = map_mission(
+            &grid,
+            "g.map",
+            Connectivity::Eight,
+            Some([10, 0]),
+            &settings(3, 1),
+        )
+        .unwrap_err();
+        assert!(
+            err.to_string().contains("[10, 0] is not a free cell"),
+            "{err}"
+        );
         assert!(map_mission(&grid, "g.map", Connectivity::Eight, None, &settings(500, 1)).is_err());
     }
 
@@ -323,10 +472,24 @@ mod tests {
         let report = Report::new(&inst, &plan);
         assert!(report.feasible);
         for r in &report.routes {
-            let length: f64 = r.legs.iter().flatten().flat_map(|l| l.windows(2)).map(|w| {
-                e.network.out(w[0]).find(|&(t, _)| t == w[1]).map(|(_, l)| l).unwrap()
-            }).sum();
-            assert!((length - r.distance).abs() < 1e-6 * r.distance, "{length} vs {}", r.distance);
+            let length: f64 = r
+                .legs
+                .iter()
+                .flatten()
+                .flat_map(|l| l.windows(2))
+                .map(|w| {
+                    e.network
+                        .out(w[0])
+                        .find(|&(t, _)| t == w[1])
+                        .map(|(_, l)| l)
+                        .unwrap()
+                })
+                .sum();
+            assert!(
+                (length - r.distance).abs() < 1e-6 * r.distance,
+                "{length} vs {}",
+                r.distance
+            );
         }
         assert!(report.shared_nodes.unwrap() > 0);
         // Close every lane into the first site's node: it is reported unreachable.
@@ -340,6 +503,12 @@ mod tests {
         }
         let cut = load_text(&v.to_string(), "r.json", None, &Overrides::default()).unwrap();
         assert_eq!(cut.n_sites(), 299);
-        assert_eq!((cut.excluded[0].id.to_string(), cut.excluded[0].reason.to_string()), (id, "unreachable".to_string()));
+        assert_eq!(
+            (
+                cut.excluded[0].id.to_string(),
+                cut.excluded[0].reason.to_string()
+            ),
+            (id, "unreachable".to_string())
+        );
     }
 }

@@ -30,22 +30,40 @@ fn cell(c: char) -> Option<Cell> {
 
 /// Parses a MovingAI map; `file` names it in errors.
 pub fn parse(text: &str, file: &str) -> Result<Grid> {
-    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
     let (mut height, mut width, mut kind) = (None, None, None);
     let mut last = 0;
     loop {
         let Some((no, line)) = lines.next() else {
-            return Err(Error::at(file, last + 1, "the file ends before the `map` line"));
+            return Err(Error::at(
+                file,
+                last + 1,
+                "the file ends before the `map` line",
+            ));
         };
         last = no;
         let mut words = line.split_whitespace();
         let (key, value) = (words.next(), words.next());
         let number = |v: Option<&str>, what: &str| -> Result<usize> {
-            let n = v
-                .and_then(|v| v.parse::<usize>().ok())
-                .ok_or_else(|| Error::at(file, no, format!("{what}: expected a whole number, found `{}`", v.unwrap_or(""))))?;
+            let n = v.and_then(|v| v.parse::<usize>().ok()).ok_or_else(|| {
+                Error::at(
+                    file,
+                    no,
+                    format!(
+                        "{what}: expected a whole number, found `{}`",
+                        v.unwrap_or("")
+                    ),
+                )
+            })?;
             if n == 0 || n > MAX_SIDE {
-                return Err(Error::at(file, no, format!("{what} {n} is out of range (1..={MAX_SIDE})")));
+                return Err(Error::at(
+                    file,
+                    no,
+                    format!("{what} {n} is out of range (1..={MAX_SIDE})"),
+                ));
             }
             Ok(n)
         };
@@ -56,13 +74,23 @@ pub fn parse(text: &str, file: &str) -> Result<Grid> {
             Some("width") => width = Some(number(value, "width")?),
             Some("map") => break,
             Some(other) => {
-                return Err(Error::at(file, no, format!("unknown header line `{other}` (expected type, height, width or map)")));
+                return Err(Error::at(
+                    file,
+                    no,
+                    format!("unknown header line `{other}` (expected type, height, width or map)"),
+                ));
             }
         }
     }
     match kind.as_deref() {
         Some("octile") => {}
-        Some(t) => return Err(Error::at(file, 1, format!("map type `{t}` is not supported (only `octile`)"))),
+        Some(t) => {
+            return Err(Error::at(
+                file,
+                1,
+                format!("map type `{t}` is not supported (only `octile`)"),
+            ));
+        }
         None => return Err(Error::at(file, last, "no `type` line before `map`")),
     }
     let height = height.ok_or_else(|| Error::at(file, last, "no `height` line before `map`"))?;
@@ -70,7 +98,11 @@ pub fn parse(text: &str, file: &str) -> Result<Grid> {
     let mut cells = Vec::with_capacity(width * height);
     for row in 0..height {
         let Some((no, line)) = lines.next() else {
-            return Err(Error::at(file, last + 1, format!("the map has {row} rows; the header says height {height}")));
+            return Err(Error::at(
+                file,
+                last + 1,
+                format!("the map has {row} rows; the header says height {height}"),
+            ));
         };
         last = no;
         let mut n = 0;
@@ -84,11 +116,19 @@ pub fn parse(text: &str, file: &str) -> Result<Grid> {
             n += 1;
         }
         if n != width {
-            return Err(Error::at(file, no, format!("row {row} has {n} cells; the header says width {width}")));
+            return Err(Error::at(
+                file,
+                no,
+                format!("row {row} has {n} cells; the header says width {width}"),
+            ));
         }
     }
     if let Some((no, _)) = lines.find(|(_, l)| !l.trim().is_empty()) {
-        return Err(Error::at(file, no, format!("text after the {height} rows of the map")));
+        return Err(Error::at(
+            file,
+            no,
+            format!("text after the {height} rows of the map"),
+        ));
     }
     Ok(Grid::new(width, height, cells))
 }
@@ -113,7 +153,11 @@ mod tests {
 
     #[test]
     fn reads_every_cell_kind_and_crlf() {
-        let g = parse("type octile\r\nheight 1\r\nwidth 7\r\nmap\r\n.GS@OTW\r\n", "m").unwrap();
+        let g = parse(
+            "type octile\r\nheight 1\r\nwidth 7\r\nmap\r\n.GS@OTW\r\n",
+            "m",
+        )
+        .unwrap();
         let kinds: Vec<Cell> = (0..7).map(|x| g.get(x, 0).unwrap()).collect();
         assert_eq!(&kinds[..3], &[Cell::Free; 3]);
         assert_eq!(&kinds[3..], &[Cell::Obstacle; 4]);
@@ -122,21 +166,48 @@ mod tests {
 
     #[test]
     fn header_errors_name_the_line() {
-        assert_eq!(err("type octile\nheight x\nwidth 2\nmap\n.."), "m.map:2: height: expected a whole number, found `x`");
-        assert_eq!(err("type octile\nheight 1\nmap\n.."), "m.map:3: no `width` line before `map`");
-        assert_eq!(err("type hex\nheight 1\nwidth 2\nmap\n.."), "m.map:1: map type `hex` is not supported (only `octile`)");
-        assert_eq!(err("type octile\nheight 1\nwidth 2\n"), "m.map:4: the file ends before the `map` line");
-        assert_eq!(err("type octile\nsize 3\n"), "m.map:2: unknown header line `size` (expected type, height, width or map)");
+        assert_eq!(
+            err("type octile\nheight x\nwidth 2\nmap\n.."),
+            "m.map:2: height: expected a whole number, found `x`"
+        );
+        assert_eq!(
+            err("type octile\nheight 1\nmap\n.."),
+            "m.map:3: no `width` line before `map`"
+        );
+        assert_eq!(
+            err("type hex\nheight 1\nwidth 2\nmap\n.."),
+            "m.map:1: map type `hex` is not supported (only `octile`)"
+        );
+        assert_eq!(
+            err("type octile\nheight 1\nwidth 2\n"),
+            "m.map:4: the file ends before the `map` line"
+        );
+        assert_eq!(
+            err("type octile\nsize 3\n"),
+            "m.map:2: unknown header line `size` (expected type, height, width or map)"
+        );
         assert!(err("type octile\nheight 0\nwidth 2\nmap\n").contains("out of range"));
     }
 
     #[test]
     fn body_errors_name_the_line() {
         let head = "type octile\nheight 2\nwidth 3\nmap\n";
-        assert_eq!(err(&format!("{head}...\n..\n")), "m.map:6: row 1 has 2 cells; the header says width 3");
-        assert_eq!(err(&format!("{head}....\n...\n")), "m.map:5: row 0 has 4 cells; the header says width 3");
-        assert_eq!(err(&format!("{head}...\n")), "m.map:6: the map has 1 rows; the header says height 2");
-        assert_eq!(err(&format!("{head}...\n...\n...\n")), "m.map:7: text after the 2 rows of the map");
+        assert_eq!(
+            err(&format!("{head}...\n..\n")),
+            "m.map:6: row 1 has 2 cells; the header says width 3"
+        );
+        assert_eq!(
+            err(&format!("{head}....\n...\n")),
+            "m.map:5: row 0 has 4 cells; the header says width 3"
+        );
+        assert_eq!(
+            err(&format!("{head}...\n")),
+            "m.map:6: the map has 1 rows; the header says height 2"
+        );
+        assert_eq!(
+            err(&format!("{head}...\n...\n...\n")),
+            "m.map:7: text after the 2 rows of the map"
+        );
         assert!(err(&format!("{head}...\n.#.\n")).starts_with("m.map:6: column 2: `#`"));
         // Trailing blank lines are fine.
         assert!(parse(&format!("{head}...\n...\n\n\n"), "m").is_ok());
@@ -157,13 +228,18 @@ mod tests {
 
     #[test]
     fn loads_the_warehouse_maps() {
-        for (name, w, h) in [("warehouse-20-40-10-2-1.map", 321, 123), ("warehouse-20-40-10-2-2.map", 340, 164)] {
+        for (name, w, h) in [
+            ("warehouse-20-40-10-2-1.map", 321, 123),
+            ("warehouse-20-40-10-2-2.map", 340, 164),
+        ] {
             let path = shared_map(name).expect("maps/ in the repository");
             let g = load(&path).unwrap();
             assert_eq!((g.width(), g.height()), (w, h), "{name}");
             assert!(g.free_count() > 20_000, "{name}: {}", g.free_count());
         }
-        let missing = load(std::path::Path::new("no/such.map")).unwrap_err().to_string();
+        let missing = load(std::path::Path::new("no/such.map"))
+            .unwrap_err()
+            .to_string();
         assert!(missing.starts_with("no/such.map: cannot read"), "{missing}");
     }
 }

@@ -258,11 +258,18 @@ impl Mission {
         if let Some(map) = &self.map {
             return super::mission_map::instance(self, map, file, dir, name, fleet);
         }
-        let cells = std::iter::once(("depot".to_string(), self.depot.cell))
-            .chain(self.sites.iter().enumerate().map(|(k, s)| (format!("sites[{k}]"), s.cell)));
+        let cells = std::iter::once(("depot".to_string(), self.depot.cell)).chain(
+            self.sites
+                .iter()
+                .enumerate()
+                .map(|(k, s)| (format!("sites[{k}]"), s.cell)),
+        );
         for (what, cell) in cells {
             if cell.is_some() {
-                return Err(Error::input(file, format!("{what}.cell: cells are for missions on a map")));
+                return Err(Error::input(
+                    file,
+                    format!("{what}.cell: cells are for missions on a map"),
+                ));
             }
         }
         match &self.network {
@@ -405,7 +412,11 @@ pub fn on_network(
         fleet,
         dist: Distances::Matrix { n: t, d },
         excluded: Vec::<Excluded>::new(),
-        network: Some(Embedding { network, node_of, grid: None }),
+        network: Some(Embedding {
+            network,
+            node_of,
+            grid: None,
+        }),
     };
     let unreachable: Vec<(usize, Reason)> = (1..t)
         .filter(|&i| !(full.d(0, i).is_finite() && full.d(i, 0).is_finite()))

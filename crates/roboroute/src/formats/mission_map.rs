@@ -98,7 +98,11 @@ pub(super) fn instance(
     // The cell of a place: `Some(node)` on a free cell, `None` on a blocked one.
     let locate = |what: &str, cell: Option<[i64; 2]>, xy: bool| -> Result<Option<u32>> {
         let Some([x, y]) = cell else {
-            let hint = if xy { " (x and y are for missions without a map)" } else { "" };
+            let hint = if xy {
+                " (x and y are for missions without a map)"
+            } else {
+                ""
+            };
             return Err(Error::input(
                 file,
                 format!("{what}: a mission on a map gives each place as \"cell\": [x, y]{hint}"),
@@ -119,7 +123,10 @@ pub(super) fn instance(
     };
     let d = &mission.depot;
     let depot = locate("depot", d.cell, d.x.is_some() || d.y.is_some())?.ok_or_else(|| {
-        Error::input(file, "depot.cell: the depot's cell is blocked (map.blocked)")
+        Error::input(
+            file,
+            "depot.cell: the depot's cell is blocked (map.blocked)",
+        )
     })?;
     let at = |v: u32| Some(g.network.pos(v));
     let mut nodes = vec![Node {
@@ -211,20 +218,49 @@ mod tests {
     #[test]
     fn places_off_the_map_or_on_obstacles_are_errors_that_name_them() {
         let bad = |cell: &str| mission("", &format!(r#"{{"id": "a", "cell": {cell}}}"#));
-        assert_eq!(err(&bad("[1, 1]")), "m.json: sites[0].cell: [1, 1] is an obstacle of the map");
-        assert_eq!(err(&bad("[12, 0]")), "m.json: sites[0].cell: [12, 0] is outside the map (x in 0..12, y in 0..7)");
+        assert_eq!(
+            err(&bad("[1, 1]")),
+            "m.json: sites[0].cell: [1, 1] is an obstacle of the map"
+        );
+        assert_eq!(
+            err(&bad("[12, 0]")),
+            "m.json: sites[0].cell: [12, 0] is outside the map (x in 0..12, y in 0..7)"
+        );
         assert!(err(&bad("[-1, 0]")).contains("outside the map"));
         assert!(err(&bad("[1]")).contains("sites[0].cell"));
         let xy = mission("", r#"{"id": "a", "x": 1, "y": 2}"#);
-        assert!(err(&xy).contains("sites[0]: a mission on a map gives each place as \"cell\": [x, y] (x and y"), "{}", err(&xy));
-        assert!(err(&mission(r#", "connectivity": 6"#, SITES)).contains("map.connectivity: 6 is not 4 or 8"));
+        assert!(
+            err(&xy).contains(
+                "sites[0]: a mission on a map gives each place as \"cell\": [x, y] (x and y"
+            ),
+            "{}",
+            err(&xy)
+        );
+        assert!(
+            err(&mission(r#", "connectivity": 6"#, SITES))
+                .contains("map.connectivity: 6 is not 4 or 8")
+        );
         let bogus = err(&mission(r#", "bogus": 1"#, SITES));
-        assert!(bogus.contains("map.bogus: unknown field `bogus`"), "{bogus}");
-        assert!(err(&mission(r#", "blocked": [[40, 0]]"#, SITES)).contains("map.blocked[0]: cell [40, 0] is outside"));
-        assert!(err(&mission(r#", "blocked": [[0, 0]]"#, SITES)).contains("depot.cell: the depot's cell is blocked"));
+        assert!(
+            bogus.contains("map.bogus: unknown field `bogus`"),
+            "{bogus}"
+        );
+        assert!(
+            err(&mission(r#", "blocked": [[40, 0]]"#, SITES))
+                .contains("map.blocked[0]: cell [40, 0] is outside")
+        );
+        assert!(
+            err(&mission(r#", "blocked": [[0, 0]]"#, SITES))
+                .contains("depot.cell: the depot's cell is blocked")
+        );
         let missing = mission("", SITES).replace("aisles.map", "nowhere.map");
-        assert!(err(&missing).contains("nowhere.map: cannot read"), "{}", err(&missing));
-        let no_map = r#"{"depot": {"id": "D", "cell": [0, 0]}, "sites": [], "robots": [{"capacity": 1}]}"#;
+        assert!(
+            err(&missing).contains("nowhere.map: cannot read"),
+            "{}",
+            err(&missing)
+        );
+        let no_map =
+            r#"{"depot": {"id": "D", "cell": [0, 0]}, "sites": [], "robots": [{"capacity": 1}]}"#;
         assert!(err(no_map).contains("depot.cell: cells are for missions on a map"));
     }
 
@@ -234,14 +270,27 @@ mod tests {
         let inst = load(&mission(r#", "blocked": [[5, 1], [5, 3]]"#, SITES)).unwrap();
         assert_eq!(inst.n_sites(), 2);
         assert_eq!(inst.excluded.len(), 1);
-        assert_eq!((inst.excluded[0].id.to_string(), inst.excluded[0].reason.to_string()), ("b".into(), "unreachable".into()));
+        assert_eq!(
+            (
+                inst.excluded[0].id.to_string(),
+                inst.excluded[0].reason.to_string()
+            ),
+            ("b".into(), "unreachable".into())
+        );
         // Blocking the site's own cell does the same.
         let own = load(&mission(r#", "blocked": [[3, 3]]"#, SITES)).unwrap();
         assert_eq!(own.excluded[0].id, Id::Name("c".into()));
-        let plan = crate::solve::solve(&inst, &crate::solve::Options::method(crate::solve::Method::Savings)).unwrap();
+        let plan = crate::solve::solve(
+            &inst,
+            &crate::solve::Options::method(crate::solve::Method::Savings),
+        )
+        .unwrap();
         let report = Report::new(&inst, &plan);
         assert!(!report.feasible);
-        assert_eq!(report.routes.iter().map(|r| r.sites.len()).sum::<usize>(), 2);
+        assert_eq!(
+            report.routes.iter().map(|r| r.sites.len()).sum::<usize>(),
+            2
+        );
         assert_eq!(report.unassigned.len(), 1);
     }
 
@@ -273,9 +322,15 @@ mod tests {
     #[test]
     fn the_json_plan_gives_full_cell_paths_and_shared_nodes() {
         let (inst, r) = corridor(0, 2, 4);
-        let v: serde_json::Value = serde_json::from_str(&crate::formats::plan_json::write(&inst, &r, "t")).unwrap();
+        let v: serde_json::Value =
+            serde_json::from_str(&crate::formats::plan_json::write(&inst, &r, "t")).unwrap();
         assert_eq!(v["shared_nodes"], 2);
-        let path: Vec<&str> = v["routes"][0]["path"].as_array().unwrap().iter().map(|c| c.as_str().unwrap()).collect();
+        let path: Vec<&str> = v["routes"][0]["path"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c.as_str().unwrap())
+            .collect();
         assert_eq!(path, ["0,0", "1,0", "2,0", "1,0", "0,0"]);
         assert_eq!(v["routes"][1]["path_length"], 8.0);
     }
@@ -289,20 +344,34 @@ mod tests {
         assert_eq!((inst.n_sites(), inst.excluded.len()), (50, 0));
         assert!(inst.dist.is_symmetric());
         let e = inst.network.as_ref().unwrap();
-        let plan = crate::solve::solve(&inst, &crate::solve::Options::method(crate::solve::Method::Sweep)).unwrap();
+        let plan = crate::solve::solve(
+            &inst,
+            &crate::solve::Options::method(crate::solve::Method::Sweep),
+        )
+        .unwrap();
         let report = Report::new(&inst, &plan);
         assert!(report.feasible);
         for r in &report.routes {
-            let stops: Vec<usize> = std::iter::once(0).chain(r.sites.iter().copied()).chain([0]).collect();
+            let stops: Vec<usize> = std::iter::once(0)
+                .chain(r.sites.iter().copied())
+                .chain([0])
+                .collect();
             let legs = r.legs.as_ref().unwrap();
             assert_eq!(legs.len(), stops.len() - 1);
             for (leg, w) in legs.iter().zip(stops.windows(2)) {
-                assert_eq!((leg[0], *leg.last().unwrap()), (e.node_of[w[0]], e.node_of[w[1]]));
+                assert_eq!(
+                    (leg[0], *leg.last().unwrap()),
+                    (e.node_of[w[0]], e.node_of[w[1]])
+                );
                 let length: f64 = leg
                     .windows(2)
                     .map(|p| e.network.out(p[0]).find(|&(t, _)| t == p[1]).unwrap().1)
                     .sum();
-                assert!((length - inst.d(w[0], w[1])).abs() < 1e-9, "{length} vs {}", inst.d(w[0], w[1]));
+                assert!(
+                    (length - inst.d(w[0], w[1])).abs() < 1e-9,
+                    "{length} vs {}",
+                    inst.d(w[0], w[1])
+                );
             }
         }
     }

@@ -49,7 +49,10 @@ enum Frontier {
     /// an arc of length `l` gets a key no smaller than the last one in the queue of `l`: every
     /// queue stays sorted and the smallest key is at one of the fronts (Dijkstra with few
     /// distinct arc lengths in O(m + n k) for k lengths, no heap at all).
-    Fifos { lengths: Vec<f64>, queues: Vec<Fifo> },
+    Fifos {
+        lengths: Vec<f64>,
+        queues: Vec<Fifo>,
+    },
 }
 
 /// A reusable single-source shortest-path search on one network.
@@ -214,7 +217,8 @@ impl Search {
 
 /// Whether every arc has a reverse arc of the same length (grids, two-way roadmaps).
 pub fn is_symmetric(net: &Network) -> bool {
-    net.arcs().all(|(u, v, l)| net.out(v).any(|(w, m)| w == u && m == l))
+    net.arcs()
+        .all(|(u, v, l)| net.out(v).any(|(w, m)| w == u && m == l))
 }
 
 /// The `t x t` row-major matrix of shortest-path distances between the `terminals` (network
@@ -285,7 +289,10 @@ pub fn distance_matrix(net: &Network, terminals: &[u32]) -> Vec<f64> {
                         left == 0
                     });
                 }
-                order[r + 1..].iter().map(|&j| search.dist(terminals[j])).collect()
+                order[r + 1..]
+                    .iter()
+                    .map(|&j| search.dist(terminals[j]))
+                    .collect()
             },
         )
         .collect();
@@ -368,7 +375,12 @@ mod tests {
         let mut arcs: Vec<Arc> = net
             .arcs()
             .filter(|&(u, v, _)| u < v)
-            .map(|(from, to, length)| Arc { from, to, length, status: ArcStatus::TwoWay })
+            .map(|(from, to, length)| Arc {
+                from,
+                to,
+                length,
+                status: ArcStatus::TwoWay,
+            })
             .collect();
         arcs[0].status = ArcStatus::OneWay;
         let pos = (0..net.len() as u32).map(|v| net.pos(v)).collect();

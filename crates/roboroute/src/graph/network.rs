@@ -142,11 +142,7 @@ impl Embedding {
     /// to instance node `j`; `None` when there is none. Its arcs add up to the distance matrix's
     /// entry exactly (see [`super::distance_matrix`]).
     pub fn leg(&self, i: usize, j: usize) -> Option<Vec<u32>> {
-        super::Search::new(&self.network).path(
-            &self.network,
-            self.node_of[i],
-            self.node_of[j],
-        )
+        super::Search::new(&self.network).path(&self.network, self.node_of[i], self.node_of[j])
     }
 
     /// The legs of a route through instance nodes `stops` (usually depot, sites, depot): one path
