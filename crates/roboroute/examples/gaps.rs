@@ -1,6 +1,6 @@
 //! Gap to the best-known cost on CVRPLIB instances with `Method::Best`, one instance per line.
 //!
-//! `cargo run --release --example gaps -- SET_OR_NAME... SECONDS [avoid] [iters=N] [robots=name]`
+//! `cargo run --release --example gaps -- SET_OR_NAME... SECONDS [avoid] [exact] [iters=N] [robots=name]`
 //! where SET_OR_NAME is a set letter (A, E, X, ...) or an instance name (E-n22-k4).
 
 use roboroute::formats::{self, Overrides};
@@ -29,11 +29,14 @@ fn main() {
     let mut avoid = false;
     let mut iters = None;
     let mut fixed = false;
+    let mut exact = false;
     for a in &args {
         if let Ok(s) = a.parse::<f64>() {
             secs = s;
         } else if a == "avoid" {
             avoid = true;
+        } else if a == "exact" {
+            exact = true;
         } else if a == "robots=name" {
             fixed = true;
         } else if let Some(n) = a.strip_prefix("iters=") {
@@ -41,7 +44,14 @@ fn main() {
         } else if a.len() == 1 {
             let mut v: Vec<String> = std::fs::read_dir(lib.join(a).join("Instances"))
                 .expect("set directory")
-                .filter_map(|e| e.ok()?.file_name().into_string().ok()?.strip_suffix(".vrp").map(String::from))
+                .filter_map(|e| {
+                    e.ok()?
+                        .file_name()
+                        .into_string()
+                        .ok()?
+                        .strip_suffix(".vrp")
+                        .map(String::from)
+                })
                 .collect();
             v.sort();
             names.extend(v);
@@ -53,17 +63,34 @@ fn main() {
     for name in &names {
         let set = name.split('-').next().unwrap();
         let path = lib.join(set).join("Instances").join(format!("{name}.vrp"));
-        let sol = std::fs::read_to_string(lib.join(set).join("Solutions").join(format!("{name}.sol"))).unwrap_or_default();
-        let bks: f64 = sol.lines().rev().find_map(|l| l.strip_prefix("Cost")?.trim().parse().ok()).unwrap_or(f64::NAN);
+        let sol =
+            std::fs::read_to_string(lib.join(set).join("Solutions").join(format!("{name}.sol")))
+                .unwrap_or_default();
+        let bks: f64 = sol
+            .lines()
+            .rev()
+            .find_map(|l| l.strip_prefix("Cost")?.trim().parse().ok())
+            .unwrap_or(f64::NAN);
         let mut o = Overrides::default();
         if fixed {
             o.robots = name.rsplit("-k").next().and_then(|k| k.parse().ok());
         }
+        if exact {
+            o.distance = Some(roboroute::model::Convention::Exact);
+        }
         let inst = formats::load(&path, &o).expect("instance");
         let mut opts = Options::method(Method::Best);
-        opts.time_limit = if iters.is_some() { None } else { Some(Duration::from_secs_f64(secs)) };
+        opts.time_limit = if iters.is_some() {
+            None
+        } else {
+            Some(Duration::from_secs_f64(secs))
+        };
         opts.iterations = iters;
-        opts.crossings = if avoid { Crossings::Avoid } else { Crossings::Allow };
+        opts.crossings = if avoid {
+            Crossings::Avoid
+        } else {
+            Crossings::Allow
+        };
         let t = Instant::now();
         let plan = solve::solve(&inst, &opts).expect("plan");
         let el = t.elapsed().as_secs_f64();
@@ -71,7 +98,7 @@ fn main() {
         let gap = 100.0 * (r.total_distance - bks) / bks;
         gaps.push(gap);
         println!(
-            "{name} cost {:.0} bks {bks:.0} gap {gap:.3}% routes {} crossings {:?} feasible {} {el:.2}s",
+            "{name} cost {:.2} bks {bks:.0} gap {gap:.3}% routes {} crossings {:?} feasible {} {el:.2}s",
             r.total_distance,
             r.routes.len(),
             r.crossings,

@@ -46,7 +46,14 @@ struct Run<'a, 'c, 'o> {
 }
 
 /// Runs the genetic search from the `seeds` (site lists per slot) until the clock says stop.
-pub(crate) fn run(data: &Data, settings: &Settings, seeds: &[Vec<Vec<u32>>], clock: &mut Clock, sink: &mut dyn Sink, seed: u64) {
+pub(crate) fn run(
+    data: &Data,
+    settings: &Settings,
+    seeds: &[Vec<Vec<u32>>],
+    clock: &mut Clock,
+    sink: &mut dyn Sink,
+    seed: u64,
+) {
     let mut r = Run {
         data,
         ls: Ls::new(data, settings.makespan),
@@ -77,8 +84,12 @@ pub(crate) fn run(data: &Data, settings: &Settings, seeds: &[Vec<Vec<u32>>], clo
             ox(&a, &b, &mut r.rng)
         };
         let routes = split(data, &r.pen, &child, data.slots.len());
-        since = if r.educate(&routes, sink) { 0 } else { since + 1 };
-        if r.clock.iteration % PENALTY_EVERY == 0 {
+        since = if r.educate(&routes, sink) {
+            0
+        } else {
+            since + 1
+        };
+        if r.clock.iteration.is_multiple_of(PENALTY_EVERY) {
             r.manage_penalties();
         }
         if since >= RESTART_AFTER {
@@ -91,11 +102,14 @@ pub(crate) fn run(data: &Data, settings: &Settings, seeds: &[Vec<Vec<u32>>], clo
 }
 
 impl Run<'_, '_, '_> {
-    /// 4 mu random giant tours, split and improved.
+    /// Random giant tours, split and improved: 4 mu of them (HGS-CVRP) up to 200 sites, fewer
+    /// beyond (down to mu), so that short budgets on large instances reach the genetic phase.
     fn initial(&mut self, sink: &mut dyn Sink) {
         let n = self.data.sites();
+        let mu = self.pop.sizes.mu;
+        let count = (4 * mu * 200 / n.max(1)).clamp(mu, 4 * mu);
         let mut tour: Vec<u32> = (1..=n as u32).collect();
-        for _ in 0..4 * self.pop.sizes.mu {
+        for _ in 0..count {
             if self.clock.done() {
                 return;
             }
@@ -153,10 +167,6 @@ impl Run<'_, '_, '_> {
                 *p = (*p * 0.85).max(0.1);
             }
         }
-        if std::env::var_os("RR_DEBUG").is_some() {
-            let f = self.hist.iter().filter(|h| h[0]).count();
-            eprintln!("it {} pen {:?} feas {} pop {}", self.clock.iteration, self.pen, f, self.pop.len());
-        }
         self.hist.clear();
         if pen != self.pen {
             self.pen = pen;
@@ -178,8 +188,10 @@ pub(crate) fn ox(a: &[u32], b: &[u32], rng: &mut Rng) -> Vec<u32> {
     }
     let mut taken = vec![false; n + 1];
     let mut out = vec![0u32; n];
+    // The slice start..=end (cyclically), never empty.
+    let len = (end + n - start) % n + 1;
     let mut j = start;
-    while j % n != (end + 1) % n {
+    for _ in 0..len {
         out[j % n] = a[j % n];
         taken[a[j % n] as usize] = true;
         j += 1;
