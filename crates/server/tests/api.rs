@@ -390,3 +390,26 @@ async fn map_files_come_only_from_the_map_folder() {
     assert_eq!(status, 200, "{v}");
     assert_eq!(v["routes"][0]["sites"], json!(["a"]));
 }
+
+/// Many concurrent requests within the queue bound: every one is planned, none lost.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn concurrent_requests_are_all_answered() {
+    let service = Arc::new(Service::new(Limits {
+        max_solves: 2,
+        max_waiting: 100,
+        ..Limits::default()
+    }));
+    let app = router_for(service.clone());
+    let mission = example("inspection-plane.json");
+    let tasks: Vec<_> = (0..64)
+        .map(|_| {
+            let (app, m) = (app.clone(), mission.clone());
+            tokio::spawn(async move { call_json(&app, "POST", "/plan?method=sweep", m).await.0 })
+        })
+        .collect();
+    for t in tasks {
+        assert_eq!(t.await.unwrap(), 200);
+    }
+    let s = service.gate.stats();
+    assert_eq!((s.finished, s.refused, s.running, s.waiting), (64, 0, 0, 0));
+}
