@@ -36,10 +36,24 @@ function positions(m) {
   if (m.network && Array.isArray(m.network.nodes)) {
     for (const n of m.network.nodes) pos.set(String(n.id), [n.x, n.y]);
   }
-  const put = (o) => { if (o && typeof o.x === "number" && typeof o.y === "number") pos.set(String(o.id), [o.x, o.y]); };
+  // On a grid map, cells are [column, row from the top]; grid path nodes are named "x,y".
+  const put = (o) => {
+    if (o && typeof o.x === "number" && typeof o.y === "number") pos.set(String(o.id), [o.x, o.y]);
+    else if (o && Array.isArray(o.cell) && o.cell.length === 2) pos.set(String(o.id), [o.cell[0], -o.cell[1]]);
+  };
   put(m.depot);
   (m.sites || []).forEach(put);
   return pos;
+}
+
+// Adds the grid cells a plan's paths name ("x,y") to `pos`.
+function addCells(pos, plan) {
+  for (const r of plan ? plan.routes : []) {
+    for (const id of r.path || []) {
+      const c = /^(-?\d+),(-?\d+)$/.exec(String(id));
+      if (c && !pos.has(String(id))) pos.set(String(id), [Number(c[1]), -Number(c[2])]);
+    }
+  }
 }
 
 function projector(pos) {
@@ -62,6 +76,7 @@ function draw(m, plan) {
   clear();
   if (!m) return;
   const pos = positions(m);
+  if (m.map) addCells(pos, plan);
   const P = projector(pos);
   if (!P) return;
   if (m.network && Array.isArray(m.network.arcs)) {
