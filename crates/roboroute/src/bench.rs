@@ -132,8 +132,9 @@ pub fn run_one(
     let r = Report::new(&inst, &plan);
     let best = best_known(path);
     let written = crate::formats::plan_json::write(&inst, &r, "bench");
-    let violations = crate::formats::plan_json::read(&written, &name)
-        .map_or(usize::MAX, |sub| crate::check::check(&inst, &sub).violations.len());
+    let violations = crate::formats::plan_json::read(&written, &name).map_or(usize::MAX, |sub| {
+        crate::check::check(&inst, &sub).violations.len()
+    });
     Ok(Row {
         name,
         path: path.to_path_buf(),

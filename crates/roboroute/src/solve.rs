@@ -99,7 +99,8 @@ pub fn solve_observed(
                     stop: opts.stop.clone(),
                 };
                 let initial = opts.initial.as_ref().map(|p| restrict(p, &keep));
-                search::run(&sub, &params, initial.as_ref(), observer)
+                let searched = search::run(&sub, &params, initial.as_ref(), observer);
+                safety_net(&sub, opts, searched)
             }
         }
     };
@@ -111,6 +112,43 @@ pub fn solve_observed(
         .extend(screened.into_iter().zip(dropped).map(|(_, d)| d));
     plan.unassigned.sort_by_key(|(s, _)| *s);
     Ok(plan)
+}
+
+/// The search's plan, unless a construction does better on what matters first: fewer
+/// unassigned sites, then (with `Crossings::Avoid`) fewer crossings, then the objective. The
+/// constructions run only when the search's plan leaves sites unassigned or has crossings it
+/// was asked to avoid, so the common case costs nothing.
+fn safety_net(inst: &Instance, opts: &Options, searched: Plan) -> Plan {
+    let avoid = opts.crossings == Crossings::Avoid;
+    let key = |p: &Plan| {
+        let r = crate::plan::Report::new(inst, p);
+        let crossings = if avoid { r.crossings.unwrap_or(0) } else { 0 };
+        let (first, second) = match opts.objective {
+            Objective::Energy => (r.total_energy, r.total_distance),
+            Objective::Makespan => (r.max_route_distance, r.total_energy),
+        };
+        (r.unassigned.len(), crossings, first, second)
+    };
+    let mut best_key = key(&searched);
+    if best_key.0 == 0 && best_key.1 == 0 {
+        return searched;
+    }
+    let mut best = searched;
+    let mut others = vec![construct::savings(inst)];
+    if inst.has_positions() {
+        others.push(construct::sweep(inst));
+        others.push(construct::paper(inst));
+    }
+    for p in others {
+        let k = key(&p);
+        if (k.0, k.1) < (best_key.0, best_key.1)
+            || ((k.0, k.1) == (best_key.0, best_key.1) && (k.2, k.3) < (best_key.2, best_key.3))
+        {
+            best = p;
+            best_key = k;
+        }
+    }
+    best
 }
 
 /// Sites that no robot can serve even alone on a route, with the limit that stops the first
@@ -155,10 +193,13 @@ mod tests {
     use crate::plan::Report;
     use proptest::prelude::*;
 
+    /// A robot: capacity, alpha * 4, max_sites, max_distance, reserve.
+    type RobotSpec = (u32, u32, Option<usize>, Option<u32>, u32);
+
     /// A random mission: sites on a grid, robots that differ in every limit.
     fn mission(
         sites: &[(i32, i32, u32)],
-        robots: &[(u32, u32, Option<usize>, Option<u32>, u32)],
+        robots: &[RobotSpec],
     ) -> String {
         let s: Vec<String> = sites
             .iter()
