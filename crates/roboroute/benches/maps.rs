@@ -1,6 +1,7 @@
 //! Speed of planning on grid maps: the distance matrix between the depot and 1000 random sites
 //! on `maps/warehouse-20-40-10-2-2.map` (about 38k free cells, one Dijkstra per terminal on all
-//! cores), one single-source search with the radix heap against the binary-heap `dijkstra`, and
+//! cores), one single-source search with the FIFO queues, with the radix heap and with the
+//! binary-heap `dijkstra`, and
 //! the expansion of a 1000-site plan's legs (`plan::Report`). Run:
 //! `cargo bench -p roboroute --bench maps`.
 
@@ -36,7 +37,11 @@ fn benches(c: &mut Criterion) {
         b.iter(|| distance_matrix(net, &terminals))
     });
     let mut search = Search::new(net);
+    let mut heap = Search::with_heap(net);
     group.bench_function("one-search-radix-heap", |b| {
+        b.iter(|| heap.run(net, terminals[0], |_| false))
+    });
+    group.bench_function("one-search-fifo-queues", |b| {
         b.iter(|| search.run(net, terminals[0], |_| false))
     });
     group.bench_function("one-search-binary-heap", |b| {
