@@ -41,7 +41,11 @@ pub struct BenchArgs {
     #[command(flatten)]
     pub search: SearchArgs,
     /// Time limit per site, in seconds (the X protocol of 2.4 * n seconds is 2.4).
-    #[arg(long = "time-per-site", value_name = "SECONDS", conflicts_with = "time_limit")]
+    #[arg(
+        long = "time-per-site",
+        value_name = "SECONDS",
+        conflicts_with = "time_limit"
+    )]
     pub time_per_site: Option<f64>,
     /// Fleet size per instance: unlimited, from-name (the -kN of the name) or a number.
     #[arg(long = "robots", value_name = "FLEET", value_parser = fleet, default_value = "unlimited")]
@@ -56,7 +60,10 @@ pub struct BenchArgs {
 
 pub fn run(a: &BenchArgs) -> Result<i32> {
     let instances = bench::find_instances(&a.paths)?;
-    anyhow::ensure!(!instances.is_empty(), "no .vrp instance under the paths given");
+    anyhow::ensure!(
+        !instances.is_empty(),
+        "no .vrp instance under the paths given"
+    );
     let mut solve = a.search.options()?;
     if solve.time_limit.is_none() && solve.iterations.is_none() && a.time_per_site.is_none() {
         solve.time_limit = Some(std::time::Duration::from_secs(2));
@@ -91,13 +98,25 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
     };
     say(format!(
         "{:<14} {:>6} {:>12} {:>12} {:>8} {:>6} {:>9} {:>8} {:>6}",
-        "instance", "sites", "cost", "best-known", "gap %", "routes", "crossings", "seconds", "check"
+        "instance",
+        "sites",
+        "cost",
+        "best-known",
+        "gap %",
+        "routes",
+        "crossings",
+        "seconds",
+        "check"
     ));
     let mut rows = Vec::new();
     let mut broken = 0;
     for path in &instances {
         if let Some(b) = &bar {
-            b.set_message(path.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_default());
+            b.set_message(
+                path.file_stem()
+                    .map(|s| s.to_string_lossy().to_string())
+                    .unwrap_or_default(),
+            );
         }
         let r = bench::run_one(path, &opts, &mut |_| {})
             .with_context(|| format!("while planning {}", path.display()))?;
@@ -131,7 +150,8 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
         rows.len() - broken
     );
     if let Some(p) = &a.csv {
-        std::fs::write(p, bench::to_csv(&rows)).with_context(|| format!("cannot write {}", p.display()))?;
+        std::fs::write(p, bench::to_csv(&rows))
+            .with_context(|| format!("cannot write {}", p.display()))?;
     }
     Ok(if broken == 0 { 0 } else { 4 })
 }

@@ -13,7 +13,12 @@ use std::path::{Component, Path, PathBuf};
 #[derive(Args, Clone, Debug)]
 pub struct GenerateArgs {
     /// A MovingAI grid map: sites on random free cells reachable from the depot.
-    #[arg(long, value_name = "FILE.map", conflicts_with = "roadmap", required_unless_present = "roadmap")]
+    #[arg(
+        long,
+        value_name = "FILE.map",
+        conflicts_with = "roadmap",
+        required_unless_present = "roadmap"
+    )]
     pub map: Option<PathBuf>,
     /// A warehouse roadmap of COLUMNSxROWS nodes (aisles, cross-aisles, one-way and closed lanes).
     #[arg(long, value_name = "COLUMNSxROWS")]
@@ -88,7 +93,10 @@ pub fn run(a: &GenerateArgs) -> Result<i32> {
         if to_stdout {
             "generated".into()
         } else {
-            a.out.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
+            a.out
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default()
         }
     });
     let task_energy = pair::<u32>(&a.task_energy, '-', "--task-energy")?;
@@ -103,11 +111,28 @@ pub fn run(a: &GenerateArgs) -> Result<i32> {
     let text = match (&a.map, &a.roadmap) {
         (Some(map), _) => {
             let grid = grid_map::load(map)?;
-            let base = if to_stdout { PathBuf::from(".") } else { a.out.parent().map(Path::to_path_buf).unwrap_or_default() };
-            let base = if base.as_os_str().is_empty() { PathBuf::from(".") } else { base };
+            let base = if to_stdout {
+                PathBuf::from(".")
+            } else {
+                a.out.parent().map(Path::to_path_buf).unwrap_or_default()
+            };
+            let base = if base.as_os_str().is_empty() {
+                PathBuf::from(".")
+            } else {
+                base
+            };
             let reference = relative(map, &base)?;
-            let depot = a.depot.as_deref().map(|d| pair::<i64>(d, ',', "--depot")).transpose()?.map(|(x, y)| [x, y]);
-            let c = if a.connectivity == 4 { Connectivity::Four } else { Connectivity::Eight };
+            let depot = a
+                .depot
+                .as_deref()
+                .map(|d| pair::<i64>(d, ',', "--depot"))
+                .transpose()?
+                .map(|(x, y)| [x, y]);
+            let c = if a.connectivity == 4 {
+                Connectivity::Four
+            } else {
+                Connectivity::Eight
+            };
             map_mission(&grid, &reference, c, depot, &settings)?
         }
         (None, Some(size)) => {
@@ -119,7 +144,8 @@ pub fn run(a: &GenerateArgs) -> Result<i32> {
     if to_stdout {
         print!("{text}");
     } else {
-        std::fs::write(&a.out, text).with_context(|| format!("cannot write {}", a.out.display()))?;
+        std::fs::write(&a.out, text)
+            .with_context(|| format!("cannot write {}", a.out.display()))?;
     }
     Ok(0)
 }
@@ -130,7 +156,13 @@ mod tests {
 
     #[test]
     fn map_paths_are_relative_to_the_mission() {
-        assert_eq!(relative(Path::new("/a/maps/m.map"), Path::new("/a/examples")).unwrap(), "../maps/m.map");
-        assert_eq!(relative(Path::new("/a/m.map"), Path::new("/a")).unwrap(), "m.map");
+        assert_eq!(
+            relative(Path::new("/a/maps/m.map"), Path::new("/a/examples")).unwrap(),
+            "../maps/m.map"
+        );
+        assert_eq!(
+            relative(Path::new("/a/m.map"), Path::new("/a")).unwrap(),
+            "m.map"
+        );
     }
 }

@@ -36,7 +36,7 @@ pub struct ServeArgs {
     /// Requests that may wait for a solver; more are answered 503.
     #[arg(long, value_name = "N", default_value_t = 64)]
     pub queue: usize,
-    /// Folder of the MovingAI map files that missions may name by file name (none: no maps).
+    /// Folder of the MovingAI map files missions may name (default: the maps embedded in the binary).
     #[arg(long = "maps", value_name = "DIR")]
     pub maps: Option<std::path::PathBuf>,
     /// Longest wait for a solver before a request is answered 503.

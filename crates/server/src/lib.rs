@@ -59,8 +59,8 @@ pub struct Limits {
     pub max_waiting: usize,
     /// How long a request waits for a solver before it is refused with 503.
     pub queue_wait: Duration,
-    /// The folder of the map files that missions may name (by bare file name, `map.file`); with
-    /// none, missions on maps are refused. No other file is ever read for a request.
+    /// The folder of the map files that missions may name (`map.file`, by its file name); none:
+    /// the maps embedded in the binary. No other file is ever read for a request.
     pub map_dir: Option<std::path::PathBuf>,
 }
 
@@ -99,8 +99,12 @@ impl Service {
         Service::with_solver(limits, Arc::new(roboroute::solve::solve))
     }
 
-    /// A service with `limits` and `solver`.
-    pub fn with_solver(limits: Limits, solver: Solver) -> Service {
+    /// A service with `limits` and `solver`; without a map folder, the maps embedded in the
+    /// binary (those of the example missions) are the service's maps.
+    pub fn with_solver(mut limits: Limits, solver: Solver) -> Service {
+        if limits.map_dir.is_none() {
+            limits.map_dir = viewer::embedded_map_dir();
+        }
         Service {
             gate: Gate::new(limits.max_solves, limits.max_waiting, limits.queue_wait),
             limits,

@@ -69,42 +69,68 @@ async fn health(State(s): Shared) -> Response {
     json_response(body.to_string())
 }
 
-/// Refuses a mission whose `map.file` is not a bare file name of the service's map folder, so
-/// that a request can never make the service read any other file.
-fn check_map(text: &str, s: &Service) -> Result<(), ApiError> {
+/// The mission's text with `map.file` resolved by its file name in the service's map folder
+/// (`../maps/NAME.map` names `NAME.map`), so that a request can never make the service read any
+/// other file; other missions unchanged.
+fn resolve_map<'t>(text: &'t str, s: &Service) -> Result<std::borrow::Cow<'t, str>, ApiError> {
+    use std::borrow::Cow;
     if !text.trim_start().starts_with('{') {
-        return Ok(());
+        return Ok(Cow::Borrowed(text));
     }
     let Ok(v) = serde_json::from_str::<serde_json::Value>(text) else {
-        return Ok(()); // the library names the syntax error
+        return Ok(Cow::Borrowed(text)); // the library names the syntax error
     };
     let Some(file) = v.get("map").and_then(|m| m.get("file")) else {
-        return Ok(());
-    };
-    let Some(dir) = &s.limits.map_dir else {
-        return Err(ApiError::unprocessable(
-            "map.file: this service serves no map files (start it with --maps DIR)",
-        ));
+        return Ok(Cow::Borrowed(text));
     };
     let name = file.as_str().unwrap_or("");
-    let bare = !name.is_empty()
-        && !name.starts_with('.')
-        && name
+    let base = std::path::Path::new(name)
+        .file_name()
+        .and_then(|b| b.to_str())
+        .unwrap_or("");
+    let plain = !base.starts_with('.')
+        && base
             .chars()
             .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '-' | '_'));
-    if !bare || !dir.join(name).is_file() {
+    let known = s
+        .limits
+        .map_dir
+        .as_ref()
+        .is_some_and(|d| d.join(base).is_file());
+    if base.is_empty() || !plain || !known {
         return Err(ApiError::bad(format!(
-            "map.file: `{name}` is not one of this service's map files (a bare file name of its map folder)"
+            "map.file: `{name}` is not one of this service's maps"
         )));
     }
-    Ok(())
+    if base == name {
+        return Ok(Cow::Borrowed(text));
+    }
+    // Rewrite the string in place (same line) after the `map` key.
+    let (from, to) = (
+        serde_json::to_string(name).unwrap_or_default(),
+        serde_json::to_string(base).unwrap_or_default(),
+    );
+    let start = text.find("\"map\"").unwrap_or(0);
+    match text[start..].find(&from) {
+        Some(k) => {
+            let at = start + k;
+            Ok(Cow::Owned(format!(
+                "{}{to}{}",
+                &text[..at],
+                &text[at + from.len()..]
+            )))
+        }
+        None => Err(ApiError::bad(format!(
+            "map.file: `{name}`: write it without escapes"
+        ))),
+    }
 }
 
 /// Loads a mission's text and holds it to the site and node limits.
 pub fn load(text: &str, s: &Service) -> Result<Instance, ApiError> {
-    check_map(text, s)?;
+    let text = resolve_map(text, s)?;
     let dir = s.limits.map_dir.as_deref();
-    let inst = formats::load_text(text, "mission", dir, &Overrides::default())
+    let inst = formats::load_text(&text, "mission", dir, &Overrides::default())
         .map_err(ApiError::from_library)?;
     let sites = inst.n_sites() + inst.excluded.len();
     if sites > s.limits.max_sites {

@@ -29,7 +29,54 @@ pub const EXAMPLES: &[(&str, &str)] = &[
         "network-aisles.json",
         include_str!("../../../examples/network-aisles.json"),
     ),
+    (
+        "warehouse-1-50.json",
+        include_str!("../../../examples/warehouse-1-50.json"),
+    ),
+    (
+        "warehouse-1-200.json",
+        include_str!("../../../examples/warehouse-1-200.json"),
+    ),
+    (
+        "warehouse-2-50.json",
+        include_str!("../../../examples/warehouse-2-50.json"),
+    ),
+    (
+        "warehouse-2-200.json",
+        include_str!("../../../examples/warehouse-2-200.json"),
+    ),
+    (
+        "warehouse-2-1000.json",
+        include_str!("../../../examples/warehouse-2-1000.json"),
+    ),
 ];
+
+/// The MovingAI maps of `maps/`, embedded so that the example missions on maps plan anywhere.
+pub const MAPS: &[(&str, &str)] = &[
+    (
+        "warehouse-20-40-10-2-1.map",
+        include_str!("../../../maps/warehouse-20-40-10-2-1.map"),
+    ),
+    (
+        "warehouse-20-40-10-2-2.map",
+        include_str!("../../../maps/warehouse-20-40-10-2-2.map"),
+    ),
+];
+
+/// A folder holding the embedded maps, written once per process into the temporary folder
+/// (the library reads maps from files); `None` when it cannot be written.
+pub fn embedded_map_dir() -> Option<std::path::PathBuf> {
+    static DIR: std::sync::OnceLock<Option<std::path::PathBuf>> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = std::env::temp_dir().join(format!("roboroute-serve-maps-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).ok()?;
+        for (name, text) in MAPS {
+            std::fs::write(dir.join(name), text).ok()?;
+        }
+        Some(dir)
+    })
+    .clone()
+}
 
 /// The viewer's routes.
 pub fn routes() -> Router<Arc<Service>> {
@@ -96,6 +143,22 @@ mod tests {
             files, embedded,
             "add new examples/*.json to viewer::EXAMPLES"
         );
+    }
+
+    #[test]
+    fn every_map_file_is_embedded() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../maps");
+        let mut files: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .filter_map(|e| e.ok()?.file_name().into_string().ok())
+            .filter(|n| n.ends_with(".map"))
+            .collect();
+        files.sort();
+        let mut embedded: Vec<&str> = MAPS.iter().map(|(n, _)| *n).collect();
+        embedded.sort();
+        assert_eq!(files, embedded, "add new maps/*.map to viewer::MAPS");
+        let dir = embedded_map_dir().unwrap();
+        assert!(dir.join(MAPS[0].0).is_file());
     }
 
     #[test]

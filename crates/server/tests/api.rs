@@ -257,7 +257,8 @@ async fn viewer_page_assets_and_examples() {
         );
     }
     let (_, v) = call_json(&app(), "GET", "/examples", "").await;
-    assert_eq!(v, json!(["inspection-plane.json", "network-aisles.json"]));
+    assert_eq!(v[0], "inspection-plane.json");
+    assert_eq!(v.as_array().unwrap().len(), 7);
     let (status, _, text) = call(&app(), "GET", "/examples/network-aisles.json", "").await;
     assert_eq!(
         (status.as_u16(), text),
@@ -343,7 +344,8 @@ async fn check_errors_name_the_field() {
     assert!(v["error"].as_str().unwrap().contains("mission"), "{v}");
 }
 
-/// A mission on a map names a file: only bare names of the service's map folder are read.
+/// A mission on a map names a file: only maps of the service's map folder (by default the
+/// embedded ones) are read, whatever the path says.
 #[tokio::test]
 async fn map_files_come_only_from_the_map_folder() {
     let mission = |file: &str| {
@@ -352,43 +354,42 @@ async fn map_files_come_only_from_the_map_folder() {
                "robots": [{"capacity": 100}]})
         .to_string()
     };
+    for good in [
+        "warehouse-20-40-10-2-1.map",
+        "../maps/warehouse-20-40-10-2-1.map",
+    ] {
+        let (status, v) = call_json(&app(), "POST", "/plan?method=savings", mission(good)).await;
+        assert_eq!(status, 200, "{good}: {v}");
+        assert_eq!(v["routes"][0]["sites"], json!(["a"]));
+    }
     let (status, v) = call_json(
         &app(),
         "POST",
         "/plan?method=savings",
-        mission("warehouse-20-40-10-2-1.map"),
+        example("warehouse-1-50.json"),
     )
     .await;
-    assert_eq!(status, 422, "{v}");
-    assert!(v["error"].as_str().unwrap().starts_with("map.file"), "{v}");
-    let maps = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../maps");
-    let with_maps = router(Limits {
-        map_dir: Some(maps),
+    assert_eq!(status, 200, "{v}");
+    let empty = std::env::temp_dir().join(format!("roboroute-no-maps-{}", std::process::id()));
+    std::fs::create_dir_all(&empty).unwrap();
+    let own = router(Limits {
+        map_dir: Some(empty),
         ..Limits::default()
     });
-    for bad in [
-        "/etc/passwd",
-        "../Cargo.toml",
-        "../../maps/warehouse-20-40-10-2-1.map",
-        "nope.map",
-        "",
+    for (app, bad) in [
+        (&app(), "/etc/passwd"),
+        (&app(), "../Cargo.toml"),
+        (&app(), "nope.map"),
+        (&app(), ""),
+        (&own, "warehouse-20-40-10-2-1.map"),
     ] {
-        let (status, v) = call_json(&with_maps, "POST", "/plan?method=savings", mission(bad)).await;
+        let (status, v) = call_json(app, "POST", "/plan?method=savings", mission(bad)).await;
         assert_eq!(status, 400, "{bad}: {v}");
         assert!(
             v["error"].as_str().unwrap().starts_with("map.file"),
             "{bad}: {v}"
         );
     }
-    let (status, v) = call_json(
-        &with_maps,
-        "POST",
-        "/plan?method=savings",
-        mission("warehouse-20-40-10-2-1.map"),
-    )
-    .await;
-    assert_eq!(status, 200, "{v}");
-    assert_eq!(v["routes"][0]["sites"], json!(["a"]));
 }
 
 /// Many concurrent requests within the queue bound: every one is planned, none lost.
