@@ -197,10 +197,7 @@ mod tests {
     type RobotSpec = (u32, u32, Option<usize>, Option<u32>, u32);
 
     /// A random mission: sites on a grid, robots that differ in every limit.
-    fn mission(
-        sites: &[(i32, i32, u32)],
-        robots: &[RobotSpec],
-    ) -> String {
+    fn mission(sites: &[(i32, i32, u32)], robots: &[RobotSpec]) -> String {
         let s: Vec<String> = sites
             .iter()
             .enumerate()
