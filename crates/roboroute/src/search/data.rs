@@ -9,8 +9,10 @@
 
 use crate::model::{Convention, Distances, Instance, Point};
 
-/// Largest number of nodes for which a dense fixed-point matrix is built from coordinates.
-pub(crate) const DENSE_MAX: usize = 3000;
+/// Largest number of nodes for which a dense fixed-point matrix is built from coordinates:
+/// beyond, computing a distance from coordinates in cache is faster than a matrix read that
+/// misses the cache (measured on X-n1001-k43).
+pub(crate) const DENSE_MAX: usize = 600;
 
 /// Relative slack on the energy bound: half the model's tolerance, so that what the search
 /// calls feasible also passes `Robot::fits` on the exact measures.

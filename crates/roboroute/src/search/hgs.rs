@@ -102,18 +102,35 @@ pub(crate) fn run(
 }
 
 impl Run<'_, '_, '_> {
-    /// Random giant tours, split and improved: 4 mu of them (HGS-CVRP) up to 200 sites, fewer
-    /// beyond (down to mu), so that short budgets on large instances reach the genetic phase.
+    /// Initial solutions, split and improved: 4 mu random giant tours (HGS-CVRP) up to 100
+    /// sites; beyond, fewer (down to 10 at 1000 sites and more) so that short budgets on large
+    /// instances reach the genetic phase, and from 300 sites polar tours with random jitter
+    /// (their local search is several times cheaper than from a random tour).
     fn initial(&mut self, sink: &mut dyn Sink) {
         let n = self.data.sites();
         let mu = self.pop.sizes.mu;
-        let count = (4 * mu * 200 / n.max(1)).clamp(mu, 4 * mu);
+        let count = (4 * mu * 100 / n.max(1)).clamp(10.min(4 * mu), 4 * mu);
         let mut tour: Vec<u32> = (1..=n as u32).collect();
+        let routes_guess = (self.data.slots.len() as f64 / 1.3).max(1.0);
         for _ in 0..count {
             if self.clock.done() {
                 return;
             }
-            self.rng.shuffle(&mut tour);
+            match &self.data.angle {
+                Some(angle) if n >= 300 => {
+                    let w = self.rng.below(1000) as f64 / 1000.0 * 65536.0 / routes_guess;
+                    let rot = self.rng.below(65536) as f64;
+                    let mut keys: Vec<(f64, u32)> = (1..=n as u32)
+                        .map(|s| {
+                            let jitter = (self.rng.below(2001) as f64 / 1000.0 - 1.0) * w;
+                            ((angle[s as usize] as f64 + rot + jitter).rem_euclid(65536.0), s)
+                        })
+                        .collect();
+                    keys.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                    tour = keys.into_iter().map(|k| k.1).collect();
+                }
+                _ => self.rng.shuffle(&mut tour),
+            }
             let routes = split(self.data, &self.pen, &tour, self.data.slots.len());
             self.educate(&routes, sink);
             self.clock.report(false);
