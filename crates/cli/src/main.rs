@@ -6,6 +6,7 @@
 //! wrong); 2 usage error.
 
 mod args;
+mod bench;
 mod check;
 mod demo;
 mod progress;
@@ -31,6 +32,8 @@ enum Command {
     Check(check::CheckArgs),
     /// Run the seed paper's Eil22 scenarios on the embedded instance and draw them.
     Demo(demo::DemoArgs),
+    /// Plan every `.vrp` under the paths and compare with the best-known costs.
+    Bench(bench::BenchArgs),
     /// Serve the planner over HTTP with a web viewer (loopback by default).
     Serve(serve::ServeArgs),
 }
@@ -42,6 +45,7 @@ fn main() {
         Command::Check(a) => check::run(a),
         Command::Demo(a) => demo::run(a),
         Command::Serve(a) => serve::run(a),
+        Command::Bench(a) => bench::run(a),
     };
     match result {
         Ok(code) => std::process::exit(code),
