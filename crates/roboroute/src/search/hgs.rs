@@ -123,7 +123,10 @@ impl Run<'_, '_, '_> {
                     let mut keys: Vec<(f64, u32)> = (1..=n as u32)
                         .map(|s| {
                             let jitter = (self.rng.below(2001) as f64 / 1000.0 - 1.0) * w;
-                            ((angle[s as usize] as f64 + rot + jitter).rem_euclid(65536.0), s)
+                            (
+                                (angle[s as usize] as f64 + rot + jitter).rem_euclid(65536.0),
+                                s,
+                            )
                         })
                         .collect();
                     keys.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));

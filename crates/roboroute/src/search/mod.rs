@@ -81,6 +81,9 @@ pub struct Status {
 /// Share of a time limit that the genetic search gets under `Crossings::Avoid`.
 const AVOID_SEARCH_SHARE: f64 = 0.85;
 
+/// Largest number of sites for which the search also starts from the savings and sweep plans.
+const SAVINGS_MAX: usize = 2000;
+
 /// Number of granular neighbours of each site.
 const GRANULAR: usize = 20;
 
@@ -136,6 +139,16 @@ pub fn run(
     let mut keep = Keeper::new(inst, &data, avoid, makespan);
     use hgs::Sink;
     keep.offer(&Indiv::new(&data, &pen, sweep, makespan));
+    // Clarke-Wright savings: a better start than random tours on large instances.
+    if n <= SAVINGS_MAX {
+        seeds.push(from_plan(&data, &crate::construct::savings(inst)));
+    }
+    // Gillett-Miller sweep: crossing-free on the plane, the fallback of `Crossings::Avoid`.
+    if avoid && n <= SAVINGS_MAX {
+        let routes = from_plan(&data, &crate::construct::sweep(inst));
+        keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
+        seeds.push(routes);
+    }
     let settings = hgs::Settings {
         sizes: Default::default(),
         makespan,
