@@ -539,6 +539,9 @@ impl<'a> Ls<'a> {
             }
             if self.swap_star {
                 for ri in 0..self.route_order.len() {
+                    if stop() {
+                        return;
+                    }
                     let a = self.route_order[ri] as usize;
                     let last = self.routes[a].tested_swapstar;
                     self.routes[a].tested_swapstar = self.moves;

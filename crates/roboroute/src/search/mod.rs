@@ -132,10 +132,15 @@ pub fn run(
     if let Some(p) = initial {
         seeds.push(from_plan(&data, p));
     }
-    // The sweep seed with prohibitive penalties: feasible whenever the slots allow it.
-    let sweep = split::split(&data, &pen.times(1e6), &polar, slots);
-    seeds.push(sweep.clone());
+    // The sweep seed with prohibitive penalties: feasible whenever the slots allow it. Its routes
+    // lie in disjoint sectors, so crossings come only from sites at equal angles, which the
+    // untangling removes.
+    let mut sweep = split::split(&data, &pen.times(1e6), &polar, slots);
     let avoid = params.crossings == Crossings::Avoid && inst.has_positions();
+    if avoid && let Some(geo) = uncross::Geo::new(inst) {
+        uncross::untangle(&geo, &data, &mut sweep, &mut || clock.out_of_time());
+    }
+    seeds.push(sweep.clone());
     let mut keep = Keeper::new(inst, &data, avoid, makespan);
     use hgs::Sink;
     keep.offer(&Indiv::new(&data, &pen, sweep, makespan));
