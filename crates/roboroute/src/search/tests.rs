@@ -318,22 +318,49 @@ fn golden_e_n30_k3_unlimited_reaches_503() {
 }
 
 #[test]
-fn the_polar_seed_is_crossing_free() {
+fn the_polar_seed_crosses_only_at_equal_angles_and_untangles() {
     let mut rng = rng::Rng::new(9);
-    let pts: Vec<(f64, f64, f64)> = (0..3000).map(|_| (rng.below(1000) as f64, rng.below(1000) as f64, 1.0 + rng.below(9) as f64)).collect();
-    let inst = instance(&pts, vec![Robot::new(Id::Num(1), 60.0, 0.0)], true, Convention::Rounded);
+    let pts: Vec<(f64, f64, f64)> = (0..3000)
+        .map(|_| {
+            (
+                rng.below(1000) as f64,
+                rng.below(1000) as f64,
+                1.0 + rng.below(9) as f64,
+            )
+        })
+        .collect();
+    let inst = instance(
+        &pts,
+        vec![Robot::new(Id::Num(1), 60.0, 0.0)],
+        true,
+        Convention::Rounded,
+    );
     let data = data::Data::new(&inst, 1000, 0);
     let tour = polar_tour(&inst);
     let mut routes = split::split(&data, &data.initial_penalty().times(1e6), &tour, 1000);
     // Sites at equal angles around the depot make a few crossings (routes cut between sites on
     // one ray); untangling removes some of them, keeping every limit.
     let before = uncross::count(&inst, &routes);
-    assert!(before < 20, "a sector split crosses only at equal angles: {before}");
+    assert!(
+        before < 20,
+        "a sector split crosses only at equal angles: {before}"
+    );
     let geo = uncross::Geo::new(&inst).unwrap();
     let left = uncross::untangle(&geo, &data, &mut routes, &mut || false);
     assert_eq!(uncross::count(&inst, &routes), left);
-    assert!(left < before, "untangling removes crossings: {before} -> {left}");
-    assert!(routes.iter().enumerate().all(|(k, r)| data.slots[k].excess(route_dist(&data, r), r.iter().map(|&s| data.task[s as usize]).sum(), r.len()).none()));
+    assert!(
+        left < before,
+        "untangling removes crossings: {before} -> {left}"
+    );
+    assert!(routes.iter().enumerate().all(|(k, r)| {
+        data.slots[k]
+            .excess(
+                route_dist(&data, r),
+                r.iter().map(|&s| data.task[s as usize]).sum(),
+                r.len(),
+            )
+            .none()
+    }));
 }
 
 fn route_dist(data: &data::Data, r: &[u32]) -> i64 {
