@@ -81,6 +81,9 @@ pub struct Status {
 /// Share of a time limit that the genetic search gets under `Crossings::Avoid`.
 const AVOID_SEARCH_SHARE: f64 = 0.85;
 
+/// Largest number of sites for which the search also starts from the savings and sweep plans.
+const SAVINGS_MAX: usize = 2000;
+
 /// Number of granular neighbours of each site.
 const GRANULAR: usize = 20;
 
@@ -129,13 +132,28 @@ pub fn run(
     if let Some(p) = initial {
         seeds.push(from_plan(&data, p));
     }
-    // The sweep seed with prohibitive penalties: feasible whenever the slots allow it.
-    let sweep = split::split(&data, &pen.times(1e6), &polar, slots);
-    seeds.push(sweep.clone());
+    // The sweep seed with prohibitive penalties: feasible whenever the slots allow it. Its routes
+    // lie in disjoint sectors, so crossings come only from sites at equal angles, which the
+    // untangling removes.
+    let mut sweep = split::split(&data, &pen.times(1e6), &polar, slots);
     let avoid = params.crossings == Crossings::Avoid && inst.has_positions();
+    if avoid && let Some(geo) = uncross::Geo::new(inst) {
+        uncross::untangle(&geo, &data, &mut sweep, &mut || clock.out_of_time());
+    }
+    seeds.push(sweep.clone());
     let mut keep = Keeper::new(inst, &data, avoid, makespan);
     use hgs::Sink;
     keep.offer(&Indiv::new(&data, &pen, sweep, makespan));
+    // Clarke-Wright savings: a better start than random tours on large instances.
+    if n <= SAVINGS_MAX {
+        seeds.push(from_plan(&data, &crate::construct::savings(inst)));
+    }
+    // Gillett-Miller sweep: crossing-free on the plane, the fallback of `Crossings::Avoid`.
+    if avoid && n <= SAVINGS_MAX {
+        let routes = from_plan(&data, &crate::construct::sweep(inst));
+        keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
+        seeds.push(routes);
+    }
     let settings = hgs::Settings {
         sizes: Default::default(),
         makespan,
