@@ -1,6 +1,8 @@
 //! End-to-end tests of the `roboroute` command line: the contract scripts rely on (arguments,
 //! outputs, exit codes) on small fixtures and, where present, CVRPLIB files from `shared/data`.
 
+mod check;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
