@@ -237,6 +237,9 @@ pub fn table(inst: &Instance, report: &Report, method: &str) -> String {
         .crossings
         .map_or("n/a (no coordinates)".to_string(), |c| c.to_string());
     let _ = writeln!(out, "crossings: {crossings}");
+    if let Some(shared) = report.shared_nodes {
+        let _ = writeln!(out, "shared nodes: {shared}");
+    }
     unassigned(&mut out, report);
     out
 }
@@ -351,5 +354,24 @@ mod tests {
         let report = Report::new(&inst, &Plan::from_routes(vec![vec![], vec![2]]));
         assert_eq!(tightest(&report.routes[0]).0, Limit::Reserve);
         assert_eq!(limit_text(&report.routes[0]), "reserve 20: 83%");
+    }
+
+    #[test]
+    fn shared_nodes_are_printed_on_a_map_only() {
+        // Both robots leave the depot (0, 0) along row 0: cells 1..=3 are on both paths.
+        let text = r#"{"map": {"file": "aisles.map"}, "depot": {"id": "D", "cell": [0, 0]},
+          "sites": [{"id": "a", "cell": [4, 0]}, {"id": "b", "cell": [8, 0]}],
+          "robots": [{"capacity": 100}, {"capacity": 100}]}"#;
+        let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures"));
+        let inst = load_text(text, "m.json", Some(dir), &Default::default()).unwrap();
+        let report = Report::new(&inst, &Plan::from_routes(vec![vec![1], vec![2]]));
+        assert_eq!(report.shared_nodes, Some(4));
+        let t = table(&inst, &report, "sweep");
+        assert_eq!(value_after(&t, "shared nodes:"), "4", "{t}");
+        let crossings = t.find("crossings:").unwrap();
+        assert!(t.find("shared nodes:").unwrap() > crossings, "{t}");
+        let inst = load_text(MISSION, "square.json", None, &Default::default()).unwrap();
+        let report = Report::new(&inst, &Plan::from_routes(vec![vec![1], vec![2]]));
+        assert!(!table(&inst, &report, "sweep").contains("shared nodes"));
     }
 }

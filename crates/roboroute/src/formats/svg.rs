@@ -5,10 +5,13 @@
 //! against its capacity (and the tightest other limit when that is not the energy).
 //!
 //! On a network the faint arcs are drawn (one-way arcs with an arrow; closed arcs are not part of
-//! the network and are left out) and every route follows its expanded path.
+//! the network and are left out) and every route follows its expanded path. On a grid map the
+//! arcs are not drawn (they would be every pair of neighbouring cells); the obstacle cells are
+//! drawn instead, dark grey, one rectangle per horizontal run of them in a row (cells the mission
+//! blocks lighter), and the picture is the map file's way up (row 0 at the top).
 //!
-//! The picture is self-contained (no external resources). Coordinates have y up, so they are
-//! flipped; the map is fitted to a fixed width with margins, aspect preserved. Above a few hundred
+//! The picture is self-contained (no external resources). Plane and network coordinates have y
+//! up, so they are flipped (grid rows grow downwards already and are not); the map is fitted to a fixed width with margins, aspect preserved. Above a few hundred
 //! sites the labels are dropped and strokes thinned, so that a 4000-site plan stays a file of a
 //! few hundred kilobytes.
 
@@ -19,7 +22,7 @@ use crate::error::{Error, Result};
 use crate::model::{Instance, Point};
 use crate::plan::Report;
 use legend::{heading, legend};
-use marks::{depot, excluded_sites, network, sites};
+use marks::{depot, excluded_sites, grid_cells, network, sites};
 use std::fmt::Write;
 
 /// Width of the map area, in pixels.
@@ -74,10 +77,13 @@ fn esc(s: &str) -> String {
     out
 }
 
-/// Maps plane coordinates (y up) to picture pixels (y down).
+/// Maps plane coordinates (y up, or y down on a grid map) to picture pixels (y down).
 struct Frame {
     minx: f64,
+    miny: f64,
     maxy: f64,
+    /// Whether y is flipped (false on a grid map, whose rows grow downwards).
+    flip: bool,
     s: f64,
     ox: f64,
     oy: f64,
@@ -87,7 +93,7 @@ struct Frame {
 }
 
 impl Frame {
-    fn new(points: impl Iterator<Item = Point>, pad: f64) -> Frame {
+    fn new(points: impl Iterator<Item = Point>, pad: f64, flip: bool) -> Frame {
         let (mut minx, mut miny, mut maxx, mut maxy) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
         for p in points {
             minx = minx.min(p.x);
@@ -112,7 +118,9 @@ impl Frame {
         let width = (dx * s + 2.0 * pad).max(480.0);
         Frame {
             minx,
+            miny,
             maxy,
+            flip,
             s,
             ox: (width - dx * s) / 2.0,
             oy: TOP + (height - dy * s) / 2.0,
@@ -122,10 +130,12 @@ impl Frame {
     }
 
     fn map(&self, p: Point) -> (f64, f64) {
-        (
-            self.ox + (p.x - self.minx) * self.s,
-            self.oy + (self.maxy - p.y) * self.s,
-        )
+        let dy = if self.flip {
+            self.maxy - p.y
+        } else {
+            p.y - self.miny
+        };
+        (self.ox + (p.x - self.minx) * self.s, self.oy + dy * self.s)
     }
 }
 
@@ -177,13 +187,26 @@ pub fn render(inst: &Instance, report: &Report, title: &str) -> Result<String> {
     };
     let n = inst.n_sites();
     let sc = Scale::new(n);
+    let grid = inst.network.as_ref().and_then(|e| e.grid.as_deref());
+    // The corners of a grid's cells (cell (x, y) spans x - 0.5 .. x + 0.5), or every network node.
+    let corners: Vec<Point> = grid.map_or(Vec::new(), |g| {
+        vec![
+            Point::new(-0.5, -0.5),
+            Point::new(g.width() as f64 - 0.5, g.height() as f64 - 0.5),
+        ]
+    });
     let net_pts = inst
         .network
         .iter()
+        .filter(|e| e.grid.is_none())
         .flat_map(|e| (0..e.network.len() as u32).map(|v| e.network.pos(v)));
     let frame = Frame::new(
-        (0..inst.nodes.len()).map(pos).chain(net_pts),
+        (0..inst.nodes.len())
+            .map(pos)
+            .chain(net_pts)
+            .chain(corners),
         24.0 + sc.r_max,
+        grid.is_none(),
     );
     let xy = |p: Point| frame.map(p);
 
@@ -205,8 +228,10 @@ pub fn render(inst: &Instance, report: &Report, title: &str) -> Result<String> {
     let _ = writeln!(o, "<title>{}</title>", esc(title));
     let _ = writeln!(o, r#"<rect width="100%" height="100%" fill="white"/>"#);
 
-    if let Some(e) = &inst.network {
-        network(&mut o, &e.network, &xy);
+    match (&inst.network, grid) {
+        (_, Some(g)) => grid_cells(&mut o, g, &xy, frame.s),
+        (Some(e), None) => network(&mut o, &e.network, &xy),
+        (None, None) => {}
     }
 
     // Routes: one polyline each, then one path of arrowheads each.

@@ -25,6 +25,9 @@ pub(super) fn heading(o: &mut String, inst: &Instance, report: &Report, title: &
         num(report.max_route_distance, 4),
         crossings
     );
+    if let Some(shared) = report.shared_nodes {
+        let _ = write!(line, " · shared nodes {shared}");
+    }
     if !report.feasible {
         line.push_str(" · NOT FEASIBLE");
     }

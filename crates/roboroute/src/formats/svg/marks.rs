@@ -1,4 +1,5 @@
-//! The marks of the SVG picture below the routes and above them: the network's arcs, the site
+//! The marks of the SVG picture below the routes and above them: the network's arcs or the grid
+//! map's obstacle cells, the site
 //! circles (area proportional to task energy, hollow grey when unassigned) with their labels,
 //! and the depot.
 
@@ -42,6 +43,54 @@ pub(super) fn network(
             r##"<path class="one-way" d="{}" fill="#a0a0a0"/>"##,
             arrows.trim_end()
         );
+    }
+}
+
+/// The grid map's obstacle cells, dark grey, and the cells the mission blocks, lighter: one
+/// rectangle per horizontal run of such cells in a row, so that a warehouse map stays small.
+/// `s` is the size of a cell in pixels.
+pub(super) fn grid_cells(
+    o: &mut String,
+    grid: &crate::graph::Grid,
+    xy: &dyn Fn(Point) -> (f64, f64),
+    s: f64,
+) {
+    use crate::graph::Cell;
+    let _ = writeln!(
+        o,
+        "<!-- grid map: obstacle cells dark grey, cells closed by the mission lighter -->"
+    );
+    for (kind, class, fill) in [
+        (Cell::Obstacle, "obstacles", "#4d4d4d"),
+        (Cell::Blocked, "blocked", "#b3b3b3"),
+    ] {
+        let mut d = String::new();
+        for y in 0..grid.height() as i64 {
+            let mut x = 0i64;
+            while x < grid.width() as i64 {
+                if grid.get(x, y) != Some(kind) {
+                    x += 1;
+                    continue;
+                }
+                let start = x;
+                while grid.get(x, y) == Some(kind) {
+                    x += 1;
+                }
+                let (px, py) = xy(Point::new(start as f64 - 0.5, y as f64 - 0.5));
+                let _ = write!(
+                    d,
+                    r#"<rect x="{px:.1}" y="{py:.1}" width="{:.1}" height="{:.1}"/>"#,
+                    (x - start) as f64 * s,
+                    s
+                );
+            }
+        }
+        if !d.is_empty() {
+            let _ = writeln!(
+                o,
+                r#"<g class="{class}" fill="{fill}" shape-rendering="crispEdges">{d}</g>"#
+            );
+        }
     }
 }
 

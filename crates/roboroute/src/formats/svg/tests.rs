@@ -318,3 +318,52 @@ fn an_empty_plan_and_a_single_point_still_draw() {
     well_formed(&svg).unwrap();
     assert!(!svg.contains("NaN") && !svg.contains("inf"), "{svg}");
 }
+
+/// A mission on the `aisles.map` fixture (12 x 7: open rows 0, 3, 6 joined by columns 0, 5, 11),
+/// one robot to the top row and one to the bottom row.
+fn aisles() -> (Instance, Report) {
+    let text = r#"{"name": "aisles", "map": {"file": "aisles.map", "blocked": [[8, 3]]},
+      "depot": {"id": "D", "cell": [0, 0]},
+      "sites": [{"id": "top", "cell": [5, 0], "task_energy": 1},
+                {"id": "bottom", "cell": [11, 6], "task_energy": 1}],
+      "robots": [{"id": "r", "count": 2, "capacity": 1000}]}"#;
+    let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures"));
+    let inst = load_text(text, "m.json", Some(dir), &Default::default()).unwrap();
+    let report = Report::new(&inst, &Plan::from_routes(vec![vec![1], vec![2]]));
+    (inst, report)
+}
+
+#[test]
+fn a_grid_map_is_drawn_the_file_way_up_with_obstacle_runs_and_no_arcs() {
+    let (inst, report) = aisles();
+    let svg = render(&inst, &report, "aisles").unwrap();
+    well_formed(&svg).unwrap_or_else(|e| panic!("{e}\n{svg}"));
+    assert!(!svg.contains("class=\"arcs\""), "no arc lines on a grid");
+    // Rows 1, 2, 4, 5 hold two runs of obstacles each: eight rectangles.
+    let group = |class: &str| {
+        let g = &svg[svg.find(&format!("<g class=\"{class}\"")).expect(class)..];
+        g[..g.find("</g>").unwrap()].to_string()
+    };
+    assert_eq!(count(&group("obstacles"), "<rect "), 8);
+    assert_eq!(count(&group("blocked"), "<rect "), 1);
+    let attr = |s: &str, k: &str| -> f64 {
+        let i = s.find(&format!(" {k}=\"")).unwrap() + k.len() + 3;
+        s[i..i + s[i..].find('"').unwrap()].parse().unwrap()
+    };
+    let site = |id: &str| svg[svg.find(&format!("data-id=\"{id}\"")).unwrap()..].to_string();
+    let (top, bottom) = (attr(&site("top"), "cy"), attr(&site("bottom"), "cy"));
+    assert!(top < bottom, "row 0 is drawn above row 6: {top} {bottom}");
+    // The first run (cells 1..=4 of row 1) sits just below row 0, four cells wide.
+    let run = group("obstacles");
+    let (y, w, h) = (attr(&run, "y"), attr(&run, "width"), attr(&run, "height"));
+    assert!((y - (top + 0.5 * h)).abs() < 0.2, "{y} {top} {h}");
+    assert!((w - 4.0 * h).abs() < 0.2, "{w} {h}");
+    // Routes still follow their expanded paths: D (0,0) -> (5,0) and back is 11 cells.
+    let line = &svg[svg.find("<polyline class=\"route\"").unwrap()..];
+    let points = &line[line.find("points=\"").unwrap() + 8..];
+    assert_eq!(points[..points.find('"').unwrap()].split(' ').count(), 11);
+    assert!(svg.contains(&format!(
+        "shared nodes {}",
+        report.shared_nodes.unwrap()
+    )));
+}
