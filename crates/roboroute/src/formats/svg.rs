@@ -201,10 +201,7 @@ pub fn render(inst: &Instance, report: &Report, title: &str) -> Result<String> {
         .filter(|e| e.grid.is_none())
         .flat_map(|e| (0..e.network.len() as u32).map(|v| e.network.pos(v)));
     let frame = Frame::new(
-        (0..inst.nodes.len())
-            .map(pos)
-            .chain(net_pts)
-            .chain(corners),
+        (0..inst.nodes.len()).map(pos).chain(net_pts).chain(corners),
         24.0 + sc.r_max,
         grid.is_none(),
     );

@@ -362,8 +362,5 @@ fn a_grid_map_is_drawn_the_file_way_up_with_obstacle_runs_and_no_arcs() {
     let line = &svg[svg.find("<polyline class=\"route\"").unwrap()..];
     let points = &line[line.find("points=\"").unwrap() + 8..];
     assert_eq!(points[..points.find('"').unwrap()].split(' ').count(), 11);
-    assert!(svg.contains(&format!(
-        "shared nodes {}",
-        report.shared_nodes.unwrap()
-    )));
+    assert!(svg.contains(&format!("shared nodes {}", report.shared_nodes.unwrap())));
 }
