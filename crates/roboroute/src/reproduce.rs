@@ -291,16 +291,11 @@ mod tests {
         for (got, want) in ids.iter().zip(want) {
             assert_eq!(got.join(" "), want);
         }
-        let single = Report::new(
-            &scenarios()[0].instance(),
-            &solve(&scenarios()[0].instance(), &Options::method(Method::Paper)).unwrap(),
-        );
-        let one: Vec<String> = single
-            .site_ids(&scenarios()[0].instance(), 0)
-            .map(|i| i.to_string())
-            .collect();
+        let one = scenarios()[0].instance();
+        let single = Report::new(&one, &solve(&one, &Options::method(Method::Paper)).unwrap());
+        let ids: Vec<String> = single.site_ids(&one, 0).map(|i| i.to_string()).collect();
         assert_eq!(
-            one.join("-"),
+            ids.join("-"),
             "15-17-14-20-22-18-21-19-16-13-10-8-6-3-2-4-5-12-7-9-11"
         );
     }

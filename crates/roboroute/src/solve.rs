@@ -75,7 +75,7 @@ pub fn solve_observed(
             opts.method, inst.name
         )));
     }
-    let (screened, dropped) = screen(inst);
+    let dropped = screen(inst);
     let keep: Vec<usize> = {
         let mut gone = vec![false; inst.nodes.len()];
         dropped.iter().for_each(|(i, _)| gone[*i] = true);
@@ -108,8 +108,7 @@ pub fn solve_observed(
         r.sites.iter_mut().for_each(|s| *s = keep[*s]);
     }
     plan.unassigned.iter_mut().for_each(|(s, _)| *s = keep[*s]);
-    plan.unassigned
-        .extend(screened.into_iter().zip(dropped).map(|(_, d)| d));
+    plan.unassigned.extend(dropped);
     plan.unassigned.sort_by_key(|(s, _)| *s);
     Ok(plan)
 }
@@ -152,8 +151,8 @@ fn safety_net(inst: &Instance, opts: &Options, searched: Plan) -> Plan {
 }
 
 /// Sites that no robot can serve even alone on a route, with the limit that stops the first
-/// robot; returned twice for convenience (indices, and index with reason).
-fn screen(inst: &Instance) -> (Vec<usize>, Vec<(usize, Reason)>) {
+/// robot.
+fn screen(inst: &Instance) -> Vec<(usize, Reason)> {
     let robots = inst.fleet.listed();
     let mut out = Vec::new();
     for i in 1..inst.nodes.len() {
@@ -168,7 +167,7 @@ fn screen(inst: &Instance) -> (Vec<usize>, Vec<(usize, Reason)>) {
             .unwrap_or_else(|| "the fleet is empty".into());
         out.push((i, Reason::NoRobotCanServe(why)));
     }
-    (out.iter().map(|(i, _)| *i).collect(), out)
+    out
 }
 
 /// `plan` (on the full instance) restricted to the kept nodes, re-indexed.

@@ -17,12 +17,21 @@ use serde::Deserialize;
 use std::collections::HashMap;
 use std::sync::Arc as Shared;
 
-/// An id: a JSON number or string.
+/// An id in a mission or a plan file: a JSON number or string.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(untagged)]
 pub enum IdSpec {
     Num(u64),
     Name(String),
+}
+
+impl From<IdSpec> for Id {
+    fn from(s: IdSpec) -> Id {
+        match s {
+            IdSpec::Num(n) => Id::Num(n),
+            IdSpec::Name(s) => Id::Name(s),
+        }
+    }
 }
 
 impl From<&IdSpec> for Id {

@@ -8,6 +8,7 @@
 
 use crate::check::{Numbering, PlanClaims, RouteClaims, SubmittedPlan, SubmittedRoute};
 use crate::error::{Error, Result};
+use crate::formats::mission::IdSpec;
 use crate::graph::Network;
 use crate::model::{Id, Instance};
 use crate::plan::{Report, RouteReport};
@@ -167,41 +168,27 @@ pub fn write(inst: &Instance, report: &Report, method: &str) -> String {
     text
 }
 
-/// An id in a plan file: a JSON number or string.
-#[derive(Deserialize)]
-#[serde(untagged)]
-enum IdIn {
-    Num(u64),
-    Name(String),
-}
-
-impl From<IdIn> for Id {
-    fn from(i: IdIn) -> Id {
-        match i {
-            IdIn::Num(n) => Id::Num(n),
-            IdIn::Name(s) => Id::Name(s),
-        }
-    }
-}
-
 /// An unassigned site: `{"site": id, "reason": text}` or a bare id.
 #[derive(Deserialize)]
 #[serde(untagged)]
 enum UnassignedIn {
-    Full { site: IdIn, reason: Option<String> },
-    Bare(IdIn),
+    Full {
+        site: IdSpec,
+        reason: Option<String>,
+    },
+    Bare(IdSpec),
 }
 
 #[derive(Deserialize)]
 struct RouteIn {
-    robot: Option<IdIn>,
-    sites: Vec<IdIn>,
+    robot: Option<IdSpec>,
+    sites: Vec<IdSpec>,
     distance: Option<f64>,
     task_energy: Option<f64>,
     travel_energy: Option<f64>,
     energy: Option<f64>,
     capacity: Option<f64>,
-    path: Option<Vec<IdIn>>,
+    path: Option<Vec<IdSpec>>,
     path_length: Option<f64>,
 }
 

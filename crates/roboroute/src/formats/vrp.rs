@@ -93,7 +93,6 @@ pub fn parse(text: &str, file: &str) -> Result<VrpFile> {
     let mut weights: Vec<f64> = Vec::new();
     let mut weights_line = 0;
     let mut section = Section::Header;
-    let mut saw_eof = false;
     let mut last_line = 0;
     for (k, raw) in text.lines().enumerate() {
         let line = k + 1;
@@ -103,7 +102,6 @@ pub fn parse(text: &str, file: &str) -> Result<VrpFile> {
             continue;
         }
         if t == "EOF" {
-            saw_eof = true;
             break;
         }
         let first = t.split_whitespace().next().unwrap_or("");
@@ -129,30 +127,28 @@ pub fn parse(text: &str, file: &str) -> Result<VrpFile> {
         if let Some((k, v)) = header(t)
             && (section == Section::Header || !k.chars().next().is_some_and(|c| c.is_ascii_digit()))
         {
-            {
-                let v = v.trim().trim_matches('"').to_string();
-                match k.as_str() {
-                    "NAME" => name = v,
-                    "DIMENSION" => {
-                        dimension = Some(v.parse().map_err(|_| {
-                            Error::at(file, line, format!("DIMENSION `{v}` is not a whole number"))
-                        })?)
-                    }
-                    "CAPACITY" => capacity = Some(p.num(line, &v, "CAPACITY")?),
-                    "VEHICLES" => vehicles = v.parse().ok(),
-                    "EDGE_WEIGHT_TYPE" => weight_type = Some(v.to_ascii_uppercase()),
-                    "EDGE_WEIGHT_FORMAT" => weight_format = Some(v.to_ascii_uppercase()),
-                    "TYPE" => {
-                        let ty = v.to_ascii_uppercase();
-                        if ty != "CVRP" && ty != "TSP" && ty != "VRP" {
-                            return Err(Error::at(file, line, format!("TYPE `{v}` is not CVRP")));
-                        }
-                    }
-                    _ => {}
+            let v = v.trim().trim_matches('"').to_string();
+            match k.as_str() {
+                "NAME" => name = v,
+                "DIMENSION" => {
+                    dimension = Some(v.parse().map_err(|_| {
+                        Error::at(file, line, format!("DIMENSION `{v}` is not a whole number"))
+                    })?)
                 }
-                section = Section::Header;
-                continue;
+                "CAPACITY" => capacity = Some(p.num(line, &v, "CAPACITY")?),
+                "VEHICLES" => vehicles = v.parse().ok(),
+                "EDGE_WEIGHT_TYPE" => weight_type = Some(v.to_ascii_uppercase()),
+                "EDGE_WEIGHT_FORMAT" => weight_format = Some(v.to_ascii_uppercase()),
+                "TYPE" => {
+                    let ty = v.to_ascii_uppercase();
+                    if ty != "CVRP" && ty != "TSP" && ty != "VRP" {
+                        return Err(Error::at(file, line, format!("TYPE `{v}` is not CVRP")));
+                    }
+                }
+                _ => {}
             }
+            section = Section::Header;
+            continue;
         }
         let toks: Vec<&str> = t.split_whitespace().collect();
         match section {
@@ -204,7 +200,7 @@ pub fn parse(text: &str, file: &str) -> Result<VrpFile> {
             Section::Ignored => {}
         }
     }
-    let _ = saw_eof; // EOF is optional in TSPLIB practice; truncation shows as missing data.
+    // EOF is optional in TSPLIB practice; truncation shows as missing data below.
     let end = last_line.max(1);
     let dim = dimension.ok_or_else(|| Error::at(file, end, "no DIMENSION in the header"))?;
     if dim == 0 {
