@@ -50,10 +50,12 @@ impl Dist {
 #[inline(always)]
 fn coord_dist(a: Point, b: Point, scale: f64, rounded: bool) -> i64 {
     let d = ((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)).sqrt();
+    // `d >= 0`, so truncation is `floor`: `f64::floor`/`round` are library calls without
+    // SSE4.1 and cost a fifth of the search's time on X-n1001-k43 (perf).
     if rounded {
-        (d + 0.5).floor() as i64
+        (d + 0.5) as i64
     } else {
-        (d * scale).round() as i64
+        (d * scale + 0.5) as i64
     }
 }
 
