@@ -25,6 +25,8 @@ pub(crate) trait Sink {
     fn offer(&mut self, indiv: &Indiv) -> bool;
     /// Cost of the best feasible solution, for the status.
     fn best_cost(&self) -> Option<f64>;
+    /// Whether a feasible solution of objective `objective` (search units) would be kept.
+    fn wants(&self, objective: f64) -> bool;
 }
 
 /// The genetic search's settings.

@@ -475,8 +475,8 @@ impl<'a> Ls<'a> {
         }
     }
 
-    /// Runs the local search to a local optimum (or until `stop` says so) under `pen`.
-    pub(crate) fn run(&mut self, rng: &mut Rng, pen: Penalty, stop: &mut dyn FnMut() -> bool) {
+    /// Prices every route under `pen`.
+    pub(crate) fn set_penalty(&mut self, pen: Penalty) {
         if self.pen != pen {
             self.pen = pen;
             for k in 0..self.routes.len() {
@@ -487,6 +487,23 @@ impl<'a> Ls<'a> {
                 self.routes[k].penalty = pc - (slot.weight * r.dist) as f64;
             }
         }
+    }
+
+    /// Runs the local search to a local optimum (or until `stop` says so) under `pen`.
+    pub(crate) fn run(&mut self, rng: &mut Rng, pen: Penalty, stop: &mut dyn FnMut() -> bool) {
+        self.run_from(rng, pen, true, stop);
+    }
+
+    /// The local search; with `full` false, even its first loop tests only pairs in routes
+    /// changed since the site was last tested (after a ruin and recreate of a local optimum).
+    pub(crate) fn run_from(
+        &mut self,
+        rng: &mut Rng,
+        pen: Penalty,
+        full: bool,
+        stop: &mut dyn FnMut() -> bool,
+    ) {
+        self.set_penalty(pen);
         rng.shuffle(&mut self.order);
         rng.shuffle(&mut self.route_order);
         let k = self.near.len();
@@ -497,7 +514,7 @@ impl<'a> Ls<'a> {
                 self.near[i] = l;
             }
         }
-        let mut loop_id = 0;
+        let mut loop_id = if full { 0 } else { 1 };
         let mut done = false;
         let mut ticks = 0u32;
         while !done {

@@ -1,5 +1,8 @@
-//! The improvement search behind `--method best`: a hybrid genetic search in the family of
-//! HGS-CVRP (Vidal 2022) on the seed paper's energy model.
+//! The improvement search behind `--method best` on the seed paper's energy model: from 100
+//! sites (`ILS_MIN`) an iterated local search by ruin and recreate (`ils`: SISR's removal,
+//! simulated annealing, the granular local search on what changed), below that and for the
+//! makespan objective a hybrid genetic search in the family of HGS-CVRP (Vidal 2022). Both
+//! share the local search of HGS-CVRP.
 //!
 //! The search minimises `sum_k alpha_k * d_k` (total energy less the constant task energy; pure
 //! distance when every robot has the same rate), or under `Objective::Makespan` the longest route
@@ -10,16 +13,19 @@
 //! returned whenever one was found (see `uncross`).
 //!
 //! Modules: `data` (fixed-point distances, neighbours, slots), `split`, `individual`, `ls` with
-//! `moves` and `swapstar` (the local search), `population`, `hgs` (the genetic loop), `uncross`
+//! `moves` and `swapstar` (the local search), `population`, `hgs` (the genetic loop), `ils`
+//! (ruin and recreate), `uncross`
 //! (crossing-free plans), `repair` (limits on exact measures), `clock` (budget and status).
 //!
-//! Budget: `time_limit` and/or `iterations` (offspring after the initial population); with
+//! Budget: `time_limit` and/or `iterations` (offspring after the initial population, or ruin and
+//! recreate steps of `ils`); with
 //! neither, `default_time_limit` (one second per 50 sites, between 1 and 60 seconds).
 
 mod clock;
 mod data;
 mod grid;
 mod hgs;
+mod ils;
 mod individual;
 mod ls;
 mod moves;
@@ -83,6 +89,12 @@ const AVOID_SEARCH_SHARE: f64 = 0.85;
 
 /// Largest number of sites for which the search also starts from the savings and sweep plans.
 const SAVINGS_MAX: usize = 2000;
+
+/// Number of sites from which the search is the iterated local search (`ils`) rather than the
+/// genetic search (under the energy objective). Measured at 30 s on X-n153-k22 .. X-n1001-k43
+/// (`bench`), the iterated local search is ahead from here on; below, on the A and E sets at
+/// 1-2 s, the two are level.
+const ILS_MIN: usize = 100;
 
 /// Number of granular neighbours of each site.
 const GRANULAR: usize = 20;
@@ -162,7 +174,11 @@ pub fn run(
         // The genetic search gets 85% of a time limit; the crossing-free finish the rest.
         clock.limit = limit.map(|l| l.mul_f64(AVOID_SEARCH_SHARE));
     }
-    hgs::run(&data, &settings, &seeds, &mut clock, &mut keep, params.seed);
+    if n >= ILS_MIN && !makespan {
+        ils::run(&data, &seeds, &mut clock, &mut keep, params.seed);
+    } else {
+        hgs::run(&data, &settings, &seeds, &mut clock, &mut keep, params.seed);
+    }
     clock.limit = limit;
     let chosen = if avoid {
         uncross::finish(inst, &data, &mut keep, &mut clock, makespan, params.seed)
@@ -362,6 +378,11 @@ impl hgs::Sink for Keeper<'_> {
             return true;
         }
         false
+    }
+
+    fn wants(&self, objective: f64) -> bool {
+        let below = |i: &Option<Indiv>| i.as_ref().is_none_or(|b| objective < b.cost.objective);
+        below(&self.best) || (self.avoid && below(&self.crossfree))
     }
 
     fn best_cost(&self) -> Option<f64> {

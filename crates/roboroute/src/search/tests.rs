@@ -7,7 +7,7 @@ use super::*;
 use crate::model::{Convention, Distances, Fleet, Id, Node, Robot};
 use proptest::prelude::*;
 
-fn instance(
+pub(super) fn instance(
     pts: &[(f64, f64, f64)],
     robots: Vec<Robot>,
     unlimited: bool,
@@ -41,7 +41,12 @@ fn instance(
     }
 }
 
-fn params(seed: u64, iterations: u64, crossings: Crossings, objective: Objective) -> Params {
+pub(super) fn params(
+    seed: u64,
+    iterations: u64,
+    crossings: Crossings,
+    objective: Objective,
+) -> Params {
     Params {
         seed,
         time_limit: None,
@@ -53,7 +58,7 @@ fn params(seed: u64, iterations: u64, crossings: Crossings, objective: Objective
 }
 
 /// Every site once, robots valid and distinct, every route within its robot's limits.
-fn assert_valid(inst: &Instance, plan: &Plan) {
+pub(super) fn assert_valid(inst: &Instance, plan: &Plan) {
     let mut seen = vec![0; inst.nodes.len()];
     let mut robots = Vec::new();
     for r in &plan.routes {
@@ -276,7 +281,7 @@ fn cvrplib() -> Option<std::path::PathBuf> {
     }
 }
 
-fn golden(name: &str, robots: Option<usize>, iterations: u64) -> f64 {
+pub(super) fn golden(name: &str, robots: Option<usize>, iterations: u64) -> f64 {
     let lib = cvrplib().expect("shared/data/cvrplib beside the repository");
     let set = name.split('-').next().unwrap();
     let o = crate::formats::Overrides {
