@@ -14,6 +14,8 @@ use super::hgs::Sink;
 use super::individual::Indiv;
 use super::ls::{EPS, Ls};
 use super::rng::Rng;
+use super::uncross::{Geo, Guard};
+use crate::geometry::segments_cross;
 
 /// Mean number of sites a ruin removes (SISR's c-bar).
 const MEAN_REMOVED: f64 = 10.0;
@@ -42,7 +44,7 @@ pub(crate) fn run(
     }
     let mut rng = Rng::new(seed);
     let mut ls = Ls::new(data, false);
-    let mut pen = data.initial_penalty();
+    let pen = data.initial_penalty();
     let mut start: Option<(f64, Vec<Vec<u32>>)> = None;
     for s in seeds {
         if clock.out_of_time() {
@@ -61,20 +63,64 @@ pub(crate) fn run(
     }
     let Some((_, cur)) = start else { return };
     let mut step = Step::new(data, &mut ls, cur);
-    let edge = step.cur_total / (n + step.cur.iter().filter(|r| !r.is_empty()).count()) as f64;
+    anneal(&mut step, clock, sink, &mut rng, pen, None);
+}
+
+/// Runs the search from `start`, a crossing-free solution, keeping every accepted solution
+/// crossing free: the local search runs under the crossing guard, and a step whose routes
+/// cross others is undone.
+pub(crate) fn run_crossfree(
+    data: &Data,
+    geo: &Geo,
+    start: Vec<Vec<u32>>,
+    clock: &mut Clock,
+    sink: &mut dyn Sink,
+    seed: u64,
+) {
+    if data.sites() == 0 {
+        return;
+    }
+    let mut rng = Rng::new(seed ^ 0xc505_f4ee);
+    let mut ls = Ls::new(data, false);
+    ls.guard = Some(Guard::new(geo.clone()));
+    let pen = data.initial_penalty();
+    ls.set_penalty(pen);
+    let mut step = Step::new(data, &mut ls, start);
+    step.geo = Some(geo.clone());
+    anneal(&mut step, clock, sink, &mut rng, pen, Some(geo));
+}
+
+/// Ruin and recreate steps from the step's current solution until the clock says stop, the
+/// temperature falling over what is left of the budget; with `geo`, steps that leave crossings
+/// between routes are undone.
+fn anneal(
+    step: &mut Step,
+    clock: &mut Clock,
+    sink: &mut dyn Sink,
+    rng: &mut Rng,
+    mut pen: Penalty,
+    geo: Option<&Geo>,
+) {
+    let data = step.ls.d;
+    let used = step.cur.iter().filter(|r| !r.is_empty()).count();
+    let edge = step.cur_total / (data.sites() + used) as f64;
+    let f0 = clock.fraction();
     let mut feasible = 0u64;
+    let mut steps = 0u64;
     while !clock.done() {
         clock.iteration += 1;
-        let t = edge * T_START * (T_END / T_START).powf(clock.fraction());
+        steps += 1;
+        let f = ((clock.fraction() - f0) / (1.0 - f0).max(1e-9)).clamp(0.0, 1.0);
+        let t = edge * T_START * (T_END / T_START).powf(f);
         // Accept when the new cost is below the current one plus T * (-ln U), U in (0, 1].
         let u = (rng.below(1 << 30) as f64 + 1.0) / (1u64 << 30) as f64;
         let bound = step.cur_total - t * u.ln();
-        step.ruin(&mut rng);
-        step.recreate(&mut rng);
+        step.ruin(rng);
+        step.recreate(rng);
         step.ls
-            .run_from(&mut rng, pen, false, &mut || clock.out_of_time());
+            .run_from(rng, pen, false, &mut || clock.out_of_time());
         let total = step.ls.total();
-        if total < bound {
+        if total < bound && geo.is_none_or(|g| step.crossings(g) == 0) {
             step.accept(total);
             offer(data, step.ls, sink, clock);
         } else {
@@ -83,7 +129,7 @@ pub(crate) fn run(
         if step.ls.routes.iter().all(|r| r.penalty <= 0.0) {
             feasible += 1;
         }
-        if clock.iteration.is_multiple_of(PENALTY_EVERY) {
+        if steps.is_multiple_of(PENALTY_EVERY) {
             let frac = feasible as f64 / PENALTY_EVERY as f64;
             let f = if frac < TARGET_FEASIBLE - 0.05 {
                 1.2
@@ -136,6 +182,12 @@ struct Step<'l, 'a> {
     buf: Vec<u32>,
     /// Mean number of sites per non-empty route, for string lengths.
     per_route: f64,
+    /// With positions: insertions that add no crossing come first.
+    geo: Option<Geo>,
+    /// Bounding box of each route, with the route's `modified` stamp when computed.
+    boxes: Vec<(u64, [f64; 4])>,
+    /// Insertion candidates (cost, route, node before, node after).
+    cands: Vec<(f64, usize, u32, u32)>,
 }
 
 impl<'l, 'a> Step<'l, 'a> {
@@ -153,6 +205,9 @@ impl<'l, 'a> Step<'l, 'a> {
             ruined: Vec::new(),
             buf: Vec::new(),
             per_route: data.sites() as f64 / used as f64,
+            geo: None,
+            boxes: vec![(u64::MAX, [0.0; 4]); data.slots.len()],
+            cands: Vec::new(),
         }
     }
 
@@ -230,46 +285,139 @@ impl<'l, 'a> Step<'l, 'a> {
         self.removed = removed;
     }
 
-    /// The route and the node after which `s` is cheapest to insert.
-    fn best_position(&self, s: u32, rng: &mut Rng) -> (usize, u32) {
-        let ls = &*self.ls;
-        let d = ls.d;
-        let mut best = (f64::INFINITY, usize::MAX, 0u32);
-        let consider = |best: &mut (f64, usize, u32), a: u32, b: u32| {
-            let k = ls.nodes[a as usize].route as usize;
-            let r = &ls.routes[k];
-            let (sa, sb) = (ls.site(a), ls.site(b));
-            let dist = r.dist + d.d(sa, s as usize) + d.d(s as usize, sb) - d.d(sa, sb);
-            let cost =
-                d.slots[k].cost(&ls.pen, dist, r.task + d.task[s as usize], r.sites + 1) - r.pcost;
-            if cost < best.0 {
-                *best = (cost, k, a);
+    /// The route and the node after which `s` is cheapest to insert; with positions, the
+    /// cheapest insertion whose two new segments cross no other route, if any.
+    fn best_position(&mut self, s: u32, rng: &mut Rng) -> (usize, u32) {
+        let mut cands = std::mem::take(&mut self.cands);
+        cands.clear();
+        {
+            let ls = &*self.ls;
+            let d = ls.d;
+            let consider = |cands: &mut Vec<(f64, usize, u32, u32)>, a: u32, b: u32| {
+                let k = ls.nodes[a as usize].route as usize;
+                let r = &ls.routes[k];
+                let (sa, sb) = (ls.site(a), ls.site(b));
+                let dist = r.dist + d.d(sa, s as usize) + d.d(s as usize, sb) - d.d(sa, sb);
+                let task = r.task + d.task[s as usize];
+                let cost = d.slots[k].cost(&ls.pen, dist, task, r.sites + 1) - r.pcost;
+                cands.push((cost, k, a, b));
+            };
+            for &v in &d.near[s as usize] {
+                if self.gone[v as usize] || rng.below(BLINK) == 0 {
+                    continue;
+                }
+                let nd = ls.nodes[v as usize];
+                consider(&mut cands, nd.prev, v);
+                consider(&mut cands, v, nd.next);
             }
-        };
-        for &v in &d.near[s as usize] {
-            if self.gone[v as usize] || rng.below(BLINK) == 0 {
-                continue;
+            if let Some(e) = (0..ls.routes.len()).find(|&k| ls.routes[k].sites == 0) {
+                consider(&mut cands, ls.routes[e].start, ls.routes[e].end);
             }
-            let nd = ls.nodes[v as usize];
-            consider(&mut best, nd.prev, v);
-            consider(&mut best, v, nd.next);
-        }
-        if let Some(e) = (0..ls.routes.len()).find(|&k| ls.routes[k].sites == 0) {
-            let start = ls.routes[e].start;
-            consider(&mut best, start, ls.routes[e].end);
-        }
-        if best.1 == usize::MAX {
-            // Every neighbour is out and no route is empty: try every position.
-            for k in 0..ls.routes.len() {
-                let mut a = ls.routes[k].start;
-                while a != ls.routes[k].end {
-                    let b = ls.nodes[a as usize].next;
-                    consider(&mut best, a, b);
-                    a = b;
+            if cands.is_empty() {
+                // Every neighbour is out and no route is empty: try every position.
+                for k in 0..ls.routes.len() {
+                    let mut a = ls.routes[k].start;
+                    while a != ls.routes[k].end {
+                        let b = ls.nodes[a as usize].next;
+                        consider(&mut cands, a, b);
+                        a = b;
+                    }
                 }
             }
         }
-        (best.1, best.2)
+        let cheapest = |c: &[(f64, usize, u32, u32)]| {
+            c.iter()
+                .copied()
+                .fold(None, |m: Option<(f64, usize, u32, u32)>, x| match m {
+                    Some(m) if m.0 <= x.0 => Some(m),
+                    _ => Some(x),
+                })
+        };
+        let mut pick = cheapest(&cands);
+        if self.geo.is_some() {
+            cands.sort_by(|x, y| x.0.total_cmp(&y.0));
+            if let Some(&c) = cands
+                .iter()
+                .find(|c| !self.insertion_crosses(s, c.1, c.2, c.3))
+            {
+                pick = Some(c);
+            }
+        }
+        self.cands = cands;
+        pick.map_or((0, self.ls.routes[0].start), |c| (c.1, c.2))
+    }
+
+    /// Whether the segments a-s and s-b (in route `k`) cross a route other than `k`.
+    fn insertion_crosses(&mut self, s: u32, k: usize, a: u32, b: u32) -> bool {
+        let Some(geo) = self.geo.as_ref() else {
+            return false;
+        };
+        let ls = &*self.ls;
+        let (pa, ps, pb) = (geo.p(ls.site(a) as u32), geo.p(s), geo.p(ls.site(b) as u32));
+        let depot = geo.p(0);
+        let sb = [
+            pa.x.min(ps.x).min(pb.x),
+            pa.y.min(ps.y).min(pb.y),
+            pa.x.max(ps.x).max(pb.x),
+            pa.y.max(ps.y).max(pb.y),
+        ];
+        for j in 0..ls.routes.len() {
+            let r = &ls.routes[j];
+            if j == k || r.sites == 0 {
+                continue;
+            }
+            if self.boxes[j].0 != r.modified {
+                let mut bx = [depot.x, depot.y, depot.x, depot.y];
+                let mut v = ls.nodes[r.start as usize].next;
+                while v != r.end {
+                    let p = geo.p(v);
+                    bx = [
+                        bx[0].min(p.x),
+                        bx[1].min(p.y),
+                        bx[2].max(p.x),
+                        bx[3].max(p.y),
+                    ];
+                    v = ls.nodes[v as usize].next;
+                }
+                self.boxes[j] = (r.modified, bx);
+            }
+            let bx = self.boxes[j].1;
+            if bx[0] > sb[2] || sb[0] > bx[2] || bx[1] > sb[3] || sb[1] > bx[3] {
+                continue;
+            }
+            let mut u = r.start;
+            while u != r.end {
+                let w = ls.nodes[u as usize].next;
+                let (pu, pw) = (geo.p(ls.site(u) as u32), geo.p(ls.site(w) as u32));
+                if segments_cross(pa, ps, pu, pw, depot) || segments_cross(ps, pb, pu, pw, depot) {
+                    return true;
+                }
+                u = w;
+            }
+        }
+        false
+    }
+
+    /// Crossings between the routes the step changed and the other routes.
+    fn crossings(&mut self, geo: &Geo) -> usize {
+        let changed: Vec<usize> = (0..self.cur.len())
+            .filter(|&k| self.ls.routes[k].modified > self.mark)
+            .collect();
+        let routes: Vec<Vec<u32>> = changed.iter().map(|&k| self.ls.route_sites(k)).collect();
+        let mut n = 0;
+        for (i, &k) in changed.iter().enumerate() {
+            for j in 0..self.cur.len() {
+                if j == k {
+                    continue;
+                }
+                n += match changed.iter().position(|&c| c == j) {
+                    Some(p) if p > i => geo.pair(&routes[i], &routes[p]),
+                    Some(_) => 0,
+                    None => geo.pair(&routes[i], &self.cur[j]),
+                };
+            }
+        }
+        n
     }
 
     /// Rewrites route `k` under a fresh move count, so that no cached SWAP* insertion of the
@@ -336,6 +484,7 @@ mod tests {
             alpha in prop_oneof![Just(0.0), 0.0..0.2f64],
             max_sites in proptest::option::of(8..15usize),
             fixed in proptest::option::of(12..20usize),
+            avoid in any::<bool>(),
             seed in 0..100u64,
         ) {
             let robots: Vec<Robot> = (0..fixed.unwrap_or(1)).map(|k| {
@@ -344,10 +493,16 @@ mod tests {
                 r
             }).collect();
             let inst = instance(&points(n, salt), robots, fixed.is_none(), Convention::Exact);
-            let plan = run(&inst, &params(seed, 60, Crossings::Allow, Objective::Energy), None, &mut |_| {});
+            let cr = if avoid { Crossings::Avoid } else { Crossings::Allow };
+            let plan = run(&inst, &params(seed, 60, cr, Objective::Energy), None, &mut |_| {});
             assert_valid(&inst, &plan);
             if fixed.is_none() {
                 prop_assert!(plan.unassigned.is_empty());
+                if avoid {
+                    // The untangled sweep is crossing free, so the plan must be.
+                    let r = crate::plan::Report::new(&inst, &plan);
+                    prop_assert_eq!(r.crossings, Some(0));
+                }
             }
         }
     }

@@ -87,6 +87,10 @@ pub struct Status {
 /// Share of a time limit that the genetic search gets under `Crossings::Avoid`.
 const AVOID_SEARCH_SHARE: f64 = 0.85;
 
+/// Share of the budget that the iterated local search gets under `Crossings::Avoid` before it
+/// goes on among crossing-free plans only.
+const AVOID_ILS_SHARE: f64 = 0.3;
+
 /// Largest number of sites for which the search also starts from the savings and sweep plans.
 const SAVINGS_MAX: usize = 2000;
 
@@ -170,18 +174,41 @@ pub fn run(
         sizes: Default::default(),
         makespan,
     };
-    if avoid {
-        // The genetic search gets 85% of a time limit; the crossing-free finish the rest.
-        clock.limit = limit.map(|l| l.mul_f64(AVOID_SEARCH_SHARE));
+    let large = n >= ILS_MIN && !makespan;
+    let share = match (avoid, large) {
+        (false, _) => 1.0,
+        (true, false) => AVOID_SEARCH_SHARE,
+        (true, true) => AVOID_ILS_SHARE,
+    };
+    // With `Crossings::Avoid` the search gets a share of the budget, the crossing-free finish
+    // the rest.
+    clock.limit = limit.map(|l| l.mul_f64(share));
+    if large {
+        clock.iterations = params.iterations.map(|i| (i as f64 * share) as u64);
     }
-    if n >= ILS_MIN && !makespan {
+    if large {
         ils::run(&data, &seeds, &mut clock, &mut keep, params.seed);
     } else {
         hgs::run(&data, &settings, &seeds, &mut clock, &mut keep, params.seed);
     }
     clock.limit = limit;
+    clock.iterations = params.iterations;
     let chosen = if avoid {
-        uncross::finish(inst, &data, &mut keep, &mut clock, makespan, params.seed)
+        let mut chosen = uncross::finish(inst, &data, &mut keep, &mut clock, makespan, params.seed);
+        if large && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), keep.crossfree.clone())
+        {
+            // Ruin and recreate among crossing-free plans, from the cheapest one found.
+            ils::run_crossfree(
+                &data,
+                &geo,
+                start.routes,
+                &mut clock,
+                &mut keep,
+                params.seed,
+            );
+            chosen = keep.crossfree.clone();
+        }
+        chosen
     } else {
         keep.best.clone()
     };

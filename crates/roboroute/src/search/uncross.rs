@@ -64,8 +64,9 @@ impl Geo {
         })
     }
 
+    /// Position of node `s`.
     #[inline]
-    fn p(&self, s: u32) -> Point {
+    pub(crate) fn p(&self, s: u32) -> Point {
         self.pos[s as usize]
     }
 
