@@ -115,6 +115,11 @@ pub(crate) struct Ls<'a> {
     pub(crate) pb_edges: Vec<i64>,
     /// With `Crossings::Avoid`: moves may not add crossings between routes.
     pub(crate) guard: Option<super::uncross::Guard>,
+    /// Incremental runs: the move count when the last run ended, and the loop stamp of the
+    /// sites whose neighbourhood touches a route changed since the loop before.
+    settled: u64,
+    stamp: Vec<u64>,
+    stamp_id: u64,
     /// Applied moves (for tests and benchmarks).
     pub applied: u64,
     /// Evaluated (u, v) pairs.
@@ -162,6 +167,9 @@ impl<'a> Ls<'a> {
             guard: None,
             pb_stops: Vec::with_capacity(n),
             pb_edges: Vec::with_capacity(n),
+            settled: 0,
+            stamp: vec![0; n],
+            stamp_id: 0,
             applied: 0,
             evaluated: 0,
         }
@@ -517,15 +525,25 @@ impl<'a> Ls<'a> {
         let mut loop_id = if full { 0 } else { 1 };
         let mut done = false;
         let mut ticks = 0u32;
+        let mut since = self.settled;
         while !done {
             done = loop_id > 1;
             self.improved = false;
+            if !full {
+                // Only sites in or near a route changed since the last loop can have a move
+                // to test (neighbour lists are symmetric).
+                self.mark_changed(since);
+                since = self.moves;
+            }
             for oi in 0..self.order.len() {
                 ticks += 1;
                 if ticks.is_multiple_of(64) && stop() {
                     return;
                 }
                 let u = self.order[oi];
+                if !full && self.stamp[u as usize] != self.stamp_id {
+                    continue;
+                }
                 let last = self.nodes[u as usize].tested;
                 self.nodes[u as usize].tested = self.moves;
                 let nl = self.near[u as usize].len();
@@ -580,6 +598,25 @@ impl<'a> Ls<'a> {
                 done = false;
             }
             loop_id += 1;
+        }
+        self.settled = self.moves;
+    }
+
+    /// Stamps the sites of routes modified after move count `since` and their neighbours.
+    fn mark_changed(&mut self, since: u64) {
+        self.stamp_id += 1;
+        for k in 0..self.routes.len() {
+            if self.routes[k].modified <= since {
+                continue;
+            }
+            let mut v = self.nodes[self.routes[k].start as usize].next;
+            while v != self.routes[k].end {
+                self.stamp[v as usize] = self.stamp_id;
+                for &w in &self.near[v as usize] {
+                    self.stamp[w as usize] = self.stamp_id;
+                }
+                v = self.nodes[v as usize].next;
+            }
         }
     }
 }
