@@ -1,7 +1,8 @@
 //! `roboroute check INSTANCE PLAN`: recompute a plan (JSON plan or CVRPLIB `.sol`) from the
 //! instance and print the verdict: valid, or every violation, then the recomputed figures.
-//! Exit code 0 when the plan is valid (complete or with sites it lists as unassigned), 4 when it
-//! has violations; unreadable files are errors (exit 1).
+//! Exit code 0 when the plan is valid and complete, 3 when it is valid but lists sites as
+//! unassigned (as `solve` exits when it writes such a plan), 4 when it has violations;
+//! unreadable files are errors (exit 1).
 
 use crate::args::InstanceArgs;
 use anyhow::Result;
@@ -24,6 +25,8 @@ pub struct CheckArgs {
 
 /// Exit code of a plan with violations.
 pub const INVALID: i32 = 4;
+/// Exit code of a valid plan that leaves sites unassigned.
+pub const INCOMPLETE: i32 = 3;
 
 pub fn run(a: &CheckArgs) -> Result<i32> {
     let o: Overrides = a.inst.overrides();
@@ -31,7 +34,11 @@ pub fn run(a: &CheckArgs) -> Result<i32> {
     let plan = formats::read_plan(&a.plan)?;
     let report = check::check(&inst, &plan);
     print!("{}", verdict(&inst, &plan.file, &report));
-    Ok(if report.is_valid() { 0 } else { INVALID })
+    Ok(match (report.is_valid(), report.unassigned.is_empty()) {
+        (false, _) => INVALID,
+        (true, false) => INCOMPLETE,
+        (true, true) => 0,
+    })
 }
 
 fn fig(v: f64) -> String {

@@ -1,8 +1,8 @@
 //! `roboroute`: the command line over the roboroute library. Each subcommand is glue: parse the
 //! arguments, call the library, write the files, choose the exit code.
 //!
-//! Exit codes: 0 complete plan (or valid check); 3 plan written but some sites unassigned;
-//! 4 `check` found violations; 1 bad input (the message names the file, the line and what is
+//! Exit codes: 0 complete plan (or valid, complete check); 3 plan written (or checked valid)
+//! but some sites unassigned; 4 `check` found violations; 1 bad input (the message names the file, the line and what is
 //! wrong); 2 usage error.
 
 mod args;

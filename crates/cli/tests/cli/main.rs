@@ -101,6 +101,17 @@ fn unassigned_sites_exit_3() {
     let p = json(&out);
     assert_eq!(p["unassigned"][0]["site"], 5);
     assert_eq!(p["feasible"], false);
+    // The checker agrees: valid, but incomplete, hence 3 as well.
+    let plan = std::env::temp_dir().join(format!("roboroute-e33-{}.json", std::process::id()));
+    std::fs::write(&plan, &out.stdout).unwrap();
+    let args = ["--robots", "4", "--capacity", "8500", "--distance", "exact"];
+    let check = rr(&[&["check", &e33, plan.to_str().unwrap()], &args[..]].concat());
+    let text = String::from_utf8_lossy(&check.stdout);
+    assert_eq!(check.status.code(), Some(3), "{text}");
+    assert!(
+        text.contains("VALID (incomplete: 1 sites unassigned)"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -150,9 +161,10 @@ fn every_method_plans_every_example_and_writes_every_format() {
                 );
             }
             let chk = rr(&["check", &example(ex), j.to_str().unwrap()]);
+            // The checker exits as `solve` did: 0 complete, 3 valid but incomplete.
             assert_eq!(
                 chk.status.code(),
-                Some(0),
+                code,
                 "{ex} {m}: {}",
                 String::from_utf8_lossy(&chk.stdout)
             );
