@@ -3,12 +3,14 @@
 //! them (the seed paper's Section 2: Dijkstra's algorithm turns a sparse network into a
 //! complete, possibly asymmetric, distance matrix).
 
+mod conflicts;
 mod dijkstra;
 mod grid;
 mod matrix;
 mod network;
 mod radix_heap;
 
+pub use conflicts::{Occupancy, arcs_cross, conflicts, side};
 pub use dijkstra::{ShortestPaths, dijkstra};
 pub use grid::{Cell, Connectivity, Grid, GridNetwork, cell_id};
 pub use matrix::{Search, distance_matrix, is_symmetric};

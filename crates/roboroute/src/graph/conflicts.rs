@@ -1,0 +1,438 @@
+//! Conflicts between robots' paths on a network: shared nodes and crossings (issue "maps",
+//! Conflicts), counted on the expanded paths (network node sequences from the depot back to it).
+//!
+//! - A **shared node** is a network node, other than the depot's, on the paths of two or more
+//!   robots.
+//! - A **crossing** is a place where one robot's path passes from one side of another's to the
+//!   other side. Two kinds are counted, for every pair of paths:
+//!   1. *Contacts.* The index pairs `(i, j)` with `P[i] == Q[j]` (the depot's node excepted) are
+//!      joined when consecutive along both paths (`(i, j)` with `(i + 1, j + 1)` or
+//!      `(i + 1, j - 1)`): each group is one contact, a single node or a stretch driven together
+//!      in either direction. With `P` the path of the lower-numbered route, the contact is
+//!      entered at its lexicographically smallest `(i, j)` and left at its largest. It is a
+//!      crossing when `P[i - 1]` (before the entry) and `P[i + 1]` (after the exit) lie on
+//!      strictly different sides of `Q`'s turn `Q[j - 1] -> Q[j] -> Q[j + 1]` at those nodes.
+//!      A side is undefined, and the contact no crossing, when a path ends there, `Q` turns back,
+//!      or `P`'s neighbour lies in the direction of one of `Q`'s (as where a contact reaches the
+//!      depot, whose node is left out): touching another path, or driving beside it and leaving
+//!      on the side one came from, is no crossing.
+//!   2. *Proper crossings of arcs*: an arc of `P` and one of `Q` that cross at a point interior
+//!      to both (the two diagonals of a 2 x 2 block of cells on a grid map), one per pair of
+//!      traversals.
+//!
+//! [`Occupancy`] keeps the paths of a plan's routes indexed by node and by bucket of space, and
+//! recounts only the pairs that involve a route whose path changes, so that an improvement phase
+//! can try a move for the price of the two paths it changes (`crate::conflicts`). The checker
+//! counts the same measure with its own code (`check::path_crossings`).
+//!
+//! ```
+//! use roboroute::graph::{Cell, Connectivity, Grid, Occupancy};
+//! let g = Grid::new(5, 3, vec![Cell::Free; 15]).network(Connectivity::Four);
+//! let at = |x, y| g.node(x, y).unwrap();
+//! let mut occ = Occupancy::new(&g.network, at(0, 0), 2);
+//! // One path along the middle row, one down the middle column: they cross at (2, 1).
+//! occ.set(0, vec![at(0, 1), at(1, 1), at(2, 1), at(3, 1), at(4, 1)]);
+//! occ.set(1, vec![at(2, 0), at(2, 1), at(2, 2)]);
+//! assert_eq!((occ.crossings(), occ.shared_nodes()), (1, 1));
+//! // Touching the row from above and going back up is no crossing.
+//! occ.set(1, vec![at(1, 0), at(2, 1), at(3, 0)]);
+//! assert_eq!((occ.crossings(), occ.shared_nodes()), (0, 1));
+//! ```
+
+use super::Network;
+use crate::model::Point;
+
+/// `(b - o) x (c - o)`: > 0 when `c` is counter-clockwise of `b` seen from `o`.
+#[inline]
+fn cross(o: Point, b: Point, c: Point) -> f64 {
+    (b.x - o.x) * (c.y - o.y) - (b.y - o.y) * (c.x - o.x)
+}
+
+/// Whether `b` and `c` lie in the same direction from `o`.
+#[inline]
+fn same_direction(o: Point, b: Point, c: Point) -> bool {
+    cross(o, b, c) == 0.0 && (b.x - o.x) * (c.x - o.x) + (b.y - o.y) * (c.y - o.y) > 0.0
+}
+
+/// The side of `c` with respect to the turn `a -> v -> b` at `v`: `Some(true)` when `c` is in
+/// the open sector swept counter-clockwise from `b` to `a`, `Some(false)` in the other one,
+/// `None` when undefined (`c` in the direction of `a` or `b`, or `a` and `b` in one direction).
+pub fn side(net: &Network, a: u32, v: u32, b: u32, c: u32) -> Option<bool> {
+    let (pa, o, pb, pc) = (net.pos(a), net.pos(v), net.pos(b), net.pos(c));
+    if [a, b].contains(&c)
+        || a == b
+        || same_direction(o, pa, pb)
+        || same_direction(o, pc, pa)
+        || same_direction(o, pc, pb)
+    {
+        return None;
+    }
+    let turn = cross(o, pb, pa);
+    Some(if turn > 0.0 {
+        cross(o, pb, pc) > 0.0 && cross(o, pc, pa) > 0.0
+    } else if turn < 0.0 {
+        !(cross(o, pa, pc) > 0.0 && cross(o, pc, pb) > 0.0)
+    } else {
+        cross(o, pb, pc) > 0.0
+    })
+}
+
+/// Whether segments `a-b` and `c-d` cross at a point interior to both.
+#[inline]
+pub fn arcs_cross(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let opposite = |u: f64, v: f64| (u < 0.0 && v > 0.0) || (u > 0.0 && v < 0.0);
+    opposite(cross(a, b, c), cross(a, b, d)) && opposite(cross(c, d, a), cross(c, d, b))
+}
+
+/// One contact being grown: its root in a union-find, the other route, and its extreme index
+/// pairs as `(index on the scanned path, index on the other)`.
+#[derive(Clone, Copy, Debug)]
+struct Contact {
+    parent: u32,
+    other: u32,
+    /// Lexicographically smallest and largest `(i, j)`.
+    lo: (u32, u32),
+    hi: (u32, u32),
+    /// Lexicographically smallest and largest `(j, i)`.
+    lo_other: (u32, u32),
+    hi_other: (u32, u32),
+}
+
+/// A uniform grid of buckets over the network's bounding box, for the arcs of the paths.
+#[derive(Clone, Debug)]
+struct Buckets {
+    lo: Point,
+    size: f64,
+    nx: usize,
+    ny: usize,
+    /// `(route, index)` of each arc `path[index] -> path[index + 1]` in the bucket.
+    items: Vec<Vec<(u32, u32)>>,
+}
+
+impl Buckets {
+    fn new(net: &Network) -> Buckets {
+        let origin = Point::new(0.0, 0.0);
+        let (mut lo, mut hi) = (0..net.len() as u32)
+            .next()
+            .map_or((origin, origin), |v| (net.pos(v), net.pos(v)));
+        for v in 0..net.len() as u32 {
+            let p = net.pos(v);
+            lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
+            hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
+        }
+        let (mut total, mut count) = (0.0, 0usize);
+        for (u, v, _) in net.arcs() {
+            total += net.pos(u).dist(&net.pos(v));
+            count += 1;
+        }
+        let area = (hi.x - lo.x).max(1e-9) * (hi.y - lo.y).max(1e-9);
+        let mean = if count > 0 { total / count as f64 } else { 1.0 };
+        let size = mean
+            .max((area / (4.0 * net.len().max(1) as f64)).sqrt())
+            .max(1e-9);
+        let nx = ((hi.x - lo.x) / size) as usize + 1;
+        let ny = ((hi.y - lo.y) / size) as usize + 1;
+        Buckets {
+            lo,
+            size,
+            nx,
+            ny,
+            items: vec![Vec::new(); nx * ny],
+        }
+    }
+
+    fn cell(&self, p: Point) -> (usize, usize) {
+        let x = ((p.x - self.lo.x) / self.size).max(0.0) as usize;
+        let y = ((p.y - self.lo.y) / self.size).max(0.0) as usize;
+        (x.min(self.nx - 1), y.min(self.ny - 1))
+    }
+
+    /// The range of cells covered by the box of `a-b`.
+    fn span(&self, a: Point, b: Point) -> ((usize, usize), (usize, usize)) {
+        let lo = self.cell(Point::new(a.x.min(b.x), a.y.min(b.y)));
+        let hi = self.cell(Point::new(a.x.max(b.x), a.y.max(b.y)));
+        (lo, hi)
+    }
+}
+
+/// The paths of a plan's routes (slots `0..m`), indexed for counting conflicts incrementally.
+#[derive(Clone, Debug)]
+pub struct Occupancy<'a> {
+    net: &'a Network,
+    depot: u32,
+    paths: Vec<Vec<u32>>,
+    /// Per network node: `(route, index)` of every visit but the depot's.
+    at: Vec<Vec<(u32, u32)>>,
+    buckets: Buckets,
+    /// `pair[a * m + b]` (`a < b`): crossings between routes `a` and `b`.
+    pair: Vec<usize>,
+    crossings: usize,
+    shared: usize,
+    /// Scratch buffers of a scan.
+    contacts: Vec<Contact>,
+    counts: Vec<usize>,
+}
+
+/// Whether the visits of a node come from two or more routes.
+fn is_shared(visits: &[(u32, u32)]) -> bool {
+    visits.iter().any(|&(r, _)| r != visits[0].0)
+}
+
+fn find(c: &mut [Contact], mut x: u32) -> u32 {
+    while c[x as usize].parent != x {
+        let p = c[x as usize].parent;
+        c[x as usize].parent = c[p as usize].parent;
+        x = p;
+    }
+    x
+}
+
+impl<'a> Occupancy<'a> {
+    /// No paths yet on `net` for `routes` routes whose depot is network node `depot`.
+    pub fn new(net: &'a Network, depot: u32, routes: usize) -> Occupancy<'a> {
+        Occupancy {
+            net,
+            depot,
+            paths: vec![Vec::new(); routes],
+            at: vec![Vec::new(); net.len()],
+            buckets: Buckets::new(net),
+            pair: vec![0; routes * routes],
+            crossings: 0,
+            shared: 0,
+            contacts: Vec::new(),
+            counts: vec![0; routes],
+        }
+    }
+
+    /// Crossings between every pair of paths.
+    pub fn crossings(&self) -> usize {
+        self.crossings
+    }
+
+    /// Nodes, other than the depot's, on the paths of two or more routes.
+    pub fn shared_nodes(&self) -> usize {
+        self.shared
+    }
+
+    /// The path of route `r`.
+    pub fn path(&self, r: usize) -> &[u32] {
+        &self.paths[r]
+    }
+
+    /// Crossings of route `r` with every other route.
+    pub fn crossings_of(&self, r: usize) -> usize {
+        let m = self.paths.len();
+        (0..m)
+            .map(|o| self.pair[r.min(o) * m + r.max(o)])
+            .sum::<usize>()
+    }
+
+    /// Whether route `r` shares a node with another route or crosses one.
+    pub fn in_conflict(&self, r: usize) -> bool {
+        self.crossings_of(r) > 0
+            || self.paths[r]
+                .iter()
+                .any(|&v| v != self.depot && is_shared(&self.at[v as usize]))
+    }
+
+    /// Gives route `r` the path `path` (empty for none), recounting its conflicts.
+    pub fn set(&mut self, r: usize, path: Vec<u32>) {
+        self.remove(r);
+        self.scan(r, &path);
+        let m = self.paths.len();
+        for o in 0..m {
+            if o != r {
+                let k = r.min(o) * m + r.max(o);
+                self.crossings = self.crossings + self.counts[o] - self.pair[k];
+                self.pair[k] = self.counts[o];
+            }
+        }
+        self.insert(r, path);
+    }
+
+    fn remove(&mut self, r: usize) {
+        let path = std::mem::take(&mut self.paths[r]);
+        for &v in &path {
+            if v == self.depot {
+                continue;
+            }
+            let visits = &mut self.at[v as usize];
+            let before = is_shared(visits);
+            visits.retain(|&(o, _)| o as usize != r);
+            self.shared -= (before && !is_shared(visits)) as usize;
+        }
+        for (k, w) in path.windows(2).enumerate() {
+            let ((x0, y0), (x1, y1)) = self.buckets.span(self.net.pos(w[0]), self.net.pos(w[1]));
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    let b = &mut self.buckets.items[y * self.buckets.nx + x];
+                    b.retain(|&(o, i)| (o as usize, i as usize) != (r, k));
+                }
+            }
+        }
+    }
+
+    fn insert(&mut self, r: usize, path: Vec<u32>) {
+        for (i, &v) in path.iter().enumerate() {
+            if v == self.depot {
+                continue;
+            }
+            let visits = &mut self.at[v as usize];
+            let before = is_shared(visits);
+            visits.push((r as u32, i as u32));
+            self.shared += (!before && is_shared(visits)) as usize;
+        }
+        for (k, w) in path.windows(2).enumerate() {
+            let ((x0, y0), (x1, y1)) = self.buckets.span(self.net.pos(w[0]), self.net.pos(w[1]));
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    self.buckets.items[y * self.buckets.nx + x].push((r as u32, k as u32));
+                }
+            }
+        }
+        self.paths[r] = path;
+    }
+
+    /// Counts into `self.counts[o]` the crossings of `path` (route `r`, not yet inserted) with
+    /// every other route `o`.
+    fn scan(&mut self, r: usize, path: &[u32]) {
+        self.counts.iter_mut().for_each(|c| *c = 0);
+        self.contacts.clear();
+        let mut prev: Vec<(u32, u32, u32)> = Vec::new();
+        let mut cur: Vec<(u32, u32, u32)> = Vec::new();
+        for (i, &v) in path.iter().enumerate() {
+            cur.clear();
+            if v != self.depot {
+                for &(o, j) in &self.at[v as usize] {
+                    if o as usize == r {
+                        continue;
+                    }
+                    let mut root: Option<u32> = None;
+                    for &(po, pj, pc) in &prev {
+                        if po == o && (pj + 1 == j || j + 1 == pj) {
+                            let c = find(&mut self.contacts, pc);
+                            match root {
+                                None => root = Some(c),
+                                Some(x) if x != c => {
+                                    let (a, b) = (self.contacts[x as usize], self.contacts[c as usize]);
+                                    let x = &mut self.contacts[x as usize];
+                                    x.lo = a.lo.min(b.lo);
+                                    x.hi = a.hi.max(b.hi);
+                                    x.lo_other = a.lo_other.min(b.lo_other);
+                                    x.hi_other = a.hi_other.max(b.hi_other);
+                                    self.contacts[c as usize].parent = root.unwrap_or(c);
+                                }
+                                _ => {}
+                            }
+                        }
+                    }
+                    let ij = (i as u32, j);
+                    let c = root.unwrap_or_else(|| {
+                        let id = self.contacts.len() as u32;
+                        self.contacts.push(Contact {
+                            parent: id,
+                            other: o,
+                            lo: ij,
+                            hi: ij,
+                            lo_other: (j, i as u32),
+                            hi_other: (j, i as u32),
+                        });
+                        id
+                    });
+                    let x = &mut self.contacts[c as usize];
+                    x.lo = x.lo.min(ij);
+                    x.hi = x.hi.max(ij);
+                    x.lo_other = x.lo_other.min((j, i as u32));
+                    x.hi_other = x.hi_other.max((j, i as u32));
+                    cur.push((o, j, c));
+                }
+            }
+            std::mem::swap(&mut prev, &mut cur);
+        }
+        for k in 0..self.contacts.len() {
+            let c = self.contacts[k];
+            if c.parent as usize != k {
+                continue;
+            }
+            let other = &self.paths[c.other as usize];
+            let crossed = if r < c.other as usize {
+                passes(self.net, path, other, c.lo, c.hi)
+            } else {
+                passes(self.net, other, path, c.lo_other, c.hi_other)
+            };
+            self.counts[c.other as usize] += crossed as usize;
+        }
+        self.proper(r, path);
+    }
+
+    /// Adds the proper crossings of the arcs of `path` (route `r`) with the other routes' arcs.
+    fn proper(&mut self, r: usize, path: &[u32]) {
+        let b = &self.buckets;
+        for w in path.windows(2) {
+            let (p0, p1) = (self.net.pos(w[0]), self.net.pos(w[1]));
+            let ((x0, y0), (x1, y1)) = b.span(p0, p1);
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    for &(o, j) in &b.items[y * b.nx + x] {
+                        if o as usize == r {
+                            continue;
+                        }
+                        let q = &self.paths[o as usize];
+                        let (q0, q1) = (self.net.pos(q[j as usize]), self.net.pos(q[j as usize + 1]));
+                        // The pair is met in every bucket both boxes cover: count it in the one
+                        // holding the lower-left corner of the boxes' overlap.
+                        let corner = Point::new(
+                            p0.x.min(p1.x).max(q0.x.min(q1.x)),
+                            p0.y.min(p1.y).max(q0.y.min(q1.y)),
+                        );
+                        if b.cell(corner) != (x, y) {
+                            continue;
+                        }
+                        let hit = if r < o as usize {
+                            arcs_cross(p0, p1, q0, q1)
+                        } else {
+                            arcs_cross(q0, q1, p0, p1)
+                        };
+                        self.counts[o as usize] += hit as usize;
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Whether path `p` passes from one side of path `q` to the other through the contact entered
+/// at `(i, j)` = `entry` and left at `exit` (indices on `p` and `q`).
+pub(crate) fn passes(
+    net: &Network,
+    p: &[u32],
+    q: &[u32],
+    entry: (u32, u32),
+    exit: (u32, u32),
+) -> bool {
+    let at = |path: &[u32], k: u32, d: i64| -> Option<u32> {
+        let k = k as i64 + d;
+        (k >= 0 && (k as usize) < path.len()).then(|| path[k as usize])
+    };
+    let side_at = |(i, j): (u32, u32), d: i64| -> Option<bool> {
+        let c = at(p, i, d)?;
+        side(net, at(q, j, -1)?, q[j as usize], at(q, j, 1)?, c)
+    };
+    match (side_at(entry, -1), side_at(exit, 1)) {
+        (Some(a), Some(b)) => a != b,
+        _ => false,
+    }
+}
+
+/// Crossings and shared nodes of `paths` (network node sequences) with the depot at `depot`.
+pub fn conflicts(net: &Network, depot: u32, paths: &[Vec<u32>]) -> (usize, usize) {
+    let mut occ = Occupancy::new(net, depot, paths.len());
+    for (r, p) in paths.iter().enumerate() {
+        occ.set(r, p.clone());
+    }
+    (occ.crossings(), occ.shared_nodes())
+}
+
+#[cfg(test)]
+#[path = "conflicts_tests.rs"]
+mod tests;
