@@ -70,6 +70,22 @@ pub struct Report {
     pub routes: Vec<RouteReport>,
 }
 
+impl RouteReport {
+    /// On a network: the route's path, its legs joined without repeating the node where they
+    /// meet (empty off a network).
+    pub fn path(&self) -> Vec<u32> {
+        let mut path: Vec<u32> = Vec::new();
+        for leg in self.legs.iter().flatten() {
+            for &v in leg {
+                if path.last() != Some(&v) {
+                    path.push(v);
+                }
+            }
+        }
+        path
+    }
+}
+
 impl Report {
     /// Measures `plan` on `inst`.
     pub fn new(inst: &Instance, plan: &Plan) -> Report {
@@ -116,9 +132,17 @@ impl Report {
                 legs,
             });
         }
-        let crossings =
-            polylines(inst, &routes).map(|(depot, lines)| count_crossings(depot, &lines));
-        let shared_nodes = shared_nodes(inst, &routes);
+        let (crossings, shared_nodes) = match &inst.network {
+            Some(e) => {
+                let paths: Vec<Vec<u32>> = routes.iter().map(RouteReport::path).collect();
+                let (c, s) = crate::graph::conflicts(&e.network, e.node_of[0], &paths);
+                (Some(c), Some(s))
+            }
+            None => (
+                plane(inst, &routes).map(|(depot, lines)| count_crossings(depot, &lines)),
+                None,
+            ),
+        };
         let mut unassigned = inst.excluded.clone();
         unassigned.extend(plan.unassigned.iter().map(|(i, reason)| Excluded {
             id: inst.nodes[*i].id.clone(),
@@ -142,46 +166,8 @@ impl Report {
     }
 }
 
-/// Network nodes, other than the depot's, that the paths of more than one route use.
-fn shared_nodes(inst: &Instance, routes: &[RouteReport]) -> Option<usize> {
-    let e = inst.network.as_ref()?;
-    let depot = e.node_of[0];
-    let mut first_user = vec![usize::MAX; e.network.len()];
-    let mut shared = vec![false; e.network.len()];
-    for (k, r) in routes.iter().enumerate() {
-        for &v in r.legs.iter().flatten().flatten() {
-            let u = &mut first_user[v as usize];
-            if *u == usize::MAX {
-                *u = k;
-            } else if *u != k && v != depot {
-                shared[v as usize] = true;
-            }
-        }
-    }
-    Some(shared.iter().filter(|&&s| s).count())
-}
-
-/// The depot's position and each route's polyline (expanded on a network), when positions exist.
-fn polylines(inst: &Instance, routes: &[RouteReport]) -> Option<(Point, Vec<Vec<Point>>)> {
-    if let Some(e) = &inst.network {
-        let depot = e.network.pos(e.node_of[0]);
-        let lines = routes
-            .iter()
-            .map(|r| {
-                let mut pts: Vec<Point> = Vec::new();
-                for leg in r.legs.iter().flatten() {
-                    for &v in leg {
-                        let p = e.network.pos(v);
-                        if pts.last() != Some(&p) {
-                            pts.push(p);
-                        }
-                    }
-                }
-                pts
-            })
-            .collect();
-        return Some((depot, lines));
-    }
+/// The depot's position and each route's polyline through its stops, when positions exist.
+fn plane(inst: &Instance, routes: &[RouteReport]) -> Option<(Point, Vec<Vec<Point>>)> {
     if !inst.has_positions() {
         return None;
     }

@@ -21,6 +21,7 @@
 
 mod coverage;
 mod crossings;
+mod path_crossings;
 mod paths;
 mod routes;
 mod submitted;
@@ -238,13 +239,8 @@ fn conflicts(
                 e, &ids, &r.label, &m.sites, m.distance, stated, v,
             ));
         }
-        let lines: Vec<Vec<Point>> = all
-            .iter()
-            .map(|p| p.iter().map(|&u| e.network.pos(u)).collect())
-            .collect();
-        let depot = e.network.pos(e.node_of[0]);
         return (
-            Some(crossings::count(depot, &lines)),
+            Some(path_crossings::count(&e.network, e.node_of[0], &all)),
             Some(paths::shared_nodes(e, &all)),
         );
     }

@@ -102,14 +102,14 @@ fn excluded_sites_routed_or_forgotten() {
 #[test]
 fn shared_nodes_and_crossings_on_a_network() {
     let inst = load(NETWORK, "n.json");
-    // Robot 2 reaches b through m and a, on robot 1's lane: m and a are shared, and the lane's
-    // segments meet 10 times (overlaps and touches away from the depot).
-    let plan = r#"{"shared_nodes": 2, "crossings": 10, "unassigned": ["u", "c"], "routes": [
+    // Robot 2 reaches b through m and a, on robot 1's lane: m and a are shared, but robot 1
+    // turns back at a and the stretch they share reaches the depot, so no path crosses.
+    let plan = r#"{"shared_nodes": 2, "crossings": 0, "unassigned": ["u", "c"], "routes": [
         {"robot": 1, "sites": ["a"], "path": ["D", "m", "a", "m", "D"], "path_length": 20},
         {"robot": 2, "sites": ["b"], "path": ["D", "m", "a", "b", "c", "D"], "path_length": 40}]}"#;
     let r = json_check(&inst, plan);
     assert!(r.is_valid(), "{:?}", texts(&r));
-    assert_eq!((r.shared_nodes, r.crossings), (Some(2), Some(10)));
+    assert_eq!((r.shared_nodes, r.crossings), (Some(2), Some(0)));
     // What the writer states, the checker finds.
     let report = Report::new(&inst, &Plan::from_routes(vec![vec![1], vec![3, 2]]));
     let text = plan_json::write(&inst, &report, "test");
@@ -124,4 +124,51 @@ fn shared_nodes_and_crossings_on_a_network() {
         texts(&json_check(&inst, &v.to_string())),
         vec!["shared_nodes: the plan says 7, recomputed 0"]
     );
+}
+
+/// A random walk on a `side x side` 8-connected grid from `start`.
+fn walk(g: &crate::graph::GridNetwork, side: i64, start: (i64, i64), steps: &[u8]) -> Vec<u32> {
+    let dirs = [(1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1)];
+    let mut at = start;
+    let mut out = vec![g.node(at.0, at.1).unwrap()];
+    for &s in steps {
+        let (dx, dy) = dirs[s as usize % 8];
+        let next = (at.0 + dx, at.1 + dy);
+        if (0..side).contains(&next.0) && (0..side).contains(&next.1) {
+            at = next;
+            out.push(g.node(at.0, at.1).unwrap());
+        }
+    }
+    out
+}
+
+proptest::proptest! {
+    #[test]
+    fn the_checker_counts_path_crossings_like_the_planner(
+        walks in proptest::collection::vec(
+            ((0i64..6, 0i64..6), proptest::collection::vec(0u8..8, 1..25)), 2..5),
+    ) {
+        use crate::graph::{Cell, Connectivity, Grid};
+        let g = Grid::new(6, 6, vec![Cell::Free; 36]).network(Connectivity::Eight);
+        let depot = g.node(2, 3).unwrap();
+        let paths: Vec<Vec<u32>> = walks.iter().map(|(s, w)| walk(&g, 6, *s, w)).collect();
+        let (planner, _) = crate::graph::conflicts(&g.network, depot, &paths);
+        proptest::prop_assert_eq!(super::path_crossings::count(&g.network, depot, &paths), planner);
+    }
+}
+
+#[test]
+fn the_checker_counts_a_crossing_and_a_shared_aisle() {
+    use crate::graph::{Cell, Connectivity, Grid};
+    let g = Grid::new(8, 6, vec![Cell::Free; 48]).network(Connectivity::Four);
+    let path = |cells: &[(i64, i64)]| -> Vec<u32> {
+        cells.iter().map(|&(x, y)| g.node(x, y).unwrap()).collect()
+    };
+    let depot = g.node(0, 5).unwrap();
+    let p = path(&[(1, 0), (1, 1), (1, 2), (2, 2), (3, 2), (4, 2), (5, 2), (5, 1)]);
+    let beside = path(&[(2, 0), (2, 1), (2, 2), (3, 2), (4, 2), (4, 1)]);
+    let through = path(&[(2, 0), (2, 1), (2, 2), (3, 2), (4, 2), (4, 3)]);
+    let count = super::path_crossings::count;
+    assert_eq!(count(&g.network, depot, &[p.clone(), beside]), 0);
+    assert_eq!(count(&g.network, depot, &[p, through]), 1);
 }

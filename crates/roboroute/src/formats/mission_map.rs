@@ -307,10 +307,10 @@ mod tests {
 
     #[test]
     fn shared_nodes_and_crossings_on_a_corridor() {
-        // Both robots leave the depot (0,0) eastwards: cells 1 and 2 are on both paths.
+        // Both robots leave the depot (0,0) eastwards: cells 1 and 2 are on both paths, but a
+        // robot that turns back beside another does not cross it.
         let (_, r) = corridor(0, 2, 4);
-        assert_eq!(r.shared_nodes, Some(2));
-        assert!(r.crossings.unwrap() > 0);
+        assert_eq!((r.shared_nodes, r.crossings), (Some(2), Some(0)));
         // From the middle, one goes west and one east: they meet at the depot only.
         let (_, r) = corridor(2, 0, 4);
         assert_eq!((r.shared_nodes, r.crossings), (Some(0), Some(0)));
