@@ -5,7 +5,7 @@
 //!
 //! The library holds every algorithm and format; the `roboroute` binary is a thin layer on top.
 //! Layers depend one way: [`model`] <- [`graph`], [`geometry`] <- [`construct`], [`search`] <-
-//! [`check`]; [`formats`] reads and writes files around them. See `docs/modules.md`.
+//! [`check`]; [`conflicts`] lowers the conflicts of paths on a network after the search; [`formats`] reads and writes files around them. See `docs/modules.md`.
 //!
 //! ```
 //! use roboroute::{formats, solve};
@@ -21,6 +21,7 @@
 
 pub mod bench;
 pub mod check;
+pub mod conflicts;
 pub mod construct;
 pub mod error;
 pub mod formats;

@@ -1,6 +1,7 @@
 //! The planner's entry point: screens out sites no robot can serve, runs the chosen method on the
 //! rest, and maps the plan back to the instance.
 
+use crate::conflicts;
 use crate::construct;
 use crate::model::{Instance, Reason};
 use crate::plan::Plan;
@@ -10,6 +11,10 @@ use std::sync::atomic::AtomicBool;
 use std::time::Duration;
 
 pub use search::{Crossings, Objective, Status};
+
+/// Share of the time limit that the conflict phase gets after the search on a network under
+/// `Crossings::Avoid` (the search gets the rest).
+pub const CONFLICT_SHARE: f64 = 0.3;
 
 /// A planning method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -90,17 +95,43 @@ pub fn solve_observed(
             Method::Sweep => construct::sweep(&sub),
             Method::Savings => construct::savings(&sub),
             Method::Best => {
+                // On a network the search's crossings (of straight chords between stops) say
+                // little of the paths: it plans for distance and the conflict phase follows.
+                let paths = opts.crossings == Crossings::Avoid && sub.network.is_some();
+                let started = std::time::Instant::now();
+                let limit = match (opts.time_limit, opts.iterations) {
+                    (None, None) => Some(search::default_time_limit(sub.n_sites())),
+                    (t, _) => t,
+                };
                 let params = search::Params {
                     seed: opts.seed,
-                    time_limit: opts.time_limit,
+                    time_limit: match limit {
+                        Some(l) if paths => Some(l.mul_f64(1.0 - CONFLICT_SHARE)),
+                        l => l,
+                    },
                     iterations: opts.iterations,
-                    crossings: opts.crossings,
+                    crossings: if paths {
+                        Crossings::Allow
+                    } else {
+                        opts.crossings
+                    },
                     objective: opts.objective,
                     stop: opts.stop.clone(),
                 };
                 let initial = opts.initial.as_ref().map(|p| restrict(p, &keep));
                 let searched = search::run(&sub, &params, initial.as_ref(), observer);
-                safety_net(&sub, opts, searched)
+                let best = safety_net(&sub, opts, searched);
+                if paths {
+                    let settings = conflicts::Settings {
+                        makespan: opts.objective == Objective::Makespan,
+                        deadline: limit.map(|l| started + l),
+                        stop: opts.stop.clone(),
+                        ..Default::default()
+                    };
+                    conflicts::improve(&sub, &best, &settings)
+                } else {
+                    best
+                }
             }
         }
     };
@@ -117,8 +148,11 @@ pub fn solve_observed(
 /// unassigned sites, then (with `Crossings::Avoid`) fewer crossings, then the objective. The
 /// constructions run only when the search's plan leaves sites unassigned or has crossings it
 /// was asked to avoid, so the common case costs nothing.
+///
+/// On a network crossings are left to the conflict phase (`conflicts`), which keeps the price in
+/// distance bounded: a construction would trade any distance for fewer crossings.
 fn safety_net(inst: &Instance, opts: &Options, searched: Plan) -> Plan {
-    let avoid = opts.crossings == Crossings::Avoid;
+    let avoid = opts.crossings == Crossings::Avoid && inst.network.is_none();
     let key = |p: &Plan| {
         let r = crate::plan::Report::new(inst, p);
         let crossings = if avoid { r.crossings.unwrap_or(0) } else { 0 };

@@ -1,0 +1,271 @@
+//! Conflict phase for missions on a network (grid maps, roadmaps) under `--crossings avoid`:
+//! after the search, moves between and within routes that lower the conflicts of the robots'
+//! expanded paths (issue "maps", Conflicts).
+//!
+//! The search plans on the terminal-by-terminal distance matrix and knows nothing of the paths
+//! behind it; two routes whose stops are far apart may still drive the same aisle. This phase
+//! takes the search's plan and applies first-improvement moves (relocate, swap, 2-opt* between
+//! routes; relocate and 2-opt within one, see `moves`) for each site and its nearest sites, on the
+//! key (crossings, shared nodes, total distance) compared lexicographically, as counted by
+//! `graph::Occupancy` on the paths (see `graph::conflicts` for the definitions). A move is tried
+//! only when every robot it changes keeps all its limits (`Robot::fits`) and the total distance
+//! stays within [`MAX_PRICE`] of the search's plan (with `makespan`, the longest route no longer
+//! than the search's either), and only the paths of the routes it changes are rebuilt, from a
+//! cache of legs (`legs`). It stops at a local optimum, after `max_passes` passes over the sites,
+//! at the deadline or when the stop flag is set; with no deadline it is deterministic.
+
+mod legs;
+mod moves;
+#[cfg(test)]
+mod tests;
+
+use crate::graph::Occupancy;
+use crate::model::{Instance, Robot};
+use crate::plan::{Plan, Route};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+/// The most the phase may add to the search's total distance, as a fraction of it (1%).
+pub const MAX_PRICE: f64 = 0.01;
+
+/// Nearest sites of each site whose places the moves try.
+const NEIGHBOURS: usize = 12;
+
+/// How far the phase may go.
+#[derive(Clone, Debug)]
+pub struct Settings {
+    /// Total distance at most `(1 + max_price)` times the plan's.
+    pub max_price: f64,
+    /// Keep the longest route no longer than the plan's.
+    pub makespan: bool,
+    pub deadline: Option<Instant>,
+    pub stop: Option<Arc<AtomicBool>>,
+    /// At most this many passes over the sites.
+    pub max_passes: usize,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            max_price: MAX_PRICE,
+            makespan: false,
+            deadline: None,
+            stop: None,
+            max_passes: 50,
+        }
+    }
+}
+
+/// Crossings, shared nodes and total distance of a plan: less is better, in this order.
+type Key = (usize, usize, f64);
+
+fn better(a: Key, b: Key) -> bool {
+    (a.0, a.1) < (b.0, b.1) || ((a.0, a.1) == (b.0, b.1) && a.2 < b.2 - 1e-9 * b.2.max(1.0))
+}
+
+/// The plan being improved.
+struct State<'a> {
+    inst: &'a Instance,
+    robots: Vec<Robot>,
+    routes: Vec<Vec<usize>>,
+    dist: Vec<f64>,
+    occ: Occupancy<'a>,
+    legs: legs::Legs<'a>,
+    /// Whether each route crosses or shares a node with another.
+    troubled: Vec<bool>,
+    bound: f64,
+    longest: f64,
+    makespan: bool,
+}
+
+impl State<'_> {
+    fn total(&self) -> f64 {
+        self.dist.iter().sum()
+    }
+
+    fn key(&self) -> Key {
+        (self.occ.crossings(), self.occ.shared_nodes(), self.total())
+    }
+
+    fn refresh(&mut self) {
+        self.troubled = (0..self.routes.len())
+            .map(|r| self.occ.in_conflict(r))
+            .collect();
+    }
+
+    /// Applies `m` if it keeps every limit and the bound and lowers the key; returns whether.
+    fn attempt(&mut self, m: &moves::Move) -> bool {
+        let mut total = self.total();
+        for (r, sites) in m {
+            let d = self.inst.route_distance(sites);
+            let task = self.inst.route_task(sites);
+            if !self.robots[*r].fits(sites.len(), task, d) || (self.makespan && d > self.longest)
+            {
+                return false;
+            }
+            total += d - self.dist[*r];
+        }
+        let before = self.key();
+        if total > self.bound || (total >= before.2 && !m.iter().any(|(r, _)| self.troubled[*r]))
+        {
+            return false;
+        }
+        let old: Vec<(usize, Vec<u32>, f64)> = m
+            .iter()
+            .map(|(r, _)| (*r, self.occ.path(*r).to_vec(), self.dist[*r]))
+            .collect();
+        for (r, sites) in m {
+            let path = self.legs.route(sites);
+            self.occ.set(*r, path);
+            self.dist[*r] = self.inst.route_distance(sites);
+        }
+        if better(self.key(), before) {
+            for (r, sites) in m {
+                self.routes[*r] = sites.clone();
+            }
+            self.refresh();
+            return true;
+        }
+        for (r, path, d) in old {
+            self.occ.set(r, path);
+            self.dist[r] = d;
+        }
+        false
+    }
+}
+
+/// The nearest `k` sites of each site (by distance there and back), nearest first.
+fn neighbours(inst: &Instance, k: usize) -> Vec<Vec<usize>> {
+    let n = inst.n_sites();
+    let mut out = vec![Vec::new()];
+    for u in 1..=n {
+        let mut near: Vec<(f64, usize)> = (1..=n)
+            .filter(|&v| v != u)
+            .map(|v| (inst.d(u, v) + inst.d(v, u), v))
+            .filter(|(d, _)| d.is_finite())
+            .collect();
+        let k = k.min(near.len());
+        if k > 0 && k < near.len() {
+            near.select_nth_unstable_by(k - 1, |x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        }
+        near.truncate(k);
+        near.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        out.push(near.into_iter().map(|(_, v)| v).collect());
+    }
+    out
+}
+
+/// `plan` with fewer conflicts between the robots' paths, at most `settings.max_price` longer
+/// in total; `plan` itself off a network or when no move helps.
+///
+/// ```
+/// use roboroute::graph::{Cell, Connectivity, Grid};
+/// use roboroute::model::{Fleet, Id, Node, Robot};
+/// use roboroute::{conflicts, formats::mission::on_network, plan::{Plan, Report}};
+/// // Two aisles (rows 0 and 4) joined at both ends; the depot halfway down the left end.
+/// let mut grid = Grid::new(13, 5, vec![Cell::Free; 65]);
+/// (1..12).for_each(|x| (1..4).for_each(|y| grid.set(x, y, Cell::Obstacle)));
+/// let g = grid.network(Connectivity::Four);
+/// let node_of: Vec<u32> = [(0, 2), (6, 0), (12, 0), (6, 4), (12, 4)]
+///     .iter().map(|&(x, y)| g.node(x, y).unwrap()).collect();
+/// let nodes = node_of.iter().enumerate().map(|(i, &v)| Node {
+///     id: Id::Num(i as u64), pos: Some(g.network.pos(v)), task_energy: 0.0 }).collect();
+/// let robot = |k| Robot { max_sites: Some(2), ..Robot::new(Id::Num(k), 100.0, 1.0) };
+/// let fleet = Fleet::fixed(vec![robot(1), robot(2)]);
+/// let inst = on_network("aisles".into(), nodes, fleet, std::sync::Arc::new(g.network), node_of);
+/// // Each robot serves a site on each aisle: both drive the whole loop.
+/// let tangled = Plan::from_routes(vec![vec![1, 4], vec![3, 2]]);
+/// assert_eq!(Report::new(&inst, &tangled).shared_nodes, Some(31));
+/// let plan = conflicts::improve(&inst, &tangled, &Default::default());
+/// let report = Report::new(&inst, &plan);
+/// assert_eq!((report.crossings, report.shared_nodes), (Some(0), Some(0)));
+/// assert_eq!(report.total_distance, 56.0);
+/// ```
+pub fn improve(inst: &Instance, plan: &Plan, settings: &Settings) -> Plan {
+    let Some(e) = &inst.network else {
+        return plan.clone();
+    };
+    let robots: Option<Vec<Robot>> = plan.routes.iter().map(|r| inst.fleet.robot(r.robot)).collect();
+    let Some(robots) = robots else {
+        return plan.clone();
+    };
+    let routes: Vec<Vec<usize>> = plan.routes.iter().map(|r| r.sites.clone()).collect();
+    let dist: Vec<f64> = routes.iter().map(|s| inst.route_distance(s)).collect();
+    let mut st = State {
+        inst,
+        robots,
+        occ: Occupancy::new(&e.network, e.node_of[0], routes.len()),
+        legs: legs::Legs::new(e),
+        troubled: Vec::new(),
+        bound: dist.iter().sum::<f64>() * (1.0 + settings.max_price),
+        longest: dist.iter().copied().fold(0.0, f64::max),
+        makespan: settings.makespan,
+        routes,
+        dist,
+    };
+    for r in 0..st.routes.len() {
+        let path = st.legs.route(&st.routes[r]);
+        st.occ.set(r, path);
+    }
+    st.refresh();
+    let out_of_time = || {
+        settings.deadline.is_some_and(|d| Instant::now() >= d)
+            || settings.stop.as_ref().is_some_and(|s| s.load(Ordering::Relaxed))
+    };
+    let near = neighbours(inst, NEIGHBOURS);
+    let n = inst.n_sites();
+    'passes: for _ in 0..settings.max_passes {
+        if st.occ.crossings() == 0 && st.occ.shared_nodes() == 0 {
+            break;
+        }
+        let mut improved = false;
+        let mut at = vec![(usize::MAX, 0); n + 1];
+        for u in 1..=n {
+            at = places(&st.routes, at);
+            if at[u].0 == usize::MAX {
+                continue;
+            }
+            for &v in &near[u] {
+                if at[v].0 == usize::MAX {
+                    continue;
+                }
+                for m in moves::moves(&st.routes, &at, u, v) {
+                    if out_of_time() {
+                        break 'passes;
+                    }
+                    if st.attempt(&m) {
+                        improved = true;
+                        at = places(&st.routes, at);
+                    }
+                }
+            }
+        }
+        if !improved {
+            break;
+        }
+    }
+    let mut out = plan.clone();
+    out.routes = plan
+        .routes
+        .iter()
+        .zip(st.routes)
+        .filter(|(_, s)| !s.is_empty())
+        .map(|(r, sites)| Route {
+            robot: r.robot,
+            sites,
+        })
+        .collect();
+    out
+}
+
+/// Where each site is on `routes`, reusing `at`.
+fn places(routes: &[Vec<usize>], mut at: Vec<(usize, usize)>) -> Vec<(usize, usize)> {
+    at.iter_mut().for_each(|p| *p = (usize::MAX, 0));
+    for (r, sites) in routes.iter().enumerate() {
+        for (k, &s) in sites.iter().enumerate() {
+            at[s] = (r, k);
+        }
+    }
+    at
+}

@@ -1,0 +1,1 @@
+//! Tests of the conflict phase on small grid maps.
