@@ -126,6 +126,14 @@ pub fn solve_observed(
                         makespan: opts.objective == Objective::Makespan,
                         deadline: limit.map(|l| started + l),
                         stop: opts.stop.clone(),
+                        // Kicks until the deadline; a fixed number for a run bounded by
+                        // iterations alone, which must repeat exactly.
+                        kicks: if opts.time_limit.is_some() || opts.iterations.is_none() {
+                            usize::MAX
+                        } else {
+                            conflicts::Settings::default().kicks
+                        },
+                        seed: opts.seed,
                         ..Default::default()
                     };
                     conflicts::improve(&sub, &best, &settings)

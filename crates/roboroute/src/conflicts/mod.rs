@@ -16,21 +16,26 @@
 
 mod legs;
 mod moves;
+mod state;
 #[cfg(test)]
 mod tests;
 
 use crate::graph::Occupancy;
+use state::State;
 use crate::model::{Instance, Robot};
 use crate::plan::{Plan, Route};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
-/// The most the phase may add to the search's total distance, as a fraction of it (1%).
-pub const MAX_PRICE: f64 = 0.01;
+/// The most the phase may add to the search's total distance, as a fraction of it (2%).
+pub const MAX_PRICE: f64 = 0.02;
 
 /// Nearest sites of each site whose places the moves try.
-const NEIGHBOURS: usize = 12;
+const NEIGHBOURS: usize = 30;
+
+/// Random admissible moves per kick.
+const KICK: usize = 3;
 
 /// How far the phase may go.
 #[derive(Clone, Debug)]
@@ -41,8 +46,12 @@ pub struct Settings {
     pub makespan: bool,
     pub deadline: Option<Instant>,
     pub stop: Option<Arc<AtomicBool>>,
-    /// At most this many passes over the sites.
+    /// At most this many passes over the sites per descent.
     pub max_passes: usize,
+    /// At most this many kicks (random admissible moves, then a new descent from the best plan);
+    /// the phase is deterministic for a given seed when it ends by this limit.
+    pub kicks: usize,
+    pub seed: u64,
 }
 
 impl Default for Settings {
@@ -53,85 +62,9 @@ impl Default for Settings {
             deadline: None,
             stop: None,
             max_passes: 50,
+            kicks: 20,
+            seed: 1,
         }
-    }
-}
-
-/// Crossings, shared nodes and total distance of a plan: less is better, in this order.
-type Key = (usize, usize, f64);
-
-fn better(a: Key, b: Key) -> bool {
-    (a.0, a.1) < (b.0, b.1) || ((a.0, a.1) == (b.0, b.1) && a.2 < b.2 - 1e-9 * b.2.max(1.0))
-}
-
-/// The plan being improved.
-struct State<'a> {
-    inst: &'a Instance,
-    robots: Vec<Robot>,
-    routes: Vec<Vec<usize>>,
-    dist: Vec<f64>,
-    occ: Occupancy<'a>,
-    legs: legs::Legs<'a>,
-    /// Whether each route crosses or shares a node with another.
-    troubled: Vec<bool>,
-    bound: f64,
-    longest: f64,
-    makespan: bool,
-}
-
-impl State<'_> {
-    fn total(&self) -> f64 {
-        self.dist.iter().sum()
-    }
-
-    fn key(&self) -> Key {
-        (self.occ.crossings(), self.occ.shared_nodes(), self.total())
-    }
-
-    fn refresh(&mut self) {
-        self.troubled = (0..self.routes.len())
-            .map(|r| self.occ.in_conflict(r))
-            .collect();
-    }
-
-    /// Applies `m` if it keeps every limit and the bound and lowers the key; returns whether.
-    fn attempt(&mut self, m: &moves::Move) -> bool {
-        let mut total = self.total();
-        for (r, sites) in m {
-            let d = self.inst.route_distance(sites);
-            let task = self.inst.route_task(sites);
-            if !self.robots[*r].fits(sites.len(), task, d) || (self.makespan && d > self.longest)
-            {
-                return false;
-            }
-            total += d - self.dist[*r];
-        }
-        let before = self.key();
-        if total > self.bound || (total >= before.2 && !m.iter().any(|(r, _)| self.troubled[*r]))
-        {
-            return false;
-        }
-        let old: Vec<(usize, Vec<u32>, f64)> = m
-            .iter()
-            .map(|(r, _)| (*r, self.occ.path(*r).to_vec(), self.dist[*r]))
-            .collect();
-        for (r, sites) in m {
-            let path = self.legs.route(sites);
-            self.occ.set(*r, path);
-            self.dist[*r] = self.inst.route_distance(sites);
-        }
-        if better(self.key(), before) {
-            for (r, sites) in m {
-                self.routes[*r] = sites.clone();
-            }
-            self.refresh();
-            return true;
-        }
-        for (r, path, d) in old {
-            self.occ.set(r, path);
-            self.dist[r] = d;
-        }
-        false
     }
 }
 
@@ -192,37 +125,78 @@ pub fn improve(inst: &Instance, plan: &Plan, settings: &Settings) -> Plan {
     };
     let routes: Vec<Vec<usize>> = plan.routes.iter().map(|r| r.sites.clone()).collect();
     let dist: Vec<f64> = routes.iter().map(|s| inst.route_distance(s)).collect();
+    let m = routes.len();
     let mut st = State {
         inst,
         robots,
-        occ: Occupancy::new(&e.network, e.node_of[0], routes.len()),
+        occ: Occupancy::new(&e.network, e.node_of[0], m),
         legs: legs::Legs::new(e),
         troubled: Vec::new(),
         bound: dist.iter().sum::<f64>() * (1.0 + settings.max_price),
         longest: dist.iter().copied().fold(0.0, f64::max),
         makespan: settings.makespan,
-        routes,
-        dist,
+        routes: vec![Vec::new(); m],
+        dist: vec![0.0; m],
     };
-    for r in 0..st.routes.len() {
-        let path = st.legs.route(&st.routes[r]);
-        st.occ.set(r, path);
-    }
-    st.refresh();
+    st.load(&routes);
     let out_of_time = || {
         settings.deadline.is_some_and(|d| Instant::now() >= d)
             || settings.stop.as_ref().is_some_and(|s| s.load(Ordering::Relaxed))
     };
     let near = neighbours(inst, NEIGHBOURS);
     let n = inst.n_sites();
-    'passes: for _ in 0..settings.max_passes {
-        if st.occ.crossings() == 0 && st.occ.shared_nodes() == 0 {
+    let mut at = vec![(usize::MAX, 0); n + 1];
+    let mut best = (st.routes.clone(), st.key());
+    let mut rng = state::Rng(settings.seed);
+    let mut kicks = 0;
+    loop {
+        let finished = descend(&mut st, &near, settings.max_passes, &out_of_time);
+        if state::better(st.key(), best.1) {
+            best = (st.routes.clone(), st.key());
+        }
+        if !finished || kicks >= settings.kicks || (best.1.0, best.1.1) == (0, 0) || out_of_time()
+        {
             break;
         }
-        let mut improved = false;
-        let mut at = vec![(usize::MAX, 0); n + 1];
-        for u in 1..=n {
+        st.load(&best.0);
+        at = places(&st.routes, at);
+        for _ in 0..KICK {
+            st.kick(&near, &at, &mut rng);
             at = places(&st.routes, at);
+        }
+        kicks += 1;
+    }
+    let mut out = plan.clone();
+    out.routes = plan
+        .routes
+        .iter()
+        .zip(best.0)
+        .filter(|(_, s)| !s.is_empty())
+        .map(|(r, sites)| Route {
+            robot: r.robot,
+            sites,
+        })
+        .collect();
+    out
+}
+
+/// First-improvement passes over the sites until none improves (returns `true`), `passes`
+/// passes are done (`true`) or time is out (`false`).
+fn descend(
+    st: &mut State,
+    near: &[Vec<usize>],
+    passes: usize,
+    out_of_time: &dyn Fn() -> bool,
+) -> bool {
+    let n = near.len() - 1;
+    let mut at = vec![(usize::MAX, 0); n + 1];
+    for _ in 0..passes {
+        if (st.occ.crossings(), st.occ.shared_nodes()) == (0, 0) {
+            return true;
+        }
+        let mut improved = false;
+        at = places(&st.routes, at);
+        for u in 1..=n {
             if at[u].0 == usize::MAX {
                 continue;
             }
@@ -232,31 +206,21 @@ pub fn improve(inst: &Instance, plan: &Plan, settings: &Settings) -> Plan {
                 }
                 for m in moves::moves(&st.routes, &at, u, v) {
                     if out_of_time() {
-                        break 'passes;
+                        return false;
                     }
                     if st.attempt(&m) {
                         improved = true;
                         at = places(&st.routes, at);
+                        break;
                     }
                 }
             }
         }
         if !improved {
-            break;
+            return true;
         }
     }
-    let mut out = plan.clone();
-    out.routes = plan
-        .routes
-        .iter()
-        .zip(st.routes)
-        .filter(|(_, s)| !s.is_empty())
-        .map(|(r, sites)| Route {
-            robot: r.robot,
-            sites,
-        })
-        .collect();
-    out
+    true
 }
 
 /// Where each site is on `routes`, reusing `at`.
