@@ -128,7 +128,16 @@ fn shared_nodes_and_crossings_on_a_network() {
 
 /// A random walk on a `side x side` 8-connected grid from `start`.
 fn walk(g: &crate::graph::GridNetwork, side: i64, start: (i64, i64), steps: &[u8]) -> Vec<u32> {
-    let dirs = [(1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1)];
+    let dirs = [
+        (1, 0),
+        (1, 1),
+        (0, 1),
+        (-1, 1),
+        (-1, 0),
+        (-1, -1),
+        (0, -1),
+        (1, -1),
+    ];
     let mut at = start;
     let mut out = vec![g.node(at.0, at.1).unwrap()];
     for &s in steps {
@@ -165,7 +174,16 @@ fn the_checker_counts_a_crossing_and_a_shared_aisle() {
         cells.iter().map(|&(x, y)| g.node(x, y).unwrap()).collect()
     };
     let depot = g.node(0, 5).unwrap();
-    let p = path(&[(1, 0), (1, 1), (1, 2), (2, 2), (3, 2), (4, 2), (5, 2), (5, 1)]);
+    let p = path(&[
+        (1, 0),
+        (1, 1),
+        (1, 2),
+        (2, 2),
+        (3, 2),
+        (4, 2),
+        (5, 2),
+        (5, 1),
+    ]);
     let beside = path(&[(2, 0), (2, 1), (2, 2), (3, 2), (4, 2), (4, 1)]);
     let through = path(&[(2, 0), (2, 1), (2, 2), (3, 2), (4, 2), (4, 3)]);
     let count = super::path_crossings::count;

@@ -64,7 +64,13 @@ fn side(net: &Network, a: u32, v: u32, b: u32, c: u32) -> Option<bool> {
 }
 
 /// Whether `p` leaves the contact on the other side of `q` from where it entered.
-fn crosses(net: &Network, p: &[u32], q: &[u32], entry: (usize, usize), exit: (usize, usize)) -> bool {
+fn crosses(
+    net: &Network,
+    p: &[u32],
+    q: &[u32],
+    entry: (usize, usize),
+    exit: (usize, usize),
+) -> bool {
     let turn = |j: usize, c: Option<&u32>| -> Option<bool> {
         let a = *q.get(j.checked_sub(1)?)?;
         let b = *q.get(j + 1)?;
@@ -90,7 +96,8 @@ fn contact_crossings(net: &Network, depot: u32, p: &[u32], q: &[u32]) -> usize {
         .enumerate()
         .flat_map(|(i, v)| in_q.get(v).into_iter().flatten().map(move |&j| (i, j)))
         .collect();
-    let mut group: BTreeMap<(usize, usize), usize> = pairs.iter().map(|&x| (x, usize::MAX)).collect();
+    let mut group: BTreeMap<(usize, usize), usize> =
+        pairs.iter().map(|&x| (x, usize::MAX)).collect();
     let mut count = 0;
     for &start in &pairs {
         if group[&start] != usize::MAX {

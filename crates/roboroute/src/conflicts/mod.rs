@@ -21,9 +21,9 @@ mod state;
 mod tests;
 
 use crate::graph::Occupancy;
-use state::State;
 use crate::model::{Instance, Robot};
 use crate::plan::{Plan, Route};
+use state::State;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
@@ -119,7 +119,11 @@ pub fn improve(inst: &Instance, plan: &Plan, settings: &Settings) -> Plan {
     let Some(e) = &inst.network else {
         return plan.clone();
     };
-    let robots: Option<Vec<Robot>> = plan.routes.iter().map(|r| inst.fleet.robot(r.robot)).collect();
+    let robots: Option<Vec<Robot>> = plan
+        .routes
+        .iter()
+        .map(|r| inst.fleet.robot(r.robot))
+        .collect();
     let Some(robots) = robots else {
         return plan.clone();
     };
@@ -141,7 +145,10 @@ pub fn improve(inst: &Instance, plan: &Plan, settings: &Settings) -> Plan {
     st.load(&routes);
     let out_of_time = || {
         settings.deadline.is_some_and(|d| Instant::now() >= d)
-            || settings.stop.as_ref().is_some_and(|s| s.load(Ordering::Relaxed))
+            || settings
+                .stop
+                .as_ref()
+                .is_some_and(|s| s.load(Ordering::Relaxed))
     };
     let near = neighbours(inst, NEIGHBOURS);
     let n = inst.n_sites();
@@ -154,8 +161,7 @@ pub fn improve(inst: &Instance, plan: &Plan, settings: &Settings) -> Plan {
         if state::better(st.key(), best.1) {
             best = (st.routes.clone(), st.key());
         }
-        if !finished || kicks >= settings.kicks || (best.1.0, best.1.1) == (0, 0) || out_of_time()
-        {
+        if !finished || kicks >= settings.kicks || (best.1.0, best.1.1) == (0, 0) || out_of_time() {
             break;
         }
         st.load(&best.0);

@@ -79,8 +79,7 @@ impl State<'_> {
         for (r, sites) in m {
             let d = self.inst.route_distance(sites);
             let task = self.inst.route_task(sites);
-            if !self.robots[*r].fits(sites.len(), task, d) || (self.makespan && d > self.longest)
-            {
+            if !self.robots[*r].fits(sites.len(), task, d) || (self.makespan && d > self.longest) {
                 return None;
             }
             total += d - self.dist[*r];

@@ -314,7 +314,8 @@ impl<'a> Occupancy<'a> {
                             match root {
                                 None => root = Some(c),
                                 Some(x) if x != c => {
-                                    let (a, b) = (self.contacts[x as usize], self.contacts[c as usize]);
+                                    let (a, b) =
+                                        (self.contacts[x as usize], self.contacts[c as usize]);
                                     let x = &mut self.contacts[x as usize];
                                     x.lo = a.lo.min(b.lo);
                                     x.hi = a.hi.max(b.hi);
@@ -378,7 +379,8 @@ impl<'a> Occupancy<'a> {
                             continue;
                         }
                         let q = &self.paths[o as usize];
-                        let (q0, q1) = (self.net.pos(q[j as usize]), self.net.pos(q[j as usize + 1]));
+                        let (q0, q1) =
+                            (self.net.pos(q[j as usize]), self.net.pos(q[j as usize + 1]));
                         // The pair is met in every bucket both boxes cover: count it in the one
                         // holding the lower-left corner of the boxes' overlap.
                         let corner = Point::new(

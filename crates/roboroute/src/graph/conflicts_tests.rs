@@ -32,7 +32,17 @@ fn a_single_crossing_counts_one() {
 fn sharing_an_aisle_without_crossing_counts_none() {
     let g = grid(8, 6, Connectivity::Four);
     // Both come down into row 2, drive along it together and leave it upwards again.
-    let p = [(1, 0), (1, 1), (1, 2), (2, 2), (3, 2), (4, 2), (5, 2), (5, 1), (5, 0)];
+    let p = [
+        (1, 0),
+        (1, 1),
+        (1, 2),
+        (2, 2),
+        (3, 2),
+        (4, 2),
+        (5, 2),
+        (5, 1),
+        (5, 0),
+    ];
     let q = [(2, 0), (2, 1), (2, 2), (3, 2), (4, 2), (4, 1), (4, 0)];
     assert_eq!(measure(&g, &p, &q), (0, 3));
     // The same, q driving the stretch the other way.
@@ -43,14 +53,32 @@ fn sharing_an_aisle_without_crossing_counts_none() {
 #[test]
 fn leaving_a_shared_stretch_on_the_other_side_is_one_crossing() {
     let g = grid(8, 6, Connectivity::Four);
-    let p = [(1, 0), (1, 1), (1, 2), (2, 2), (3, 2), (4, 2), (5, 2), (6, 2)];
+    let p = [
+        (1, 0),
+        (1, 1),
+        (1, 2),
+        (2, 2),
+        (3, 2),
+        (4, 2),
+        (5, 2),
+        (6, 2),
+    ];
     // q comes from above, drives with p along row 2 and leaves downwards.
     let q = [(2, 0), (2, 1), (2, 2), (3, 2), (4, 2), (4, 3), (4, 4)];
     assert_eq!(measure(&g, &p, &q), (1, 3));
     let q_back: Vec<(i64, i64)> = q.iter().rev().copied().collect();
     assert_eq!(measure(&g, &p, &q_back), (1, 3));
     // Going down through p's row and back up again crosses twice.
-    let there_and_back = [(3, 0), (3, 1), (3, 2), (3, 3), (3, 4), (2, 4), (2, 3), (2, 2)];
+    let there_and_back = [
+        (3, 0),
+        (3, 1),
+        (3, 2),
+        (3, 3),
+        (3, 4),
+        (2, 4),
+        (2, 3),
+        (2, 2),
+    ];
     let back_up = [&there_and_back[..], &[(2, 1), (2, 0)]].concat();
     assert_eq!(measure(&g, &p, &back_up), (2, 2));
 }
@@ -108,7 +136,16 @@ fn sides_of_a_turn() {
 
 /// A random walk of `len` steps on a `w x h` 8-connected grid from `(x, y)`.
 fn walk(steps: &[u8], start: (i64, i64), w: i64, h: i64) -> Vec<(i64, i64)> {
-    let dirs = [(1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1)];
+    let dirs = [
+        (1, 0),
+        (1, 1),
+        (0, 1),
+        (-1, 1),
+        (-1, 0),
+        (-1, -1),
+        (0, -1),
+        (1, -1),
+    ];
     let mut at = start;
     let mut out = vec![at];
     for &s in steps {
