@@ -44,7 +44,8 @@ impl MethodArg {
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum CrossingsArg {
-    /// Return a crossing-free plan whenever one was found.
+    /// Return a crossing-free plan whenever one was found; on a map or roadmap, lower the
+    /// crossings and shared nodes of the robots' paths for at most 2% more distance.
     Avoid,
     /// Ignore crossings (the pure CVRP optimum, for benchmarks).
     Allow,

@@ -161,6 +161,9 @@ pub fn solve_observed(
 /// distance bounded: a construction would trade any distance for fewer crossings.
 fn safety_net(inst: &Instance, opts: &Options, searched: Plan) -> Plan {
     let avoid = opts.crossings == Crossings::Avoid && inst.network.is_none();
+    if !avoid && searched.unassigned.is_empty() && inst.excluded.is_empty() {
+        return searched; // what `key` would find, without expanding every path
+    }
     let key = |p: &Plan| {
         let r = crate::plan::Report::new(inst, p);
         let crossings = if avoid { r.crossings.unwrap_or(0) } else { 0 };

@@ -105,9 +105,9 @@ impl State<'_> {
         if total >= before.2 && !m.iter().any(|(r, _)| self.troubled[*r]) {
             return false;
         }
-        let old: Vec<(usize, Vec<u32>, f64)> = m
+        let old: Vec<(crate::graph::Saved, f64)> = m
             .iter()
-            .map(|(r, _)| (*r, self.occ.path(*r).to_vec(), self.dist[*r]))
+            .map(|(r, _)| (self.occ.save(*r), self.dist[*r]))
             .collect();
         self.apply(m);
         if better(self.key(), before) {
@@ -117,19 +117,26 @@ impl State<'_> {
             self.refresh();
             return true;
         }
-        for (r, path, d) in old {
-            self.occ.set(r, path);
-            self.dist[r] = d;
+        for ((saved, d), (r, _)) in old.into_iter().zip(m) {
+            self.occ.restore(saved);
+            self.dist[*r] = d;
         }
         false
     }
 
-    /// Applies one admissible move, whatever it does to the key, for a site of a route in
-    /// conflict and one of its `near` sites; returns whether one was found.
+    /// Applies one admissible move, whatever it does to the key, for a site of a route that
+    /// crosses another (or else is in conflict) and one of its `near` sites; returns whether one
+    /// was found.
     pub(super) fn kick(&mut self, near: &[Vec<usize>], at: &moves::Places, rng: &mut Rng) -> bool {
-        let troubled: Vec<usize> = (0..self.routes.len())
-            .filter(|&r| self.troubled[r] && !self.routes[r].is_empty())
+        // Routes that cross another first: crossings weigh most.
+        let mut troubled: Vec<usize> = (0..self.routes.len())
+            .filter(|&r| self.occ.crossings_of(r) > 0 && !self.routes[r].is_empty())
             .collect();
+        if troubled.is_empty() {
+            troubled = (0..self.routes.len())
+                .filter(|&r| self.troubled[r] && !self.routes[r].is_empty())
+                .collect();
+        }
         for _ in 0..20 {
             let Some(&r) = troubled.get(rng.below(troubled.len())) else {
                 return false;

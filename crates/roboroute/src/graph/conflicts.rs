@@ -107,6 +107,10 @@ struct Buckets {
     ny: usize,
     /// `(route, index)` of each arc `path[index] -> path[index + 1]` in the bucket.
     items: Vec<Vec<(u32, u32)>>,
+    /// Whether every node is on integer coordinates and every arc joins neighbouring lattice
+    /// points (a grid map): then only diagonal arcs can cross between nodes (an orthogonal unit
+    /// arc lies on a lattice line, a diagonal's interior on none), and only they are kept.
+    lattice: bool,
 }
 
 impl Buckets {
@@ -121,9 +125,15 @@ impl Buckets {
             hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
         }
         let (mut total, mut count) = (0.0, 0usize);
+        let mut lattice = true;
         for (u, v, _) in net.arcs() {
-            total += net.pos(u).dist(&net.pos(v));
+            let (a, b) = (net.pos(u), net.pos(v));
+            total += a.dist(&b);
             count += 1;
+            lattice &= a.x.fract() == 0.0
+                && a.y.fract() == 0.0
+                && (a.x - b.x).abs() <= 1.0
+                && (a.y - b.y).abs() <= 1.0;
         }
         let area = (hi.x - lo.x).max(1e-9) * (hi.y - lo.y).max(1e-9);
         let mean = if count > 0 { total / count as f64 } else { 1.0 };
@@ -138,7 +148,13 @@ impl Buckets {
             nx,
             ny,
             items: vec![Vec::new(); nx * ny],
+            lattice,
         }
+    }
+
+    /// Whether arc `a-b` may cross another between nodes (see `lattice`).
+    fn may_cross(&self, a: Point, b: Point) -> bool {
+        !self.lattice || (a.x != b.x && a.y != b.y)
     }
 
     fn cell(&self, p: Point) -> (usize, usize) {
@@ -171,6 +187,14 @@ pub struct Occupancy<'a> {
     /// Scratch buffers of a scan.
     contacts: Vec<Contact>,
     counts: Vec<usize>,
+}
+
+/// A route's path and crossing counts, to restore them (see [`Occupancy::save`]).
+#[derive(Clone, Debug)]
+pub struct Saved {
+    route: usize,
+    path: Vec<u32>,
+    pair: Vec<usize>,
 }
 
 /// Whether the visits of a node come from two or more routes.
@@ -250,6 +274,33 @@ impl<'a> Occupancy<'a> {
         self.insert(r, path);
     }
 
+    /// What [`Occupancy::restore`] needs to give route `r` back its present path without
+    /// recounting.
+    pub fn save(&self, r: usize) -> Saved {
+        let m = self.paths.len();
+        Saved {
+            route: r,
+            path: self.paths[r].clone(),
+            pair: (0..m).map(|o| self.pair[r.min(o) * m + r.max(o)]).collect(),
+        }
+    }
+
+    /// Gives a route back the path it had when `saved` was taken; the other routes must have
+    /// their paths of then, or be restored too.
+    pub fn restore(&mut self, saved: Saved) {
+        let r = saved.route;
+        self.remove(r);
+        let m = self.paths.len();
+        for (o, &c) in saved.pair.iter().enumerate() {
+            if o != r {
+                let k = r.min(o) * m + r.max(o);
+                self.crossings = self.crossings + c - self.pair[k];
+                self.pair[k] = c;
+            }
+        }
+        self.insert(r, saved.path);
+    }
+
     fn remove(&mut self, r: usize) {
         let path = std::mem::take(&mut self.paths[r]);
         for &v in &path {
@@ -262,7 +313,11 @@ impl<'a> Occupancy<'a> {
             self.shared -= (before && !is_shared(visits)) as usize;
         }
         for (k, w) in path.windows(2).enumerate() {
-            let ((x0, y0), (x1, y1)) = self.buckets.span(self.net.pos(w[0]), self.net.pos(w[1]));
+            let (a, b) = (self.net.pos(w[0]), self.net.pos(w[1]));
+            if !self.buckets.may_cross(a, b) {
+                continue;
+            }
+            let ((x0, y0), (x1, y1)) = self.buckets.span(a, b);
             for y in y0..=y1 {
                 for x in x0..=x1 {
                     let b = &mut self.buckets.items[y * self.buckets.nx + x];
@@ -283,7 +338,11 @@ impl<'a> Occupancy<'a> {
             self.shared += (!before && is_shared(visits)) as usize;
         }
         for (k, w) in path.windows(2).enumerate() {
-            let ((x0, y0), (x1, y1)) = self.buckets.span(self.net.pos(w[0]), self.net.pos(w[1]));
+            let (a, b) = (self.net.pos(w[0]), self.net.pos(w[1]));
+            if !self.buckets.may_cross(a, b) {
+                continue;
+            }
+            let ((x0, y0), (x1, y1)) = self.buckets.span(a, b);
             for y in y0..=y1 {
                 for x in x0..=x1 {
                     self.buckets.items[y * self.buckets.nx + x].push((r as u32, k as u32));
@@ -371,6 +430,9 @@ impl<'a> Occupancy<'a> {
         let b = &self.buckets;
         for w in path.windows(2) {
             let (p0, p1) = (self.net.pos(w[0]), self.net.pos(w[1]));
+            if !b.may_cross(p0, p1) {
+                continue;
+            }
             let ((x0, y0), (x1, y1)) = b.span(p0, p1);
             for y in y0..=y1 {
                 for x in x0..=x1 {

@@ -183,6 +183,11 @@ proptest! {
         for (k, p) in paths.iter().enumerate() {
             occ.set(k, p.clone());
         }
+        // Saved, changed and restored: as before.
+        let saved = [occ.save(0), occ.save(1)];
+        occ.set(0, paths[1].clone());
+        occ.set(1, paths[m - 1].iter().rev().copied().collect());
+        saved.into_iter().for_each(|s| occ.restore(s));
         prop_assert_eq!((occ.crossings(), occ.shared_nodes()), conflicts(&g.network, depot, &paths));
         let want_shared = {
             let mut users = std::collections::HashMap::<u32, std::collections::HashSet<usize>>::new();

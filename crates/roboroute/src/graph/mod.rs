@@ -10,7 +10,7 @@ mod matrix;
 mod network;
 mod radix_heap;
 
-pub use conflicts::{Occupancy, arcs_cross, conflicts, side};
+pub use conflicts::{Occupancy, Saved, arcs_cross, conflicts, side};
 pub use dijkstra::{ShortestPaths, dijkstra};
 pub use grid::{Cell, Connectivity, Grid, GridNetwork, cell_id};
 pub use matrix::{Search, distance_matrix, is_symmetric};
