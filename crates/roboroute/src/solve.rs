@@ -14,7 +14,7 @@ pub use search::{Crossings, Objective, Status};
 
 /// Share of the time limit that the conflict phase gets after the search on a network under
 /// `Crossings::Avoid` (the search gets the rest).
-pub const CONFLICT_SHARE: f64 = 0.3;
+pub const CONFLICT_SHARE: f64 = 0.4;
 
 /// A planning method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

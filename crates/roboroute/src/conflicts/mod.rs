@@ -156,8 +156,17 @@ pub fn improve(inst: &Instance, plan: &Plan, settings: &Settings) -> Plan {
     let mut best = (st.routes.clone(), st.key());
     let mut rng = state::Rng(settings.seed);
     let mut kicks = 0;
+    // The first descent tries every site; after a kick, the sites of the routes it changed
+    // (and of those that later moves change).
+    let mut focus = vec![true; m];
     loop {
-        let finished = descend(&mut st, &near, settings.max_passes, &out_of_time);
+        let finished = descend(
+            &mut st,
+            &near,
+            settings.max_passes,
+            &out_of_time,
+            &mut focus,
+        );
         if state::better(st.key(), best.1) {
             best = (st.routes.clone(), st.key());
         }
@@ -166,8 +175,9 @@ pub fn improve(inst: &Instance, plan: &Plan, settings: &Settings) -> Plan {
         }
         st.load(&best.0);
         at = places(&st.routes, at);
+        focus.iter_mut().for_each(|f| *f = false);
         for _ in 0..KICK {
-            st.kick(&near, &at, &mut rng);
+            st.kick(&near, &at, &mut rng, &mut focus);
             at = places(&st.routes, at);
         }
         kicks += 1;
@@ -186,13 +196,15 @@ pub fn improve(inst: &Instance, plan: &Plan, settings: &Settings) -> Plan {
     out
 }
 
-/// First-improvement passes over the sites until none improves (returns `true`), `passes`
-/// passes are done (`true`) or time is out (`false`).
+/// First-improvement passes over the sites of the routes in `focus` until none improves
+/// (returns `true`), `passes` passes are done (`true`) or time is out (`false`); routes that a
+/// move changes join the focus.
 fn descend(
     st: &mut State,
     near: &[Vec<usize>],
     passes: usize,
     out_of_time: &dyn Fn() -> bool,
+    focus: &mut [bool],
 ) -> bool {
     let n = near.len() - 1;
     let mut at = vec![(usize::MAX, 0); n + 1];
@@ -203,7 +215,7 @@ fn descend(
         let mut improved = false;
         at = places(&st.routes, at);
         for u in 1..=n {
-            if at[u].0 == usize::MAX {
+            if at[u].0 == usize::MAX || !focus[at[u].0] {
                 continue;
             }
             for &v in &near[u] {
@@ -215,6 +227,7 @@ fn descend(
                         return false;
                     }
                     if st.attempt(&m) {
+                        m.iter().for_each(|(r, _)| focus[*r] = true);
                         improved = true;
                         at = places(&st.routes, at);
                         break;

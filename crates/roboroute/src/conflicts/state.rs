@@ -126,8 +126,14 @@ impl State<'_> {
 
     /// Applies one admissible move, whatever it does to the key, for a site of a route that
     /// crosses another (or else is in conflict) and one of its `near` sites; returns whether one
-    /// was found.
-    pub(super) fn kick(&mut self, near: &[Vec<usize>], at: &moves::Places, rng: &mut Rng) -> bool {
+    /// was found, marking the routes it changes in `focus`.
+    pub(super) fn kick(
+        &mut self,
+        near: &[Vec<usize>],
+        at: &moves::Places,
+        rng: &mut Rng,
+        focus: &mut [bool],
+    ) -> bool {
         // Routes that cross another first: crossings weigh most.
         let mut troubled: Vec<usize> = (0..self.routes.len())
             .filter(|&r| self.occ.crossings_of(r) > 0 && !self.routes[r].is_empty())
@@ -153,6 +159,7 @@ impl State<'_> {
                 self.apply(m);
                 for (r, sites) in m {
                     self.routes[*r] = sites.clone();
+                    focus[*r] = true;
                 }
                 self.refresh();
                 return true;
