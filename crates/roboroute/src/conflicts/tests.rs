@@ -171,3 +171,33 @@ fn off_a_network_the_plan_is_returned() {
     let plan = Plan::from_routes(vec![vec![1], vec![2]]);
     assert_eq!(improve(&inst, &plan, &Default::default()), plan);
 }
+
+#[test]
+fn kicks_repeat_for_a_seed() {
+    let cells = [
+        (0, 2),
+        (12, 1),
+        (10, 2),
+        (3, 4),
+        (7, 0),
+        (3, 0),
+        (9, 4),
+        (6, 3),
+    ];
+    let inst = mission(&LADDER, &cells, 3, 3);
+    let start = Plan::from_routes(vec![vec![1, 3, 5], vec![2, 4], vec![6, 7]]);
+    let settings = Settings {
+        max_price: 0.2,
+        kicks: 30,
+        seed: 9,
+        ..Default::default()
+    };
+    let a = improve(&inst, &start, &settings);
+    assert_eq!(improve(&inst, &start, &settings), a);
+    let (before, after) = (key(&inst, &start), key(&inst, &a));
+    assert!(
+        (after.0, after.1) < (before.0, before.1),
+        "{before:?} {after:?}"
+    );
+    assert!(Report::new(&inst, &a).feasible);
+}
