@@ -40,6 +40,7 @@
 //! ```
 
 use super::Network;
+use super::buckets::Buckets;
 use crate::model::Point;
 
 /// `(b - o) x (c - o)`: > 0 when `c` is counter-clockwise of `b` seen from `o`.
@@ -96,79 +97,6 @@ struct Contact {
     /// Lexicographically smallest and largest `(j, i)`.
     lo_other: (u32, u32),
     hi_other: (u32, u32),
-}
-
-/// A uniform grid of buckets over the network's bounding box, for the arcs of the paths.
-#[derive(Clone, Debug)]
-struct Buckets {
-    lo: Point,
-    size: f64,
-    nx: usize,
-    ny: usize,
-    /// `(route, index)` of each arc `path[index] -> path[index + 1]` in the bucket.
-    items: Vec<Vec<(u32, u32)>>,
-    /// Whether every node is on integer coordinates and every arc joins neighbouring lattice
-    /// points (a grid map): then only diagonal arcs can cross between nodes (an orthogonal unit
-    /// arc lies on a lattice line, a diagonal's interior on none), and only they are kept.
-    lattice: bool,
-}
-
-impl Buckets {
-    fn new(net: &Network) -> Buckets {
-        let origin = Point::new(0.0, 0.0);
-        let (mut lo, mut hi) = (0..net.len() as u32)
-            .next()
-            .map_or((origin, origin), |v| (net.pos(v), net.pos(v)));
-        for v in 0..net.len() as u32 {
-            let p = net.pos(v);
-            lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
-            hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
-        }
-        let (mut total, mut count) = (0.0, 0usize);
-        let mut lattice = true;
-        for (u, v, _) in net.arcs() {
-            let (a, b) = (net.pos(u), net.pos(v));
-            total += a.dist(&b);
-            count += 1;
-            lattice &= a.x.fract() == 0.0
-                && a.y.fract() == 0.0
-                && (a.x - b.x).abs() <= 1.0
-                && (a.y - b.y).abs() <= 1.0;
-        }
-        let area = (hi.x - lo.x).max(1e-9) * (hi.y - lo.y).max(1e-9);
-        let mean = if count > 0 { total / count as f64 } else { 1.0 };
-        let size = mean
-            .max((area / (4.0 * net.len().max(1) as f64)).sqrt())
-            .max(1e-9);
-        let nx = ((hi.x - lo.x) / size) as usize + 1;
-        let ny = ((hi.y - lo.y) / size) as usize + 1;
-        Buckets {
-            lo,
-            size,
-            nx,
-            ny,
-            items: vec![Vec::new(); nx * ny],
-            lattice,
-        }
-    }
-
-    /// Whether arc `a-b` may cross another between nodes (see `lattice`).
-    fn may_cross(&self, a: Point, b: Point) -> bool {
-        !self.lattice || (a.x != b.x && a.y != b.y)
-    }
-
-    fn cell(&self, p: Point) -> (usize, usize) {
-        let x = ((p.x - self.lo.x) / self.size).max(0.0) as usize;
-        let y = ((p.y - self.lo.y) / self.size).max(0.0) as usize;
-        (x.min(self.nx - 1), y.min(self.ny - 1))
-    }
-
-    /// The range of cells covered by the box of `a-b`.
-    fn span(&self, a: Point, b: Point) -> ((usize, usize), (usize, usize)) {
-        let lo = self.cell(Point::new(a.x.min(b.x), a.y.min(b.y)));
-        let hi = self.cell(Point::new(a.x.max(b.x), a.y.max(b.y)));
-        (lo, hi)
-    }
 }
 
 /// The paths of a plan's routes (slots `0..m`), indexed for counting conflicts incrementally.

@@ -3,6 +3,7 @@
 //! them (the seed paper's Section 2: Dijkstra's algorithm turns a sparse network into a
 //! complete, possibly asymmetric, distance matrix).
 
+mod buckets;
 mod conflicts;
 mod dijkstra;
 mod grid;
