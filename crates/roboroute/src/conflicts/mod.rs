@@ -214,7 +214,13 @@ fn descend(
         }
         let mut improved = false;
         at = places(&st.routes, at);
-        for u in 1..=n {
+        // Sites of routes that cross another first: on large plans a pass may not end in time.
+        let crossing: Vec<bool> = (0..st.routes.len())
+            .map(|r| st.occ.crossings_of(r) > 0)
+            .collect();
+        let mut order: Vec<usize> = (1..=n).filter(|&u| at[u].0 != usize::MAX).collect();
+        order.sort_by_key(|&u| !crossing[at[u].0]);
+        for u in order {
             if at[u].0 == usize::MAX || !focus[at[u].0] {
                 continue;
             }
