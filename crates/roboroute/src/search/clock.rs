@@ -56,6 +56,11 @@ impl<'o> Clock<'o> {
         self.limit.is_some_and(|l| self.start.elapsed() >= l)
     }
 
+    /// When the time limit ends, if there is one.
+    pub(crate) fn deadline(&self) -> Option<Instant> {
+        self.limit.map(|l| self.start + l)
+    }
+
     /// Whether the search must stop.
     pub(crate) fn done(&self) -> bool {
         self.iterations.is_some_and(|n| self.iteration >= n) || self.out_of_time()

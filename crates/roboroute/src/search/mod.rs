@@ -142,6 +142,10 @@ pub fn run(
     }
     seeds.push(sweep.clone());
     let mut keep = Keeper::new(inst, &data, avoid, makespan);
+    if avoid {
+        keep.elite =
+            uncross::Geo::new(inst).map(|g| uncross::Elite::new(&data, g, makespan, params.seed));
+    }
     use hgs::Sink;
     keep.offer(&Indiv::new(&data, &pen, sweep, makespan));
     // Clarke-Wright savings: a better start than random tours on large instances.
@@ -161,11 +165,14 @@ pub fn run(
     if avoid {
         // The genetic search gets 85% of a time limit; the crossing-free finish the rest.
         clock.limit = limit.map(|l| l.mul_f64(AVOID_SEARCH_SHARE));
+        if let Some(e) = keep.elite.as_mut() {
+            (e.deadline, e.stop) = (clock.deadline(), params.stop.clone());
+        }
     }
     hgs::run(&data, &settings, &seeds, &mut clock, &mut keep, params.seed);
     clock.limit = limit;
     let chosen = if avoid {
-        uncross::finish(inst, &data, &mut keep, &mut clock, makespan, params.seed)
+        uncross::finish(&data, &mut keep, &mut clock, params.iterations)
     } else {
         keep.best.clone()
     };
@@ -307,6 +314,8 @@ pub(crate) struct Keeper<'a> {
     pub any: Option<Indiv>,
     /// Cheapest feasible solution without crossings (with `Crossings::Avoid`).
     pub crossfree: Option<Indiv>,
+    /// The crossing-free elite that repairs what the search offers (with `Crossings::Avoid`).
+    pub elite: Option<uncross::Elite<'a>>,
     avoid: bool,
     makespan: bool,
 }
@@ -319,6 +328,7 @@ impl<'a> Keeper<'a> {
             best: None,
             any: None,
             crossfree: None,
+            elite: None,
             avoid,
             makespan,
         }
@@ -352,6 +362,14 @@ impl hgs::Sink for Keeper<'_> {
             && self.crossings(&indiv.routes) == 0
         {
             self.crossfree = Some(indiv.clone());
+        }
+        if let Some(cf) = self.elite.as_mut().and_then(|e| e.offer(indiv))
+            && self
+                .crossfree
+                .as_ref()
+                .is_none_or(|c| cf.cost.objective < c.cost.objective)
+        {
+            self.crossfree = Some(cf);
         }
         if self
             .best

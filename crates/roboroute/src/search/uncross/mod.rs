@@ -1,0 +1,149 @@
+//! Crossing-free plans for `Crossings::Avoid` (the seed paper's non-intersecting routes).
+//!
+//! Two segments of different routes cross when they share a point other than the depot
+//! (`geometry::segments_cross`, the measure of `plan::Report`). Three tools:
+//! - `Guard`: makes the local search refuse any move that adds crossings between the routes it
+//!   touches and the rest, so a local search started from a crossing-free plan stays crossing
+//!   free while it lowers the cost;
+//! - `untangle`: a greedy repair that, for the crossings of a plan, tries the moves that undo a
+//!   crossing of two edges (both 2-opt* reconnections, which in the plane always shorten the
+//!   two routes; relocating an end of either edge into the other route) and applies the one that
+//!   removes most crossings at least cost, keeping every limit;
+//! - `finish`: after the genetic search, untangles the cheapest plans found, improves them under
+//!   the guard, and returns the cheapest crossing-free plan found (the sweep seed is one).
+
+use crate::geometry::{count_crossings, segments_cross};
+use crate::model::{Instance, Point};
+
+mod elite;
+mod guard;
+mod untangle;
+pub(crate) use elite::{Elite, finish};
+pub(crate) use guard::Guard;
+pub(crate) use untangle::{untangle, untangle_with};
+
+/// Crossings between the routes (site lists) on the plane.
+pub(crate) fn count(inst: &Instance, routes: &[Vec<u32>]) -> usize {
+    let pos = |i: usize| inst.nodes[i].pos.unwrap_or(Point::new(0.0, 0.0));
+    let lines: Vec<Vec<Point>> = routes
+        .iter()
+        .filter(|r| !r.is_empty())
+        .map(|r| {
+            std::iter::once(0)
+                .chain(r.iter().map(|&s| s as usize))
+                .chain([0])
+                .map(pos)
+                .collect()
+        })
+        .collect();
+    count_crossings(pos(0), &lines)
+}
+
+pub(super) type Bbox = [f64; 4];
+
+pub(super) fn overlap(a: &Bbox, b: &Bbox) -> bool {
+    a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
+}
+
+/// Positions of the nodes (depot first).
+#[derive(Clone, Debug)]
+pub(crate) struct Geo {
+    pub(super) pos: Vec<Point>,
+}
+
+impl Geo {
+    pub(crate) fn new(inst: &Instance) -> Option<Geo> {
+        inst.has_positions().then(|| Geo {
+            pos: inst
+                .nodes
+                .iter()
+                .map(|n| n.pos.unwrap_or(Point::new(0.0, 0.0)))
+                .collect(),
+        })
+    }
+
+    #[inline]
+    pub(super) fn p(&self, s: u32) -> Point {
+        self.pos[s as usize]
+    }
+
+    /// End points of segment `i` (0..=len) of the route depot-`r`-depot.
+    #[inline]
+    pub(super) fn seg(&self, r: &[u32], i: usize) -> (Point, Point) {
+        let a = if i == 0 { 0 } else { r[i - 1] };
+        let b = if i == r.len() { 0 } else { r[i] };
+        (self.p(a), self.p(b))
+    }
+
+    pub(super) fn bbox(&self, r: &[u32]) -> Bbox {
+        let d = self.pos[0];
+        let mut b = [d.x, d.y, d.x, d.y];
+        for &s in r {
+            let p = self.p(s);
+            b = [b[0].min(p.x), b[1].min(p.y), b[2].max(p.x), b[3].max(p.y)];
+        }
+        b
+    }
+
+    /// Crossings between two routes.
+    pub(crate) fn pair(&self, a: &[u32], b: &[u32]) -> usize {
+        if a.is_empty() || b.is_empty() || !overlap(&self.bbox(a), &self.bbox(b)) {
+            return 0;
+        }
+        let bb = self.bbox(b);
+        let depot = self.pos[0];
+        let mut n = 0;
+        for i in 0..=a.len() {
+            let (p, q) = self.seg(a, i);
+            if p == q {
+                continue;
+            }
+            let sb = [p.x.min(q.x), p.y.min(q.y), p.x.max(q.x), p.y.max(q.y)];
+            if !overlap(&sb, &bb) {
+                continue;
+            }
+            for j in 0..=b.len() {
+                let (r, s) = self.seg(b, j);
+                if r == s
+                    || r.x.max(s.x) < sb[0]
+                    || r.x.min(s.x) > sb[2]
+                    || r.y.max(s.y) < sb[1]
+                    || r.y.min(s.y) > sb[3]
+                {
+                    continue;
+                }
+                n += segments_cross(p, q, r, s, depot) as usize;
+            }
+        }
+        n
+    }
+
+    /// Crossings of routes `na` and `nb` (replacing routes `a` and `b` of `routes`) with each
+    /// other and with the other routes.
+    pub(super) fn involving(
+        &self,
+        routes: &[Vec<u32>],
+        a: usize,
+        na: &[u32],
+        b: usize,
+        nb: &[u32],
+    ) -> usize {
+        let bx = {
+            let (x, y) = (self.bbox(na), self.bbox(nb));
+            [
+                x[0].min(y[0]),
+                x[1].min(y[1]),
+                x[2].max(y[2]),
+                x[3].max(y[3]),
+            ]
+        };
+        let mut n = if a != b { self.pair(na, nb) } else { 0 };
+        for (k, r) in routes.iter().enumerate() {
+            if k == a || k == b || r.is_empty() || !overlap(&self.bbox(r), &bx) {
+                continue;
+            }
+            n += self.pair(na, r) + self.pair(nb, r);
+        }
+        n
+    }
+}
