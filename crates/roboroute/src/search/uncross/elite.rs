@@ -171,9 +171,17 @@ impl<'a> Elite<'a> {
         }
         self.ls.load(routes);
         let t2 = Instant::now();
+        let (ap, ev) = (self.ls.applied, self.ls.evaluated);
         self.ls.run(&mut self.rng, self.strict, &mut stop);
         if std::env::var_os("RR_DEBUG3").is_some() {
-            eprintln!("   total untangle {:?} ls {:?}", t2 - t0, t2.elapsed());
+            eprintln!(
+                "   total untangle {:?} ls {:?} applied {} evaluated {} guard {:?}",
+                t2 - t0,
+                t2.elapsed(),
+                self.ls.applied - ap,
+                self.ls.evaluated - ev,
+                self.ls.guard.as_ref().map(|g| (g.calls, g.refused))
+            );
         }
         let mut out = Indiv::new(self.data, &self.strict, self.ls.export(), self.makespan);
         if !out.cost.feasible {
@@ -250,6 +258,14 @@ pub(crate) fn finish(
         return keep.best.clone();
     }
     elite.deadline = clock.deadline();
+    if std::env::var_os("RR_DEBUG").is_some() {
+        eprintln!(
+            "before finish: tried {} gained {} best {:?}",
+            elite.tried,
+            elite.gained,
+            elite.best().map(|b| b.cost.objective)
+        );
+    }
     for indiv in keep.best.iter().chain(keep.crossfree.iter()) {
         if indiv.cost.feasible {
             let mut routes = indiv.routes.clone();

@@ -12,21 +12,27 @@ use super::super::ls::Ls;
 use super::{Bbox, Geo, overlap};
 use crate::geometry::segments_cross;
 
-/// The guard's positions and scratch buffers.
+/// The guard's positions and a copy of every route (sites and bounding box), refreshed when
+/// the route's modification stamp changes.
 pub(crate) struct Guard {
     geo: Geo,
-    oa: Vec<u32>,
-    ob: Vec<u32>,
-    other: Vec<u32>,
+    seqs: Vec<Vec<u32>>,
+    boxes: Vec<Bbox>,
+    stamps: Vec<u64>,
+    /// Moves checked and moves refused.
+    pub calls: u64,
+    pub refused: u64,
 }
 
 impl Guard {
     pub(crate) fn new(geo: Geo) -> Self {
         Guard {
             geo,
-            oa: Vec::new(),
-            ob: Vec::new(),
-            other: Vec::new(),
+            seqs: Vec::new(),
+            boxes: Vec::new(),
+            stamps: Vec::new(),
+            calls: 0,
+            refused: 0,
         }
     }
 }
@@ -145,17 +151,21 @@ impl Geo {
 
     /// Change of the crossings of a prepared move with route `other`.
     pub(super) fn against(&self, changes: &[Option<Windowed>; 2], other: &[u32]) -> i64 {
+        self.against_boxed(changes, other, &self.bbox(other))
+    }
+
+    /// `against`, with the bounding box `bx` of `other`.
+    fn against_boxed(&self, changes: &[Option<Windowed>; 2], other: &[u32], bx: &Bbox) -> i64 {
         if other.is_empty() {
             return 0;
         }
-        let bx = self.bbox(other);
         let all = (0, other.len() + 1);
         let mut d = 0;
         for &(old, new, ro, rn, bo, bn) in changes.iter().flatten() {
-            if overlap(&bn, &bx) {
+            if overlap(&bn, bx) {
                 d += self.range_cross(new, rn, other, all) as i64;
             }
-            if overlap(&bo, &bx) {
+            if overlap(&bo, bx) {
                 d -= self.range_cross(old, ro, other, all) as i64;
             }
         }
@@ -182,36 +192,40 @@ impl Ls<'_> {
         let Some(mut g) = self.guard.take() else {
             return true;
         };
-        self.collect(a, &mut g.oa);
-        if b != a {
-            self.collect(b, &mut g.ob);
-        } else {
-            g.ob.clear();
+        let m = self.routes.len();
+        if g.seqs.len() != m {
+            g.seqs = vec![Vec::new(); m];
+            g.boxes = vec![[0.0; 4]; m];
+            g.stamps = vec![u64::MAX; m];
+        }
+        for k in 0..m {
+            if g.stamps[k] != self.routes[k].modified {
+                self.collect(k, &mut g.seqs[k]);
+                g.boxes[k] = g.geo.bbox(&g.seqs[k]);
+                g.stamps[k] = self.routes[k].modified;
+            }
         }
         let empty: [u32; 0] = [];
+        let (oa, ob): (&[u32], &[u32]) = (&g.seqs[a], if b != a { &g.seqs[b] } else { &empty });
         let nb: &[u32] = if b != a { &self.bb } else { &empty };
         let na: &[u32] = &self.ba;
-        let mut other = std::mem::take(&mut g.other);
-        let (mut delta, changes) = g.geo.prepare((&g.oa, na), (&g.ob, nb));
-        // The other routes one at a time through one buffer (no allocation).
+        let (mut delta, changes) = g.geo.prepare((oa, na), (ob, nb));
         if changes.iter().any(|c| c.is_some()) {
-            for k in 0..self.routes.len() {
-                if k == a || k == b || self.routes[k].sites == 0 {
-                    continue;
+            for k in 0..m {
+                if k != a && k != b {
+                    delta += g.geo.against_boxed(&changes, &g.seqs[k], &g.boxes[k]);
                 }
-                self.collect(k, &mut other);
-                delta += g.geo.against(&changes, &other);
             }
         }
         if cfg!(debug_assertions) {
             // The full recount: every pair of routes before and after the move.
-            let mut old_routes = self.export();
+            let old_routes = self.export();
             let mut new_routes = old_routes.clone();
             new_routes[a] = na.to_vec();
             if b != a {
                 new_routes[b] = nb.to_vec();
             }
-            let total = |rs: &mut Vec<Vec<u32>>| {
+            let total = |rs: &[Vec<u32>]| {
                 let mut n = 0i64;
                 for i in 0..rs.len() {
                     for j in i + 1..rs.len() {
@@ -220,10 +234,12 @@ impl Ls<'_> {
                 }
                 n
             };
-            let full = total(&mut new_routes) - total(&mut old_routes);
+            let full = total(&new_routes) - total(&old_routes);
             debug_assert_eq!(delta, full, "guard's window count");
+            debug_assert_eq!(old_routes, g.seqs, "guard's copy of the routes");
         }
-        g.other = other;
+        g.calls += 1;
+        g.refused += (delta > 0) as u64;
         self.guard = Some(g);
         delta <= 0
     }
