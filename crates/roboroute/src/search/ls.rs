@@ -115,6 +115,10 @@ pub(crate) struct Ls<'a> {
     pub(crate) pb_edges: Vec<i64>,
     /// With `Crossings::Avoid`: moves may not add crossings between routes.
     pub(crate) guard: Option<super::uncross::Guard>,
+    /// Under the guard, what removing a crossing is worth (0: nothing), and the most each
+    /// route's move can earn by it (`crossing_value` times the route's crossings).
+    pub(crate) crossing_value: f64,
+    pub(crate) credit: Vec<f64>,
     /// Applied moves (for tests and benchmarks).
     pub applied: u64,
     /// Evaluated (u, v) pairs.
@@ -160,6 +164,8 @@ impl<'a> Ls<'a> {
                 Vec::new()
             },
             guard: None,
+            crossing_value: 0.0,
+            credit: vec![0.0; r],
             pb_stops: Vec::with_capacity(n),
             pb_edges: Vec::with_capacity(n),
             applied: 0,
@@ -407,7 +413,14 @@ impl<'a> Ls<'a> {
         } else {
             self.routes[a].penalty + self.routes[b].penalty
         };
-        w - pens > -EPS
+        w - pens - self.credit[a] - self.credit[b] > -EPS
+    }
+
+    /// Whether a move of cost change `delta` on routes `a` and `b` surely does not improve
+    /// (under the guard a move may also earn what the crossings it removes are worth).
+    #[inline(always)]
+    pub(crate) fn worse(&self, delta: f64, a: usize, b: usize) -> bool {
+        delta > self.credit[a] + self.credit[b] - EPS
     }
 
     /// Total penalised cost of the current routes (with the makespan term).
@@ -423,7 +436,7 @@ impl<'a> Ls<'a> {
     /// Rewrites routes `a` (from `ba`) and `b` (from `bb`, when `b != a`) and checks the
     /// predicted change `delta`.
     pub(crate) fn commit(&mut self, a: usize, b: usize, delta: f64, what: &str) -> bool {
-        if self.guard.is_some() && !self.guard_allows(a, b) {
+        if self.guard.is_some() && !self.guard_allows(a, b, delta) {
             return false;
         }
         let before = if cfg!(debug_assertions) {

@@ -79,7 +79,7 @@ pub struct Status {
 }
 
 /// Share of a time limit that the genetic search gets under `Crossings::Avoid`.
-const AVOID_SEARCH_SHARE: f64 = 0.85;
+const AVOID_SEARCH_SHARE: f64 = 0.5;
 
 /// Largest number of sites for which the search also starts from the savings and sweep plans.
 const SAVINGS_MAX: usize = 2000;
@@ -163,7 +163,7 @@ pub fn run(
         makespan,
     };
     if avoid {
-        // The genetic search gets 85% of a time limit; the crossing-free finish the rest.
+        // The genetic search gets half of a time limit; the crossing-free finish the rest.
         clock.limit = limit.map(|l| l.mul_f64(AVOID_SEARCH_SHARE));
         if let Some(e) = keep.elite.as_mut() {
             (e.deadline, e.stop) = (clock.deadline(), params.stop.clone());

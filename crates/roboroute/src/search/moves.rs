@@ -6,7 +6,7 @@
 //! both pieces reversed (8) or `u` to `y` and `v` to `x` (9). Reversals are priced with the
 //! cached reversal cost, so the moves stay exact on asymmetric distances.
 
-use super::ls::{EPS, Ls};
+use super::ls::Ls;
 
 impl Ls<'_> {
     /// Moves between site `u` and its neighbour site `v`; true when one was applied.
@@ -93,7 +93,7 @@ impl Ls<'_> {
         } else {
             self.delta1(ru, (a.dist + rem + ins, a.task, a.sites))
         };
-        if delta > -EPS {
+        if self.worse(delta, ru, rv) {
             return false;
         }
         let iu = nu.pos as usize - 1;
@@ -147,7 +147,7 @@ impl Ls<'_> {
         } else {
             self.delta1(ru, (a.dist + ddu + ddv, a.task, a.sites))
         };
-        if delta > -EPS {
+        if self.worse(delta, ru, rv) {
             return false;
         }
         let (iu, iv) = (nu.pos as usize - 1, nv.pos as usize - 1);
@@ -193,7 +193,7 @@ impl Ls<'_> {
         } else {
             self.delta1(ru, (a.dist + ddu + ddv, a.task, a.sites))
         };
-        if delta > -EPS {
+        if self.worse(delta, ru, rv) {
             return false;
         }
         let mut ba = std::mem::take(&mut self.ba);
@@ -258,7 +258,7 @@ impl Ls<'_> {
         } else {
             self.delta1(ru, (a.dist + ddu + ddv, a.task, a.sites))
         };
-        if delta > -EPS {
+        if self.worse(delta, ru, rv) {
             return false;
         }
         let (iu, iv) = (nu.pos as usize - 1, nv.pos as usize - 1);
@@ -292,7 +292,7 @@ impl Ls<'_> {
         }
         let a = &self.routes[r];
         let delta = self.delta1(r, (a.dist + dd, a.task, a.sites));
-        if delta > -EPS {
+        if self.worse(delta, r, r) {
             return false;
         }
         let mut ba = std::mem::take(&mut self.ba);
@@ -322,7 +322,7 @@ impl Ls<'_> {
         }
         let ta = nu.cum_task + nv.cum_task;
         let delta = self.delta2(ru, (da, ta, sa), rv, (db, a.task + b.task - ta, sb));
-        if delta > -EPS {
+        if self.worse(delta, ru, rv) {
             return false;
         }
         let mut ba = std::mem::take(&mut self.ba);
@@ -362,7 +362,7 @@ impl Ls<'_> {
         }
         let ta = nu.cum_task + b.task - nv.cum_task;
         let delta = self.delta2(ru, (da, ta, sa), rv, (db, a.task + b.task - ta, sb));
-        if delta > -EPS {
+        if self.worse(delta, ru, rv) {
             return false;
         }
         let mut ba = std::mem::take(&mut self.ba);

@@ -1,12 +1,14 @@
 //! Crossing-free plans as first-class members of the search under `Crossings::Avoid`.
 //!
 //! `Elite` keeps the cheapest distinct crossing-free solutions found. During the genetic search
-//! every feasible local optimum cheaper than the elite's worst member is untangled
-//! (`untangle`) and improved by the local search under the crossing `Guard`, and joins the elite
-//! when it comes out crossing free. `finish` then spends the rest of the budget on a small
-//! genetic search over the elite itself: ordered crossover of two members' giant tours, Split,
-//! the penalised local search, untangling and the guarded local search (the scheme of HGS-CVRP,
-//! Vidal 2022, restricted to crossing-free parents).
+//! feasible local optima that could join the elite are repaired (within a share of the time):
+//! a local search under the crossing `Guard` that is also paid for each crossing it removes
+//! (`Ls::set_crossing_value`), `untangle` (keeping the limits, then under strict penalties),
+//! and the plain guarded local search; a crossing-free result joins the elite. `finish` then
+//! spends the rest of the budget inside the crossing-free plans: mostly ruin and recreate of
+//! members (`ruin`) followed by the guarded local search, sometimes an offspring of two
+//! members (ordered crossover of their giant tours, Split and the penalised local search, as
+//! HGS-CVRP, Vidal 2022) that is then repaired.
 
 use super::super::Keeper;
 use super::super::clock::Clock;
@@ -24,12 +26,19 @@ use std::time::{Duration, Instant};
 /// Number of crossing-free solutions kept.
 const ELITE_SIZE: usize = 10;
 
+/// Share of the final steps that ruin and recreate a member (the others cross two members).
+const PERTURB_SHARE: usize = 90;
+
 /// Largest share of the time (under a time limit) spent on repairs during the genetic search.
 const REPAIR_SHARE: f64 = 0.3;
 
-/// Offspring of the final crossing-free search per offspring of the genetic search, under an
+/// What removing a crossing is worth to the first local search of a repair, in average edge
+/// costs of the solution.
+const CROSSING_VALUE: f64 = 3.0;
+
+/// Steps of the final crossing-free search per offspring of the genetic search, under an
 /// iteration limit (a time limit gives it the rest of the time instead).
-const FINISH_SHARE: f64 = 0.15 / 0.85;
+const FINISH_SHARE: f64 = 1.0;
 
 /// The crossing-free elite and the tools to grow it.
 pub(crate) struct Elite<'a> {
@@ -126,13 +135,6 @@ impl<'a> Elite<'a> {
             return None;
         }
         let before = self.best().map(|b| b.cost.objective);
-        if std::env::var_os("RR_DEBUG2").is_some() {
-            eprintln!(
-                "offer {} x{}",
-                indiv.cost.objective,
-                self.crossings(&indiv.routes)
-            );
-        }
         if self.crossings(&indiv.routes) == 0 {
             self.insert(indiv.clone());
         } else if !self.out_of_time()
@@ -148,41 +150,41 @@ impl<'a> Elite<'a> {
         (before != Some(after.cost.objective)).then(|| after.clone())
     }
 
+    /// The stop test of the local search and the untangling: the deadline or the stop flag.
+    fn stopper(&self) -> impl FnMut() -> bool + use<> {
+        let (deadline, flag) = (self.deadline, self.stop.clone());
+        move || {
+            flag.as_ref().is_some_and(|s| s.load(Ordering::Relaxed))
+                || deadline.is_some_and(|d| Instant::now() >= d)
+        }
+    }
+
     /// Untangles feasible `routes` and improves them under the guard; true when the result
     /// joined the elite.
     fn repair(&mut self, routes: &mut [Vec<u32>]) -> bool {
         self.tried += 1;
-        let deadline = self.deadline;
-        let flag = self.stop.clone();
-        let mut stop = || {
-            flag.as_ref().is_some_and(|s| s.load(Ordering::Relaxed))
-                || deadline.is_some_and(|d| Instant::now() >= d)
-        };
-        let t0 = Instant::now();
-        let x0 = self.crossings(routes);
-        let l1 = untangle(&self.geo, self.data, routes, &mut stop);
-        let t1 = t0.elapsed();
-        if std::env::var_os("RR_DEBUG3").is_some() {
-            eprintln!("untangle {x0} -> {l1} in {t1:?}");
+        let mut stop = self.stopper();
+        // The guarded local search, paid for the crossings it removes.
+        let cost = Indiv::new(self.data, &self.strict, routes.to_vec(), self.makespan).cost;
+        let edge = cost.objective / (self.data.sites() + cost.routes).max(1) as f64;
+        self.ls.load(routes);
+        self.ls.set_crossing_value(CROSSING_VALUE * edge);
+        self.ls.run(&mut self.rng, self.strict, &mut stop);
+        self.ls.set_crossing_value(0.0);
+        let paid = self.ls.export();
+        if Indiv::new(self.data, &self.strict, paid.clone(), self.makespan)
+            .cost
+            .feasible
+        {
+            routes.clone_from_slice(&paid);
         }
-        if l1 > 0 && untangle_with(&self.geo, self.data, routes, Some(&self.strict), &mut stop) > 0
+        if untangle(&self.geo, self.data, routes, &mut stop) > 0
+            && untangle_with(&self.geo, self.data, routes, Some(&self.strict), &mut stop) > 0
         {
             return false;
         }
         self.ls.load(routes);
-        let t2 = Instant::now();
-        let (ap, ev) = (self.ls.applied, self.ls.evaluated);
         self.ls.run(&mut self.rng, self.strict, &mut stop);
-        if std::env::var_os("RR_DEBUG3").is_some() {
-            eprintln!(
-                "   total untangle {:?} ls {:?} applied {} evaluated {} guard {:?}",
-                t2 - t0,
-                t2.elapsed(),
-                self.ls.applied - ap,
-                self.ls.evaluated - ev,
-                self.ls.guard.as_ref().map(|g| (g.calls, g.refused))
-            );
-        }
         let mut out = Indiv::new(self.data, &self.strict, self.ls.export(), self.makespan);
         if !out.cost.feasible {
             out = Indiv::new(self.data, &self.strict, routes.to_vec(), self.makespan);
@@ -194,6 +196,30 @@ impl<'a> Elite<'a> {
         self.gained += 1;
         self.insert(out);
         true
+    }
+
+    /// Ruin and recreate of a member (the cheaper of two drawn), then the guarded local search.
+    fn perturb(&mut self) {
+        let n = self.members.len();
+        if n == 0 {
+            return;
+        }
+        let i = self.rng.below(n).min(self.rng.below(n));
+        let mut routes = self.members[i].routes.clone();
+        let count = 5 + self.rng.below(11).min(self.data.sites() / 4);
+        if !super::ruin::ruin_recreate(&self.geo, self.data, &mut routes, &mut self.rng, count) {
+            return;
+        }
+        let mut stop = self.stopper();
+        self.ls.load(&routes);
+        self.ls.run(&mut self.rng, self.strict, &mut stop);
+        let mut out = Indiv::new(self.data, &self.strict, self.ls.export(), self.makespan);
+        if !out.cost.feasible {
+            out = Indiv::new(self.data, &self.strict, routes, self.makespan);
+        }
+        if out.cost.feasible && self.crossings(&out.routes) == 0 {
+            self.insert(out);
+        }
     }
 
     /// One offspring of two members: crossover, Split, the penalised local search (and a
@@ -211,12 +237,7 @@ impl<'a> Elite<'a> {
         let child = ox(&self.members[a].tour, &self.members[b].tour, &mut self.rng);
         let routes = split(self.data, &pen, &child, self.data.slots.len());
         self.guard = self.ls.guard.take();
-        let deadline = self.deadline;
-        let flag = self.stop.clone();
-        let mut stop = || {
-            flag.as_ref().is_some_and(|s| s.load(Ordering::Relaxed))
-                || deadline.is_some_and(|d| Instant::now() >= d)
-        };
+        let mut stop = self.stopper();
         self.ls.load(&routes);
         self.ls.run(&mut self.rng, pen, &mut stop);
         let mut routes = self.ls.export();
@@ -238,9 +259,9 @@ impl<'a> Elite<'a> {
     }
 }
 
-/// The solution to return under `Crossings::Avoid`: the cheapest crossing-free one after
-/// untangling and guarded improvement of the best plans found and a genetic search over the
-/// crossing-free elite for the rest of the budget.
+/// The solution to return under `Crossings::Avoid`: the cheapest crossing-free one after the
+/// repair of the best plans found and the search inside the crossing-free plans for the rest
+/// of the budget.
 pub(crate) fn finish(
     data: &Data,
     keep: &mut Keeper,
@@ -258,14 +279,6 @@ pub(crate) fn finish(
         return keep.best.clone();
     }
     elite.deadline = clock.deadline();
-    if std::env::var_os("RR_DEBUG").is_some() {
-        eprintln!(
-            "before finish: tried {} gained {} best {:?}",
-            elite.tried,
-            elite.gained,
-            elite.best().map(|b| b.cost.objective)
-        );
-    }
     for indiv in keep.best.iter().chain(keep.crossfree.iter()) {
         if indiv.cost.feasible {
             let mut routes = indiv.routes.clone();
@@ -280,23 +293,13 @@ pub(crate) fn finish(
         if elite.out_of_time() || spent || (budget.is_none() && clock.limit.is_none()) {
             break;
         }
-        elite.offspring(pen);
+        if elite.rng.below(100) < PERTURB_SHARE {
+            elite.perturb();
+        } else {
+            elite.offspring(pen);
+        }
         done += 1;
         clock.report(false);
-    }
-    if std::env::var_os("RR_DEBUG").is_some() {
-        eprintln!(
-            "elite tried {} gained {} offspring {} members {:?} best {:?}",
-            elite.tried,
-            elite.gained,
-            done,
-            elite
-                .members
-                .iter()
-                .map(|m| m.cost.objective)
-                .collect::<Vec<_>>(),
-            keep.best.as_ref().map(|b| b.cost.objective)
-        );
     }
     if let Some(b) = elite.best()
         && keep

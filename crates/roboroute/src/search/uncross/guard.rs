@@ -19,9 +19,10 @@ pub(crate) struct Guard {
     seqs: Vec<Vec<u32>>,
     boxes: Vec<Bbox>,
     stamps: Vec<u64>,
-    /// Moves checked and moves refused.
-    pub calls: u64,
-    pub refused: u64,
+    /// Crossings of each route with the others, and a move's change of them (while
+    /// `Ls::crossing_value` is positive).
+    xc: Vec<i64>,
+    dk: Vec<i64>,
 }
 
 impl Guard {
@@ -31,8 +32,8 @@ impl Guard {
             seqs: Vec::new(),
             boxes: Vec::new(),
             stamps: Vec::new(),
-            calls: 0,
-            refused: 0,
+            xc: Vec::new(),
+            dk: Vec::new(),
         }
     }
 }
@@ -186,25 +187,63 @@ pub(super) type Windowed<'r> = (
     Bbox,
 );
 
+impl Guard {
+    /// Brings the copies of the routes up to date.
+    fn refresh(&mut self, ls: &Ls) {
+        let m = ls.routes.len();
+        if self.seqs.len() != m {
+            self.seqs = vec![Vec::new(); m];
+            self.boxes = vec![[0.0; 4]; m];
+            self.stamps = vec![u64::MAX; m];
+            self.xc = vec![0; m];
+            self.dk = vec![0; m];
+        }
+        for k in 0..m {
+            if self.stamps[k] != ls.routes[k].modified {
+                ls.collect(k, &mut self.seqs[k]);
+                self.boxes[k] = self.geo.bbox(&self.seqs[k]);
+                self.stamps[k] = ls.routes[k].modified;
+            }
+        }
+    }
+
+    /// Crossings of `r` (in place of routes `a` and `b`) with the routes other than `a`, `b`.
+    fn with_others(&self, r: &[u32], a: usize, b: usize) -> i64 {
+        let bx = self.geo.bbox(r);
+        let mut n = 0;
+        for k in 0..self.seqs.len() {
+            if k != a && k != b && overlap(&bx, &self.boxes[k]) {
+                n += self.geo.pair(r, &self.seqs[k]) as i64;
+            }
+        }
+        n
+    }
+}
+
 impl Ls<'_> {
-    /// Whether rewriting route `a` as `ba` (and `b` as `bb`) adds no crossing.
-    pub(crate) fn guard_allows(&mut self, a: usize, b: usize) -> bool {
+    /// Sets what removing a crossing is worth to the guarded local search, and the routes'
+    /// credits (see `Ls::worse`).
+    pub(crate) fn set_crossing_value(&mut self, value: f64) {
+        self.crossing_value = value;
+        let Some(mut g) = self.guard.take() else {
+            return;
+        };
+        g.refresh(self);
+        for k in 0..self.routes.len() {
+            g.xc[k] = g.with_others(&g.seqs[k], k, k);
+            self.credit[k] = value * g.xc[k] as f64;
+        }
+        self.guard = Some(g);
+    }
+
+    /// Whether rewriting route `a` as `ba` (and `b` as `bb`), at cost change `delta`, adds no
+    /// crossing and gains, counting what the crossings it removes are worth.
+    pub(crate) fn guard_allows(&mut self, a: usize, b: usize, cost: f64) -> bool {
         let Some(mut g) = self.guard.take() else {
             return true;
         };
         let m = self.routes.len();
-        if g.seqs.len() != m {
-            g.seqs = vec![Vec::new(); m];
-            g.boxes = vec![[0.0; 4]; m];
-            g.stamps = vec![u64::MAX; m];
-        }
-        for k in 0..m {
-            if g.stamps[k] != self.routes[k].modified {
-                self.collect(k, &mut g.seqs[k]);
-                g.boxes[k] = g.geo.bbox(&g.seqs[k]);
-                g.stamps[k] = self.routes[k].modified;
-            }
-        }
+        g.refresh(self);
         let empty: [u32; 0] = [];
         let (oa, ob): (&[u32], &[u32]) = (&g.seqs[a], if b != a { &g.seqs[b] } else { &empty });
         let nb: &[u32] = if b != a { &self.bb } else { &empty };
@@ -213,7 +252,8 @@ impl Ls<'_> {
         if changes.iter().any(|c| c.is_some()) {
             for k in 0..m {
                 if k != a && k != b {
-                    delta += g.geo.against_boxed(&changes, &g.seqs[k], &g.boxes[k]);
+                    g.dk[k] = g.geo.against_boxed(&changes, &g.seqs[k], &g.boxes[k]);
+                    delta += g.dk[k];
                 }
             }
         }
@@ -238,9 +278,25 @@ impl Ls<'_> {
             debug_assert_eq!(delta, full, "guard's window count");
             debug_assert_eq!(old_routes, g.seqs, "guard's copy of the routes");
         }
-        g.calls += 1;
-        g.refused += (delta > 0) as u64;
+        let value = self.crossing_value;
+        let allowed = delta <= 0 && cost + value * delta as f64 <= -super::super::ls::EPS;
+        if allowed && value > 0.0 {
+            let changed = changes.iter().any(|c| c.is_some());
+            for k in 0..m {
+                if k != a && k != b && changed {
+                    g.xc[k] += g.dk[k];
+                    self.credit[k] = value * g.xc[k] as f64;
+                }
+            }
+            let ab = if b != a { g.geo.pair(na, nb) as i64 } else { 0 };
+            g.xc[a] = g.with_others(na, a, b) + ab;
+            self.credit[a] = value * g.xc[a] as f64;
+            if b != a {
+                g.xc[b] = g.with_others(nb, a, b) + ab;
+                self.credit[b] = value * g.xc[b] as f64;
+            }
+        }
         self.guard = Some(g);
-        delta <= 0
+        allowed
     }
 }

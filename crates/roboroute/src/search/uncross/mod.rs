@@ -17,6 +17,7 @@ use crate::model::{Instance, Point};
 
 mod elite;
 mod guard;
+mod ruin;
 mod untangle;
 pub(crate) use elite::{Elite, finish};
 pub(crate) use guard::Guard;
