@@ -142,9 +142,10 @@ pub fn run(
     }
     seeds.push(sweep.clone());
     let mut keep = Keeper::new(inst, &data, avoid, makespan);
-    if avoid {
-        keep.elite =
-            uncross::Geo::new(inst).map(|g| uncross::Elite::new(&data, g, makespan, params.seed));
+    if avoid && let Some(geo) = uncross::Geo::new(inst) {
+        let mut elite = uncross::Elite::new(&data, geo, makespan, params.seed);
+        (elite.deadline, elite.stop) = (clock.deadline(), params.stop.clone());
+        keep.elite = Some(elite);
     }
     use hgs::Sink;
     keep.offer(&Indiv::new(&data, &pen, sweep, makespan));

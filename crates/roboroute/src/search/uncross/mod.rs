@@ -1,16 +1,15 @@
 //! Crossing-free plans for `Crossings::Avoid` (the seed paper's non-intersecting routes).
 //!
 //! Two segments of different routes cross when they share a point other than the depot
-//! (`geometry::segments_cross`, the measure of `plan::Report`). Three tools:
-//! - `Guard`: makes the local search refuse any move that adds crossings between the routes it
-//!   touches and the rest, so a local search started from a crossing-free plan stays crossing
-//!   free while it lowers the cost;
-//! - `untangle`: a greedy repair that, for the crossings of a plan, tries the moves that undo a
-//!   crossing of two edges (both 2-opt* reconnections, which in the plane always shorten the
-//!   two routes; relocating an end of either edge into the other route) and applies the one that
-//!   removes most crossings at least cost, keeping every limit;
-//! - `finish`: after the genetic search, untangles the cheapest plans found, improves them under
-//!   the guard, and returns the cheapest crossing-free plan found (the sweep seed is one).
+//! (`geometry::segments_cross`, the measure of `plan::Report`). This module holds the positions
+//! (`Geo`) and the crossing counts; its parts:
+//! - `guard`: makes the local search refuse any move that adds crossings, and optionally pay it
+//!   for those it removes, counting only the segments a move changes;
+//! - `untangle`: greedy removal of crossings by the moves that undo a crossing of two edges;
+//! - `ruin`: ruin and recreate that keeps a plan crossing free;
+//! - `elite`: the crossing-free solutions kept during the search, their repair, and `finish`,
+//!   the search inside the crossing-free plans that returns the cheapest one found (the sweep
+//!   seed is one).
 
 use crate::geometry::{count_crossings, segments_cross};
 use crate::model::{Instance, Point};
@@ -18,6 +17,8 @@ use crate::model::{Instance, Point};
 mod elite;
 mod guard;
 mod ruin;
+#[cfg(test)]
+mod tests;
 mod untangle;
 pub(crate) use elite::{Elite, finish};
 pub(crate) use guard::Guard;

@@ -20,6 +20,10 @@ const FOUND_MAX: usize = 24;
 /// its new sites).
 type Candidate = (f64, i64, usize, Vec<u32>, usize, Vec<u32>);
 
+/// A move before its crossings are counted: (lower bound of its score, change of cost, route
+/// a, its new sites, route b, its new sites).
+type Priced = (f64, f64, usize, Vec<u32>, usize, Vec<u32>);
+
 /// Distance and task energy of route `r`.
 fn measure(data: &Data, r: &[u32]) -> (i64, f64) {
     let (mut dist, mut task, mut prev) = (0i64, 0.0, 0usize);
@@ -171,7 +175,7 @@ pub(crate) fn untangle_with(
         // Every move with its cost change; the crossings (the dear part) are counted only for
         // moves whose cost change could still beat the best score (a move removes at most the
         // crossings its two routes have).
-        let mut cands: Vec<(f64, f64, i64, usize, Vec<u32>, usize, Vec<u32>)> = Vec::new();
+        let mut cands: Vec<Priced> = Vec::new();
         for &(a, i, b, j) in &found {
             let (ra, rb) = (&routes[a], &routes[b]);
             let (Some(ca), Some(cb)) = (cost(data, pen, a, ra), cost(data, pen, b, rb)) else {
@@ -185,12 +189,12 @@ pub(crate) fn untangle_with(
                 };
                 let dc = na_c + nb_c - ca - cb;
                 let bound = if dc < 0.0 { dc } else { dc / old_x as f64 };
-                cands.push((bound, dc, old_x, a, na, b, nb));
+                cands.push((bound, dc, a, na, b, nb));
             }
         }
         cands.sort_by(|x, y| x.0.total_cmp(&y.0));
         let mut best: Option<Candidate> = None;
-        for (bound, dc, _, a, na, b, nb) in cands {
+        for (bound, dc, a, na, b, nb) in cands {
             if best.as_ref().is_some_and(|bst| bound >= bst.0) {
                 break;
             }

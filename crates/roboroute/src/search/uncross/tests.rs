@@ -1,0 +1,143 @@
+//! Tests of the crossing-free tools: ruin and recreate keeps plans crossing free and complete,
+//! the paid guarded local search never adds crossings (its window count is checked against a
+//! full recount by a `debug_assert` in `guard_allows`), and `Crossings::Avoid` returns
+//! crossing-free plans.
+
+use super::super::data::Data;
+use super::super::ls::Ls;
+use super::super::rng::Rng;
+use super::super::{Crossings, Objective, Params, polar_tour, run, split};
+use super::{Geo, Guard, count, ruin};
+use crate::model::{Convention, Distances, Fleet, Id, Instance, Node, Point, Robot};
+
+/// `n` random sites around a central depot, with an unlimited fleet of capacity `cap`.
+fn random_instance(n: usize, cap: f64, seed: u64) -> Instance {
+    let mut rng = Rng::new(seed);
+    let nodes: Vec<Node> = (0..=n)
+        .map(|i| {
+            let (x, y, t) = if i == 0 {
+                (500.0, 500.0, 0.0)
+            } else {
+                (
+                    rng.below(1_000_000) as f64 / 1000.0,
+                    rng.below(1_000_000) as f64 / 1000.0,
+                    1.0 + rng.below(9) as f64,
+                )
+            };
+            Node {
+                id: Id::Num(i as u64),
+                pos: Some(Point::new(x, y)),
+                task_energy: t,
+            }
+        })
+        .collect();
+    let pos = nodes.iter().map(|n| n.pos.unwrap()).collect();
+    Instance {
+        name: "t".into(),
+        nodes,
+        fleet: Fleet::unlimited(Robot::new(Id::Num(1), cap, 0.0)),
+        dist: Distances::Euclidean {
+            pos,
+            convention: Convention::Exact,
+        },
+        excluded: vec![],
+        network: None,
+    }
+}
+
+fn keeps_limits(data: &Data, routes: &[Vec<u32>]) -> bool {
+    routes.iter().enumerate().all(|(k, r)| {
+        let (mut dist, mut prev) = (0, 0usize);
+        for &s in r {
+            dist += data.d(prev, s as usize);
+            prev = s as usize;
+        }
+        if !r.is_empty() {
+            dist += data.d(prev, 0);
+        }
+        let task = r.iter().map(|&s| data.task[s as usize]).sum();
+        data.slots[k].excess(dist, task, r.len()).none()
+    })
+}
+
+#[test]
+fn ruin_and_recreate_keeps_plans_crossing_free_and_complete() {
+    let inst = random_instance(60, 40.0, 3);
+    let data = Data::new(&inst, 30, 10);
+    let geo = Geo::new(&inst).unwrap();
+    // Routes in disjoint sectors around the depot (no two sites at one angle) do not cross.
+    let start = split::split(
+        &data,
+        &data.initial_penalty().times(1e6),
+        &polar_tour(&inst),
+        30,
+    );
+    assert_eq!(count(&inst, &start), 0);
+    let mut rng = Rng::new(5);
+    let mut done = 0;
+    for _ in 0..60 {
+        let mut routes = start.clone();
+        if !ruin::ruin_recreate(&geo, &data, &mut routes, &mut rng, 10) {
+            continue;
+        }
+        done += 1;
+        assert_eq!(
+            count(&inst, &routes),
+            0,
+            "ruin and recreate added a crossing"
+        );
+        assert!(keeps_limits(&data, &routes));
+        let mut sites: Vec<u32> = routes.concat();
+        sites.sort_unstable();
+        assert_eq!(sites, (1..=60).collect::<Vec<u32>>());
+    }
+    assert!(done > 30, "ruin and recreate rarely succeeds: {done}");
+}
+
+#[test]
+fn the_paid_guarded_search_never_adds_crossings() {
+    let inst = random_instance(50, 45.0, 8);
+    let data = Data::new(&inst, 25, 10);
+    let mut rng = Rng::new(2);
+    for round in 0..5 {
+        let mut tour: Vec<u32> = (1..=50).collect();
+        rng.shuffle(&mut tour);
+        let pen = data.initial_penalty().times(1e4);
+        let routes = split::split(&data, &pen, &tour, 25);
+        let before = count(&inst, &routes);
+        let mut ls = Ls::new(&data, false);
+        ls.guard = Some(Guard::new(Geo::new(&inst).unwrap()));
+        ls.load(&routes);
+        ls.set_crossing_value(if round % 2 == 0 { 0.0 } else { 1e5 });
+        ls.run(&mut rng, pen, &mut || false);
+        let after = count(&inst, &ls.export());
+        assert!(after <= before, "round {round}: {before} -> {after}");
+        if round % 2 == 1 {
+            assert!(after < before, "paid crossings were not removed: {before}");
+        }
+    }
+}
+
+#[test]
+fn avoid_returns_crossing_free_plans_the_same_for_the_same_seed() {
+    for seed in 0..3 {
+        let inst = random_instance(40, 30.0, 20 + seed);
+        let params = Params {
+            seed,
+            time_limit: None,
+            iterations: Some(100),
+            crossings: Crossings::Avoid,
+            objective: Objective::Energy,
+            stop: None,
+        };
+        let plan = run(&inst, &params, None, &mut |_| {});
+        let report = crate::plan::Report::new(&inst, &plan);
+        assert!(report.feasible);
+        assert_eq!(report.crossings, Some(0), "seed {seed}");
+        let again = run(&inst, &params, None, &mut |_| {});
+        assert_eq!(
+            plan.routes.iter().map(|r| &r.sites).collect::<Vec<_>>(),
+            again.routes.iter().map(|r| &r.sites).collect::<Vec<_>>()
+        );
+    }
+}
