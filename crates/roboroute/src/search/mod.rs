@@ -78,8 +78,11 @@ pub struct Status {
     pub best: Option<f64>,
 }
 
-/// Share of a time limit that the genetic search gets under `Crossings::Avoid`.
-const AVOID_SEARCH_SHARE: f64 = 0.5;
+/// Share of a time limit that the genetic search gets under `Crossings::Avoid`: half up to 300
+/// sites, rising to 85% at 1000 sites (large instances need the genetic search's time more).
+fn avoid_search_share(sites: usize) -> f64 {
+    (0.5 + 0.35 * (sites as f64 - 300.0) / 700.0).clamp(0.5, 0.85)
+}
 
 /// Largest number of sites for which the search also starts from the savings and sweep plans.
 const SAVINGS_MAX: usize = 2000;
@@ -164,8 +167,8 @@ pub fn run(
         makespan,
     };
     if avoid {
-        // The genetic search gets half of a time limit; the crossing-free finish the rest.
-        clock.limit = limit.map(|l| l.mul_f64(AVOID_SEARCH_SHARE));
+        // The genetic search gets a share of a time limit; the crossing-free finish the rest.
+        clock.limit = limit.map(|l| l.mul_f64(avoid_search_share(n)));
         if let Some(e) = keep.elite.as_mut() {
             (e.deadline, e.stop) = (clock.deadline(), params.stop.clone());
         }

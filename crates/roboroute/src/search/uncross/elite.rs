@@ -198,6 +198,17 @@ impl<'a> Elite<'a> {
         true
     }
 
+    /// The guarded local search from crossing-free `routes`; the result joins the elite.
+    fn improve(&mut self, routes: &mut [Vec<u32>]) {
+        let mut stop = self.stopper();
+        self.ls.load(routes);
+        self.ls.run(&mut self.rng, self.strict, &mut stop);
+        let out = Indiv::new(self.data, &self.strict, self.ls.export(), self.makespan);
+        if out.cost.feasible && self.crossings(&out.routes) == 0 {
+            self.insert(out);
+        }
+    }
+
     /// Ruin and recreate of a member (the cheaper of two drawn), then the guarded local search.
     fn perturb(&mut self) {
         let n = self.members.len();
@@ -279,6 +290,12 @@ pub(crate) fn finish(
         return keep.best.clone();
     }
     elite.deadline = clock.deadline();
+    // The cheapest crossing-free plan under the guarded local search first (on large instances
+    // often all there is time for), then the repair of the cheapest plans found.
+    if let Some(b) = elite.best() {
+        let mut routes = b.routes.clone();
+        elite.improve(&mut routes);
+    }
     for indiv in keep.best.iter().chain(keep.crossfree.iter()) {
         if indiv.cost.feasible {
             let mut routes = indiv.routes.clone();
