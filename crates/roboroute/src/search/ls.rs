@@ -84,6 +84,10 @@ pub(crate) struct Route {
     pub modified: u64,
     pub tested_swapstar: u64,
     pub sector: Sector,
+    /// The most a move of this route can earn by removing crossings (`Ls::crossing_value`
+    /// times the route's crossings; 0 without the guard). Kept here, beside `pcost`, so that
+    /// the move filters read no other cache line.
+    pub credit: f64,
 }
 
 /// The local search's state, reused across calls (no allocation inside a call once warm).
@@ -115,10 +119,8 @@ pub(crate) struct Ls<'a> {
     pub(crate) pb_edges: Vec<i64>,
     /// With `Crossings::Avoid`: moves may not add crossings between routes.
     pub(crate) guard: Option<super::uncross::Guard>,
-    /// Under the guard, what removing a crossing is worth (0: nothing), and the most each
-    /// route's move can earn by it (`crossing_value` times the route's crossings).
+    /// Under the guard, what removing a crossing is worth (0: nothing; see `Route::credit`).
     pub(crate) crossing_value: f64,
-    pub(crate) credit: Vec<f64>,
     /// Applied moves (for tests and benchmarks).
     pub applied: u64,
     /// Evaluated (u, v) pairs.
@@ -165,7 +167,6 @@ impl<'a> Ls<'a> {
             },
             guard: None,
             crossing_value: 0.0,
-            credit: vec![0.0; r],
             pb_stops: Vec::with_capacity(n),
             pb_edges: Vec::with_capacity(n),
             applied: 0,
@@ -209,6 +210,7 @@ impl<'a> Ls<'a> {
             let seq = routes.get(k).map(|v| v.as_slice()).unwrap_or(&[]);
             self.rewrite(k, seq);
             self.routes[k].tested_swapstar = 0;
+            self.routes[k].credit = 0.0;
         }
         for nd in self.nodes.iter_mut() {
             nd.tested = 0;
@@ -413,14 +415,14 @@ impl<'a> Ls<'a> {
         } else {
             self.routes[a].penalty + self.routes[b].penalty
         };
-        w - pens - self.credit[a] - self.credit[b] > -EPS
+        w - pens - self.routes[a].credit - self.routes[b].credit > -EPS
     }
 
     /// Whether a move of cost change `delta` on routes `a` and `b` surely does not improve
     /// (under the guard a move may also earn what the crossings it removes are worth).
     #[inline(always)]
     pub(crate) fn worse(&self, delta: f64, a: usize, b: usize) -> bool {
-        delta > self.credit[a] + self.credit[b] - EPS
+        delta > self.routes[a].credit + self.routes[b].credit - EPS
     }
 
     /// Total penalised cost of the current routes (with the makespan term).

@@ -231,7 +231,7 @@ impl Ls<'_> {
         g.refresh(self);
         for k in 0..self.routes.len() {
             g.xc[k] = g.with_others(&g.seqs[k], k, k);
-            self.credit[k] = value * g.xc[k] as f64;
+            self.routes[k].credit = value * g.xc[k] as f64;
         }
         self.guard = Some(g);
     }
@@ -285,15 +285,15 @@ impl Ls<'_> {
             for k in 0..m {
                 if k != a && k != b && changed {
                     g.xc[k] += g.dk[k];
-                    self.credit[k] = value * g.xc[k] as f64;
+                    self.routes[k].credit = value * g.xc[k] as f64;
                 }
             }
             let ab = if b != a { g.geo.pair(na, nb) as i64 } else { 0 };
             g.xc[a] = g.with_others(na, a, b) + ab;
-            self.credit[a] = value * g.xc[a] as f64;
+            self.routes[a].credit = value * g.xc[a] as f64;
             if b != a {
                 g.xc[b] = g.with_others(nb, a, b) + ab;
-                self.credit[b] = value * g.xc[b] as f64;
+                self.routes[b].credit = value * g.xc[b] as f64;
             }
         }
         self.guard = Some(g);
