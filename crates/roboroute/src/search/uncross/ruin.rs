@@ -8,6 +8,9 @@ use super::super::data::Data;
 use super::super::rng::Rng;
 use super::Geo;
 
+/// Insertion positions tried per site, cheapest first, for one that adds no crossing.
+const TRIED: usize = 30;
+
 /// Distance and task energy of route `r`.
 fn measure(data: &Data, r: &[u32]) -> (i64, f64) {
     if r.is_empty() {
@@ -100,7 +103,7 @@ pub(crate) fn ruin_recreate(
         }
         cands.sort_unstable();
         let mut placed = false;
-        for &(_, k, i) in cands.iter().take(8) {
+        for &(_, k, i) in cands.iter().take(TRIED) {
             trial.clear();
             trial.extend_from_slice(&routes[k][..i]);
             trial.push(s);
