@@ -17,6 +17,9 @@ use super::rng::Rng;
 /// Largest slots times nodes for which SWAP*'s insertion positions are cached.
 pub(crate) const CACHE_MAX: usize = 1 << 22;
 
+/// Most passes over the sites in one run of the local search.
+const MAX_LOOPS: usize = 1000;
+
 /// Moves must gain more than this to be applied (costs are integers or fixed point).
 pub(crate) const EPS: f64 = 1e-5;
 
@@ -84,6 +87,10 @@ pub(crate) struct Route {
     pub modified: u64,
     pub tested_swapstar: u64,
     pub sector: Sector,
+    /// The most a move of this route can earn by removing crossings (`Ls::crossing_value`
+    /// times the route's crossings; 0 without the guard). Kept here, beside `pcost`, so that
+    /// the move filters read no other cache line.
+    pub credit: f64,
 }
 
 /// The local search's state, reused across calls (no allocation inside a call once warm).
@@ -120,6 +127,8 @@ pub(crate) struct Ls<'a> {
     settled: u64,
     stamp: Vec<u64>,
     stamp_id: u64,
+    /// Under the guard, what removing a crossing is worth (0: nothing; see `Route::credit`).
+    pub(crate) crossing_value: f64,
     /// Applied moves (for tests and benchmarks).
     pub applied: u64,
     /// Evaluated (u, v) pairs.
@@ -165,6 +174,7 @@ impl<'a> Ls<'a> {
                 Vec::new()
             },
             guard: None,
+            crossing_value: 0.0,
             pb_stops: Vec::with_capacity(n),
             pb_edges: Vec::with_capacity(n),
             settled: 0,
@@ -211,6 +221,7 @@ impl<'a> Ls<'a> {
             let seq = routes.get(k).map(|v| v.as_slice()).unwrap_or(&[]);
             self.rewrite(k, seq);
             self.routes[k].tested_swapstar = 0;
+            self.routes[k].credit = 0.0;
         }
         for nd in self.nodes.iter_mut() {
             nd.tested = 0;
@@ -415,7 +426,14 @@ impl<'a> Ls<'a> {
         } else {
             self.routes[a].penalty + self.routes[b].penalty
         };
-        w - pens > -EPS
+        w - pens - self.routes[a].credit - self.routes[b].credit > -EPS
+    }
+
+    /// Whether a move of cost change `delta` on routes `a` and `b` surely does not improve
+    /// (under the guard a move may also earn what the crossings it removes are worth).
+    #[inline(always)]
+    pub(crate) fn worse(&self, delta: f64, a: usize, b: usize) -> bool {
+        delta > self.routes[a].credit + self.routes[b].credit - EPS
     }
 
     /// Total penalised cost of the current routes (with the makespan term).
@@ -431,7 +449,7 @@ impl<'a> Ls<'a> {
     /// Rewrites routes `a` (from `ba`) and `b` (from `bb`, when `b != a`) and checks the
     /// predicted change `delta`.
     pub(crate) fn commit(&mut self, a: usize, b: usize, delta: f64, what: &str) -> bool {
-        if self.guard.is_some() && !self.guard_allows(a, b) {
+        if self.guard.is_some() && !self.guard_allows(a, b, delta) {
             return false;
         }
         let before = if cfg!(debug_assertions) {
@@ -527,6 +545,8 @@ impl<'a> Ls<'a> {
         let mut ticks = 0u32;
         let mut since = self.settled;
         while !done {
+            // Every applied move lowers the penalised cost, so the loops end; the bound guards
+            // against a cycle should a guard's crossing credit ever disagree with the counts.
             done = loop_id > 1;
             self.improved = false;
             if !full {
@@ -594,7 +614,7 @@ impl<'a> Ls<'a> {
                     }
                 }
             }
-            if self.improved {
+            if self.improved && loop_id < MAX_LOOPS {
                 done = false;
             }
             loop_id += 1;

@@ -84,12 +84,19 @@ pub struct Status {
     pub best: Option<f64>,
 }
 
-/// Share of a time limit that the genetic search gets under `Crossings::Avoid`.
-const AVOID_SEARCH_SHARE: f64 = 0.85;
+/// Share of a time limit that the genetic search gets under `Crossings::Avoid`: half up to 300
+/// sites, rising to 85% at 1000 sites (large instances need the genetic search's time more).
+fn avoid_search_share(sites: usize) -> f64 {
+    (0.5 + 0.35 * (sites as f64 - 300.0) / 700.0).clamp(0.5, 0.85)
+}
 
 /// Share of the budget that the iterated local search gets under `Crossings::Avoid` before it
 /// goes on among crossing-free plans only.
 const AVOID_ILS_SHARE: f64 = 0.3;
+
+/// Under `Crossings::Avoid` on large instances, the fraction of the budget by which the repair
+/// of the best plans ends.
+const AVOID_REPAIR_UNTIL: f64 = 0.45;
 
 /// Largest number of sites for which the search also starts from the savings and sweep plans.
 const SAVINGS_MAX: usize = 2000;
@@ -158,6 +165,11 @@ pub fn run(
     }
     seeds.push(sweep.clone());
     let mut keep = Keeper::new(inst, &data, avoid, makespan);
+    if avoid && let Some(geo) = uncross::Geo::new(inst) {
+        let mut elite = uncross::Elite::new(&data, geo, makespan, params.seed);
+        (elite.deadline, elite.stop) = (clock.deadline(), params.stop.clone());
+        keep.elite = Some(elite);
+    }
     use hgs::Sink;
     keep.offer(&Indiv::new(&data, &pen, sweep, makespan));
     // Clarke-Wright savings: a better start than random tours on large instances.
@@ -175,16 +187,20 @@ pub fn run(
         makespan,
     };
     let large = n >= ILS_MIN && !makespan;
-    let share = match (avoid, large) {
-        (false, _) => 1.0,
-        (true, false) => AVOID_SEARCH_SHARE,
-        (true, true) => AVOID_ILS_SHARE,
-    };
-    // With `Crossings::Avoid` the search gets a share of the budget, the crossing-free finish
-    // the rest.
-    clock.limit = limit.map(|l| l.mul_f64(share));
-    if large {
-        clock.iterations = params.iterations.map(|i| (i as f64 * share) as u64);
+    if avoid {
+        // The search gets a share of the budget; the crossing-free finish the rest.
+        let share = if large {
+            AVOID_ILS_SHARE
+        } else {
+            avoid_search_share(n)
+        };
+        clock.limit = limit.map(|l| l.mul_f64(share));
+        if large {
+            clock.iterations = params.iterations.map(|i| (i as f64 * share) as u64);
+        }
+        if let Some(e) = keep.elite.as_mut() {
+            (e.deadline, e.stop) = (clock.deadline(), params.stop.clone());
+        }
     }
     if large {
         ils::run(&data, &seeds, &mut clock, &mut keep, params.seed);
@@ -194,7 +210,14 @@ pub fn run(
     clock.limit = limit;
     clock.iterations = params.iterations;
     let chosen = if avoid {
-        let mut chosen = uncross::finish(inst, &data, &mut keep, &mut clock, makespan, params.seed);
+        if large {
+            // The repair of the best plans gets time up to `AVOID_REPAIR_UNTIL`, the crossing-free
+            // ruin and recreate the rest.
+            clock.limit = limit.map(|l| l.mul_f64(AVOID_REPAIR_UNTIL));
+        }
+        let finish_iterations = if large { None } else { params.iterations };
+        let mut chosen = uncross::finish(&data, &mut keep, &mut clock, finish_iterations);
+        clock.limit = limit;
         if large && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), keep.crossfree.clone())
         {
             // Ruin and recreate among crossing-free plans, from the cheapest one found.
@@ -350,6 +373,8 @@ pub(crate) struct Keeper<'a> {
     pub any: Option<Indiv>,
     /// Cheapest feasible solution without crossings (with `Crossings::Avoid`).
     pub crossfree: Option<Indiv>,
+    /// The crossing-free elite that repairs what the search offers (with `Crossings::Avoid`).
+    pub elite: Option<uncross::Elite<'a>>,
     avoid: bool,
     makespan: bool,
 }
@@ -362,6 +387,7 @@ impl<'a> Keeper<'a> {
             best: None,
             any: None,
             crossfree: None,
+            elite: None,
             avoid,
             makespan,
         }
@@ -395,6 +421,14 @@ impl hgs::Sink for Keeper<'_> {
             && self.crossings(&indiv.routes) == 0
         {
             self.crossfree = Some(indiv.clone());
+        }
+        if let Some(cf) = self.elite.as_mut().and_then(|e| e.offer(indiv))
+            && self
+                .crossfree
+                .as_ref()
+                .is_none_or(|c| cf.cost.objective < c.cost.objective)
+        {
+            self.crossfree = Some(cf);
         }
         if self
             .best

@@ -1,0 +1,330 @@
+//! Crossing-free plans as first-class members of the search under `Crossings::Avoid`.
+//!
+//! `Elite` keeps the cheapest distinct crossing-free solutions found. During the genetic search
+//! feasible local optima that could join the elite are repaired (within a share of the time):
+//! a local search under the crossing `Guard` that is also paid for each crossing it removes
+//! (`Ls::set_crossing_value`), `untangle` (keeping the limits, then under strict penalties),
+//! and the plain guarded local search; a crossing-free result joins the elite. `finish` then
+//! spends the rest of the budget inside the crossing-free plans: mostly ruin and recreate of
+//! members (`ruin`) followed by the guarded local search, sometimes an offspring of two
+//! members (ordered crossover of their giant tours, Split and the penalised local search, as
+//! HGS-CVRP, Vidal 2022) that is then repaired.
+
+use super::super::Keeper;
+use super::super::clock::Clock;
+use super::super::data::{Data, Penalty};
+use super::super::hgs::ox;
+use super::super::individual::Indiv;
+use super::super::ls::Ls;
+use super::super::rng::Rng;
+use super::super::split::split;
+use super::{Geo, Guard, untangle, untangle_with};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+/// Number of crossing-free solutions kept.
+const ELITE_SIZE: usize = 10;
+
+/// Share of the final steps that ruin and recreate a member (the others cross two members).
+const PERTURB_SHARE: usize = 90;
+
+/// Largest share of the time (under a time limit) spent on repairs during the genetic search.
+const REPAIR_SHARE: f64 = 0.3;
+
+/// What removing a crossing is worth to the first local search of a repair, in average edge
+/// costs of the solution.
+const CROSSING_VALUE: f64 = 3.0;
+
+/// Steps of the final crossing-free search per offspring of the genetic search, under an
+/// iteration limit (a time limit gives it the rest of the time instead).
+const FINISH_SHARE: f64 = 1.0;
+
+/// The crossing-free elite and the tools to grow it.
+pub(crate) struct Elite<'a> {
+    data: &'a Data,
+    geo: Geo,
+    ls: Ls<'a>,
+    /// The guard, kept here while the local search runs without it.
+    guard: Option<Guard>,
+    rng: Rng,
+    strict: Penalty,
+    makespan: bool,
+    /// Members, cheapest first.
+    pub members: Vec<Indiv>,
+    /// Time after which repairs stop (with the stop flag).
+    pub deadline: Option<Instant>,
+    pub stop: Option<Arc<AtomicBool>>,
+    /// When the elite was made, and the time its repairs took.
+    born: Instant,
+    spent: Duration,
+    /// Repairs tried and repairs that gave a crossing-free solution.
+    pub tried: u64,
+    pub gained: u64,
+}
+
+impl<'a> Elite<'a> {
+    pub(crate) fn new(data: &'a Data, geo: Geo, makespan: bool, seed: u64) -> Self {
+        let mut ls = Ls::new(data, makespan);
+        ls.guard = Some(Guard::new(geo.clone()));
+        Elite {
+            data,
+            geo,
+            ls,
+            guard: None,
+            rng: Rng::new(seed ^ 0x5eed),
+            strict: data.initial_penalty().times(1e4),
+            makespan,
+            members: Vec::new(),
+            deadline: None,
+            stop: None,
+            born: Instant::now(),
+            spent: Duration::ZERO,
+            tried: 0,
+            gained: 0,
+        }
+    }
+
+    fn out_of_time(&self) -> bool {
+        self.stop
+            .as_ref()
+            .is_some_and(|s| s.load(Ordering::Relaxed))
+            || self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
+    /// Whether a solution of cost `objective` could join the elite.
+    fn admits(&self, objective: f64) -> bool {
+        self.members.len() < ELITE_SIZE
+            || self
+                .members
+                .last()
+                .is_some_and(|w| objective < w.cost.objective)
+    }
+
+    /// Adds a crossing-free feasible solution unless a member has the same cost.
+    fn insert(&mut self, indiv: Indiv) {
+        let c = indiv.cost.objective;
+        if !self.admits(c) || self.members.iter().any(|m| m.cost.objective == c) {
+            return;
+        }
+        let at = self.members.partition_point(|m| m.cost.objective < c);
+        self.members.insert(at, indiv);
+        self.members.truncate(ELITE_SIZE);
+    }
+
+    /// The cheapest member.
+    pub(crate) fn best(&self) -> Option<&Indiv> {
+        self.members.first()
+    }
+
+    /// Crossings between the routes.
+    fn crossings(&self, routes: &[Vec<u32>]) -> usize {
+        let mut n = 0;
+        for a in 0..routes.len() {
+            for b in a + 1..routes.len() {
+                n += self.geo.pair(&routes[a], &routes[b]);
+            }
+        }
+        n
+    }
+
+    /// Offers a solution of the search: a feasible one that could join the elite is untangled
+    /// and improved under the guard. Returns the cheapest member when it changed.
+    pub(crate) fn offer(&mut self, indiv: &Indiv) -> Option<Indiv> {
+        if !indiv.cost.feasible || !self.admits(indiv.cost.objective) {
+            return None;
+        }
+        let before = self.best().map(|b| b.cost.objective);
+        if self.crossings(&indiv.routes) == 0 {
+            self.insert(indiv.clone());
+        } else if !self.out_of_time()
+            && (self.deadline.is_none()
+                || self.spent.as_secs_f64() <= REPAIR_SHARE * self.born.elapsed().as_secs_f64())
+        {
+            let t = Instant::now();
+            let mut routes = indiv.routes.clone();
+            self.repair(&mut routes);
+            self.spent += t.elapsed();
+        }
+        let after = self.best()?;
+        (before != Some(after.cost.objective)).then(|| after.clone())
+    }
+
+    /// The stop test of the local search and the untangling: the deadline or the stop flag.
+    fn stopper(&self) -> impl FnMut() -> bool + use<> {
+        let (deadline, flag) = (self.deadline, self.stop.clone());
+        move || {
+            flag.as_ref().is_some_and(|s| s.load(Ordering::Relaxed))
+                || deadline.is_some_and(|d| Instant::now() >= d)
+        }
+    }
+
+    /// Untangles feasible `routes` and improves them under the guard; true when the result
+    /// joined the elite.
+    fn repair(&mut self, routes: &mut [Vec<u32>]) -> bool {
+        self.tried += 1;
+        let mut stop = self.stopper();
+        // The guarded local search, paid for the crossings it removes.
+        let cost = Indiv::new(self.data, &self.strict, routes.to_vec(), self.makespan).cost;
+        let edge = cost.objective / (self.data.sites() + cost.routes).max(1) as f64;
+        self.ls.load(routes);
+        self.ls.set_crossing_value(CROSSING_VALUE * edge);
+        self.ls.run(&mut self.rng, self.strict, &mut stop);
+        self.ls.set_crossing_value(0.0);
+        let paid = self.ls.export();
+        if Indiv::new(self.data, &self.strict, paid.clone(), self.makespan)
+            .cost
+            .feasible
+        {
+            routes.clone_from_slice(&paid);
+        }
+        if untangle(&self.geo, self.data, routes, &mut stop) > 0
+            && untangle_with(&self.geo, self.data, routes, Some(&self.strict), &mut stop) > 0
+        {
+            return false;
+        }
+        self.ls.load(routes);
+        self.ls.run(&mut self.rng, self.strict, &mut stop);
+        let mut out = Indiv::new(self.data, &self.strict, self.ls.export(), self.makespan);
+        if !out.cost.feasible {
+            out = Indiv::new(self.data, &self.strict, routes.to_vec(), self.makespan);
+        }
+        if !out.cost.feasible || self.crossings(&out.routes) > 0 || !self.admits(out.cost.objective)
+        {
+            return false;
+        }
+        self.gained += 1;
+        self.insert(out);
+        true
+    }
+
+    /// The guarded local search from crossing-free `routes`; the result joins the elite.
+    fn improve(&mut self, routes: &mut [Vec<u32>]) {
+        let mut stop = self.stopper();
+        self.ls.load(routes);
+        self.ls.run(&mut self.rng, self.strict, &mut stop);
+        let out = Indiv::new(self.data, &self.strict, self.ls.export(), self.makespan);
+        if out.cost.feasible && self.crossings(&out.routes) == 0 {
+            self.insert(out);
+        }
+    }
+
+    /// Ruin and recreate of a member (the cheaper of two drawn), then the guarded local search.
+    fn perturb(&mut self) {
+        let n = self.members.len();
+        if n == 0 {
+            return;
+        }
+        let i = self.rng.below(n).min(self.rng.below(n));
+        let mut routes = self.members[i].routes.clone();
+        let count = 5 + self.rng.below(11).min(self.data.sites() / 4);
+        if !super::ruin::ruin_recreate(&self.geo, self.data, &mut routes, &mut self.rng, count) {
+            return;
+        }
+        let mut stop = self.stopper();
+        self.ls.load(&routes);
+        self.ls.run(&mut self.rng, self.strict, &mut stop);
+        let mut out = Indiv::new(self.data, &self.strict, self.ls.export(), self.makespan);
+        if !out.cost.feasible {
+            out = Indiv::new(self.data, &self.strict, routes, self.makespan);
+        }
+        if out.cost.feasible && self.crossings(&out.routes) == 0 {
+            self.insert(out);
+        }
+    }
+
+    /// One offspring of two members: crossover, Split, the penalised local search (and a
+    /// stricter one when the result breaks a limit), then the repair.
+    fn offspring(&mut self, pen: Penalty) {
+        let n = self.members.len();
+        if n == 0 {
+            return;
+        }
+        let pick = |rng: &mut Rng| {
+            let (a, b) = (rng.below(n), rng.below(n));
+            a.min(b)
+        };
+        let (a, b) = (pick(&mut self.rng), pick(&mut self.rng));
+        let child = ox(&self.members[a].tour, &self.members[b].tour, &mut self.rng);
+        let routes = split(self.data, &pen, &child, self.data.slots.len());
+        self.guard = self.ls.guard.take();
+        let mut stop = self.stopper();
+        self.ls.load(&routes);
+        self.ls.run(&mut self.rng, pen, &mut stop);
+        let mut routes = self.ls.export();
+        let mut cost = Indiv::new(self.data, &pen, routes.clone(), self.makespan).cost;
+        if !cost.feasible {
+            self.ls.run(&mut self.rng, pen.times(10.0), &mut stop);
+            routes = self.ls.export();
+            cost = Indiv::new(self.data, &pen, routes.clone(), self.makespan).cost;
+        }
+        self.ls.guard = self.guard.take();
+        if cost.feasible && self.admits(cost.objective) {
+            if self.crossings(&routes) == 0 {
+                let indiv = Indiv::new(self.data, &self.strict, routes, self.makespan);
+                self.insert(indiv);
+            } else {
+                self.repair(&mut routes);
+            }
+        }
+    }
+}
+
+/// The solution to return under `Crossings::Avoid`: the cheapest crossing-free one after the
+/// repair of the best plans found and the search inside the crossing-free plans for the rest
+/// of the budget.
+pub(crate) fn finish(
+    data: &Data,
+    keep: &mut Keeper,
+    clock: &mut Clock,
+    iterations: Option<u64>,
+) -> Option<Indiv> {
+    let Some(mut elite) = keep.elite.take() else {
+        return keep.best.clone();
+    };
+    if keep
+        .best
+        .as_ref()
+        .is_some_and(|b| elite.crossings(&b.routes) == 0)
+    {
+        return keep.best.clone();
+    }
+    elite.deadline = clock.deadline();
+    // The cheapest crossing-free plan under the guarded local search first (on large instances
+    // often all there is time for), then the repair of the cheapest plans found.
+    if let Some(b) = elite.best() {
+        let mut routes = b.routes.clone();
+        elite.improve(&mut routes);
+    }
+    for indiv in keep.best.iter().chain(keep.crossfree.iter()) {
+        if indiv.cost.feasible {
+            let mut routes = indiv.routes.clone();
+            elite.repair(&mut routes);
+        }
+    }
+    let budget = iterations.map(|n| (n as f64 * FINISH_SHARE).ceil() as u64);
+    let pen = data.initial_penalty();
+    let mut done = 0u64;
+    loop {
+        let spent = budget.is_some_and(|b| done >= b);
+        if elite.out_of_time() || spent || (budget.is_none() && clock.limit.is_none()) {
+            break;
+        }
+        if elite.rng.below(100) < PERTURB_SHARE {
+            elite.perturb();
+        } else {
+            elite.offspring(pen);
+        }
+        done += 1;
+        clock.report(false);
+    }
+    if let Some(b) = elite.best()
+        && keep
+            .crossfree
+            .as_ref()
+            .is_none_or(|c| b.cost.objective < c.cost.objective)
+    {
+        keep.crossfree = Some(b.clone());
+    }
+    keep.crossfree.clone().or_else(|| keep.best.clone())
+}
