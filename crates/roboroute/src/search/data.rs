@@ -94,6 +94,19 @@ impl Penalty {
     }
 }
 
+/// One adaptive step of a penalty weight (HGS-CVRP): times 1.2 (at most 1e6) when the fraction
+/// `kept` of recent solutions keeping the limit is below `target - 0.05`, times 0.85 (at least
+/// 0.1) when it is above `target + 0.05`, else unchanged.
+pub(crate) fn adapt(weight: f64, kept: f64, target: f64) -> f64 {
+    if kept < target - 0.05 {
+        (weight * 1.2).min(1e6)
+    } else if kept > target + 0.05 {
+        (weight * 0.85).max(0.1)
+    } else {
+        weight
+    }
+}
+
 /// Excess of a route over each limit of its slot.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Excess {

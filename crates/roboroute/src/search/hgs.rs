@@ -5,7 +5,7 @@
 //! feasible offspring, and a restart after 20000 offspring without improvement.
 
 use super::clock::Clock;
-use super::data::{Data, Penalty};
+use super::data::{Data, Penalty, adapt};
 use super::individual::Indiv;
 use super::ls::Ls;
 use super::population::{Population, Sizes};
@@ -183,11 +183,7 @@ impl Run<'_, '_, '_> {
         let slots = [&mut pen.energy, &mut pen.dist, &mut pen.sites];
         for (k, p) in slots.into_iter().enumerate() {
             let frac = self.hist.iter().filter(|h| h[k]).count() as f64 / n;
-            if frac < TARGET_FEASIBLE - 0.05 {
-                *p = (*p * 1.2).min(1e6);
-            } else if frac > TARGET_FEASIBLE + 0.05 {
-                *p = (*p * 0.85).max(0.1);
-            }
+            *p = adapt(*p, frac, TARGET_FEASIBLE);
         }
         self.hist.clear();
         if pen != self.pen {

@@ -9,7 +9,7 @@
 //! steps a second where the genetic search gets tens of offspring on a thousand sites.
 
 use super::clock::Clock;
-use super::data::{Data, Penalty};
+use super::data::{Data, Penalty, adapt};
 use super::hgs::Sink;
 use super::individual::Indiv;
 use super::ls::{EPS, Ls};
@@ -126,22 +126,16 @@ fn anneal(
         } else {
             step.reject();
         }
-        if step.ls.routes.iter().all(|r| r.penalty <= 0.0) {
+        if step.ls.feasible() {
             feasible += 1;
         }
         if steps.is_multiple_of(PENALTY_EVERY) {
             let frac = feasible as f64 / PENALTY_EVERY as f64;
-            let f = if frac < TARGET_FEASIBLE - 0.05 {
-                1.2
-            } else if frac > TARGET_FEASIBLE + 0.05 {
-                0.85
-            } else {
-                1.0
-            };
+            let step_to = |w: f64| adapt(w, frac, TARGET_FEASIBLE).clamp(0.1, 1e6);
             pen = Penalty {
-                energy: (pen.energy * f).clamp(0.1, 1e6),
-                dist: (pen.dist * f).clamp(0.1, 1e6),
-                sites: (pen.sites * f).clamp(0.1, 1e6),
+                energy: step_to(pen.energy),
+                dist: step_to(pen.dist),
+                sites: step_to(pen.sites),
             };
             step.ls.set_penalty(pen);
             step.cur_total = step.ls.total();
@@ -153,7 +147,7 @@ fn anneal(
 
 /// Offers the local search's current routes when they are feasible and the sink wants them.
 fn offer(data: &Data, ls: &Ls, sink: &mut dyn Sink, clock: &mut Clock) {
-    if !ls.routes.iter().all(|r| r.penalty <= 0.0) {
+    if !ls.feasible() {
         // An infeasible start is still worth keeping as a fallback.
         if sink.best_cost().is_none() {
             sink.offer(&Indiv::new(data, &ls.pen, ls.export(), false));

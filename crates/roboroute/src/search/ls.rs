@@ -436,6 +436,11 @@ impl<'a> Ls<'a> {
         delta > self.routes[a].credit + self.routes[b].credit - EPS
     }
 
+    /// Whether every route keeps every limit of its slot.
+    pub(crate) fn feasible(&self) -> bool {
+        self.routes.iter().all(|r| r.penalty <= 0.0)
+    }
+
     /// Total penalised cost of the current routes (with the makespan term).
     pub(crate) fn total(&self) -> f64 {
         let sum: f64 = self.routes.iter().map(|r| r.pcost).sum();

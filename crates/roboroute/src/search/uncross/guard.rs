@@ -70,14 +70,19 @@ impl Geo {
         b
     }
 
-    /// Crossings of segments `lo..hi` of route `r` with segments `olo..ohi` of route `other`.
-    fn range_cross(
+    /// Crossings of segments `lo..hi` of route `r` with segments `olo..ohi` of route `other`
+    /// (`Geo::pair` for whole routes).
+    pub(super) fn range_cross(
         &self,
         r: &[u32],
         (lo, hi): (usize, usize),
         other: &[u32],
         (olo, ohi): (usize, usize),
     ) -> usize {
+        if olo >= ohi {
+            return 0;
+        }
+        let ob = self.window_bbox(other, olo, ohi);
         let depot = self.pos[0];
         let mut n = 0;
         for i in lo..hi {
@@ -86,6 +91,9 @@ impl Geo {
                 continue;
             }
             let sb = [p.x.min(q.x), p.y.min(q.y), p.x.max(q.x), p.y.max(q.y)];
+            if !overlap(&sb, &ob) {
+                continue;
+            }
             for j in olo..ohi {
                 let (u, v) = self.seg(other, j);
                 if u == v

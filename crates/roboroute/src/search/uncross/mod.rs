@@ -11,7 +11,7 @@
 //!   the search inside the crossing-free plans that returns the cheapest one found (the sweep
 //!   seed is one).
 
-use crate::geometry::{count_crossings, segments_cross};
+use crate::geometry::count_crossings;
 use crate::model::{Instance, Point};
 
 mod elite;
@@ -92,32 +92,7 @@ impl Geo {
         if a.is_empty() || b.is_empty() || !overlap(&self.bbox(a), &self.bbox(b)) {
             return 0;
         }
-        let bb = self.bbox(b);
-        let depot = self.pos[0];
-        let mut n = 0;
-        for i in 0..=a.len() {
-            let (p, q) = self.seg(a, i);
-            if p == q {
-                continue;
-            }
-            let sb = [p.x.min(q.x), p.y.min(q.y), p.x.max(q.x), p.y.max(q.y)];
-            if !overlap(&sb, &bb) {
-                continue;
-            }
-            for j in 0..=b.len() {
-                let (r, s) = self.seg(b, j);
-                if r == s
-                    || r.x.max(s.x) < sb[0]
-                    || r.x.min(s.x) > sb[2]
-                    || r.y.max(s.y) < sb[1]
-                    || r.y.min(s.y) > sb[3]
-                {
-                    continue;
-                }
-                n += segments_cross(p, q, r, s, depot) as usize;
-            }
-        }
-        n
+        self.range_cross(a, (0, a.len() + 1), b, (0, b.len() + 1))
     }
 
     /// Crossings of routes `na` and `nb` (replacing routes `a` and `b` of `routes`) with each
