@@ -133,6 +133,9 @@ pub(crate) struct Ls<'a> {
     pub applied: u64,
     /// Evaluated (u, v) pairs.
     pub evaluated: u64,
+    /// Least gain that counts as an improvement: `EPS`, or more when the route costs are so
+    /// large that rounding in a delta's sum exceeds it (see `refresh_eps`).
+    pub(crate) eps: f64,
 }
 
 impl<'a> Ls<'a> {
@@ -182,6 +185,7 @@ impl<'a> Ls<'a> {
             stamp_id: 0,
             applied: 0,
             evaluated: 0,
+            eps: EPS,
         }
     }
 
@@ -227,6 +231,16 @@ impl<'a> Ls<'a> {
             nd.tested = 0;
         }
         self.update_top();
+        self.refresh_eps();
+    }
+
+    /// Sets `eps` from the current costs. A delta sums a handful of route costs; with strict
+    /// penalties and the makespan term these reach 1e14, where one rounding step (1e-2) exceeds
+    /// `EPS`, and two moves that undo each other could both seem to gain (a cycle). 1e-12 of the
+    /// total is some hundred rounding steps of the largest term and still far below one unit of
+    /// an integral distance while the total stays under 1e12.
+    fn refresh_eps(&mut self) {
+        self.eps = EPS.max(1e-12 * self.total().abs());
     }
 
     /// Routes as site lists, one per slot.
@@ -426,14 +440,14 @@ impl<'a> Ls<'a> {
         } else {
             self.routes[a].penalty + self.routes[b].penalty
         };
-        w - pens - self.routes[a].credit - self.routes[b].credit > -EPS
+        w - pens - self.routes[a].credit - self.routes[b].credit > -self.eps
     }
 
     /// Whether a move of cost change `delta` on routes `a` and `b` surely does not improve
     /// (under the guard a move may also earn what the crossings it removes are worth).
     #[inline(always)]
     pub(crate) fn worse(&self, delta: f64, a: usize, b: usize) -> bool {
-        delta > self.routes[a].credit + self.routes[b].credit - EPS
+        delta > self.routes[a].credit + self.routes[b].credit - self.eps
     }
 
     /// Whether every route keeps every limit of its slot.
@@ -517,6 +531,7 @@ impl<'a> Ls<'a> {
                 self.routes[k].pcost = pc;
                 self.routes[k].penalty = pc - (slot.weight * r.dist) as f64;
             }
+            self.refresh_eps();
         }
     }
 
@@ -550,8 +565,9 @@ impl<'a> Ls<'a> {
         let mut ticks = 0u32;
         let mut since = self.settled;
         while !done {
-            // Every applied move lowers the penalised cost, so the loops end; the bound guards
-            // against a cycle should a guard's crossing credit ever disagree with the counts.
+            // Every applied move lowers the penalised cost by more than `eps`, so the loops end;
+            // the bound guards against a cycle should a guard's crossing credit ever disagree
+            // with the counts (debug builds assert that it is never reached).
             done = loop_id > 1;
             self.improved = false;
             if !full {
@@ -619,6 +635,10 @@ impl<'a> Ls<'a> {
                     }
                 }
             }
+            debug_assert!(
+                !self.improved || loop_id < MAX_LOOPS,
+                "the local search cycles"
+            );
             if self.improved && loop_id < MAX_LOOPS {
                 done = false;
             }

@@ -6,7 +6,7 @@
 //! way, as in HGS-CVRP. The insertion positions of a site into a route are cached until the
 //! route changes (when slots times nodes stays below `CACHE_MAX`).
 
-use super::ls::{EPS, Ls};
+use super::ls::Ls;
 
 /// The best move found for a pair of routes: exchange (u, v, where v goes in a, where u goes
 /// in b) or relocation (v or u = 0).
@@ -113,7 +113,7 @@ impl Ls<'_> {
         self.preprocess(b, a);
         let (ra, rb) = (self.routes[a], self.routes[b]);
         let mut best = Best {
-            delta: -EPS,
+            delta: -self.eps,
             u: 0,
             v: 0,
             pos_v: 0,

@@ -103,38 +103,108 @@ proptest! {
     #[test]
     fn plans_keep_every_limit(
         pts in proptest::collection::vec((0.0..100.0f64, 0.0..100.0f64, 1.0..10.0f64), 1..25),
-        (cap, alpha, reserve, max_sites, max_distance) in limits(),
+        limits in limits(),
         fixed in proptest::option::of(1..6usize),
         hetero in any::<bool>(),
         avoid in any::<bool>(),
         makespan in any::<bool>(),
         seed in 0..1000u64,
     ) {
-        let m = fixed.unwrap_or(1);
-        let robots: Vec<Robot> = (0..m).map(|k| {
+        let ob = if makespan { Objective::Makespan } else { Objective::Energy };
+        plan_keeps_every_limit(&pts, limits, fixed, hetero, avoid, ob, seed);
+    }
+}
+
+/// Plans a random mission (sites `pts`, robots from `limits`) and checks the plan.
+fn plan_keeps_every_limit(
+    pts: &[(f64, f64, f64)],
+    (cap, alpha, reserve, max_sites, max_distance): (f64, f64, f64, Option<usize>, Option<f64>),
+    fixed: Option<usize>,
+    hetero: bool,
+    avoid: bool,
+    ob: Objective,
+    seed: u64,
+) {
+    let m = fixed.unwrap_or(1);
+    let robots: Vec<Robot> = (0..m)
+        .map(|k| {
             let f = if hetero { 1.0 + k as f64 * 0.5 } else { 1.0 };
-            let mut r = Robot::new(Id::Num(k as u64 + 1), cap * f + 2.0 * 150.0 * alpha, alpha * f);
+            let mut r = Robot::new(
+                Id::Num(k as u64 + 1),
+                cap * f + 2.0 * 150.0 * alpha,
+                alpha * f,
+            );
             r.reserve = reserve;
             r.max_sites = max_sites;
             r.max_distance = max_distance;
             r
-        }).collect();
-        let inst = instance(&pts, robots, fixed.is_none(), Convention::Exact);
-        // Screen like `solve` does: only sites some robot can serve alone.
-        let sub = {
-            let drop: Vec<(usize, crate::model::Reason)> = (1..inst.nodes.len())
-                .filter(|&i| !inst.fleet.listed().iter().any(|r| r.fits(1, inst.task(i), 2.0 * inst.d(0, i))))
-                .map(|i| (i, crate::model::Reason::FleetFull)).collect();
-            inst.without(&drop)
-        };
-        let cr = if avoid { Crossings::Avoid } else { Crossings::Allow };
-        let ob = if makespan { Objective::Makespan } else { Objective::Energy };
-        let plan = run(&sub, &params(seed, 30, cr, ob), None, &mut |_| {});
-        assert_valid(&sub, &plan);
-        if fixed.is_none() {
-            prop_assert!(plan.unassigned.is_empty(), "an unlimited fleet serves every site");
-        }
+        })
+        .collect();
+    let inst = instance(pts, robots, fixed.is_none(), Convention::Exact);
+    // Screen like `solve` does: only sites some robot can serve alone.
+    let sub = {
+        let drop: Vec<(usize, crate::model::Reason)> = (1..inst.nodes.len())
+            .filter(|&i| {
+                !inst
+                    .fleet
+                    .listed()
+                    .iter()
+                    .any(|r| r.fits(1, inst.task(i), 2.0 * inst.d(0, i)))
+            })
+            .map(|i| (i, crate::model::Reason::FleetFull))
+            .collect();
+        inst.without(&drop)
+    };
+    let cr = if avoid {
+        Crossings::Avoid
+    } else {
+        Crossings::Allow
+    };
+    let plan = run(&sub, &params(seed, 30, cr, ob), None, &mut |_| {});
+    assert_valid(&sub, &plan);
+    if fixed.is_none() {
+        assert!(
+            plan.unassigned.is_empty(),
+            "an unlimited fleet serves every site"
+        );
     }
+}
+
+/// A case the property test found: under the makespan objective with strict penalties, route
+/// costs reach 1e14 and two 2-opt* moves undoing each other both seemed to gain 2^-16 (rounding),
+/// so the local search cycled until its pass bound. The debug build asserts it never hits it.
+#[test]
+fn makespan_with_huge_penalties_does_not_cycle() {
+    let pts = [
+        (55.95174877744007, 11.722074687453857, 1.6372429166510314),
+        (36.08720260036042, 94.16119564482597, 7.718774092936491),
+        (64.2382043140089, 39.14738633789034, 6.2751894341717405),
+        (72.3346683800151, 79.61296985402147, 2.4616651840219235),
+        (54.9816239316512, 90.30656943033146, 5.9360493903507665),
+        (30.914566715213095, 98.58735580985989, 4.813402882060065),
+        (0.0, 0.0, 1.0),
+        (43.10514627930831, 0.0, 1.0),
+        (2.617030776285277, 50.387398388449405, 8.631204695390581),
+        (70.61694252833682, 79.3331727106426, 9.465061527565583),
+        (94.04253543541748, 0.0, 1.0),
+        (92.47084996228924, 73.47026065669144, 6.518992883786511),
+        (2.2359784923861743, 71.67391052652528, 2.381965777886251),
+        (75.7181985203362, 91.38068122680208, 2.969411914529582),
+        (58.331102274210444, 58.288580349887916, 6.692986754945278),
+        (0.0, 3.653664034954974, 7.5234672205110265),
+        (9.624712071689192, 54.299602056762346, 1.748747717973856),
+        (0.0, 0.0, 3.4993451297569798),
+        (8.633544373545748, 43.261131315209326, 4.114114605475794),
+        (81.66631151826495, 66.87071271756064, 7.532422993102742),
+    ];
+    let limits = (
+        36.725836059926614,
+        0.03172388645043273,
+        1.0502085693535856,
+        None,
+        None,
+    );
+    plan_keeps_every_limit(&pts, limits, Some(3), true, false, Objective::Makespan, 0);
 }
 
 #[test]

@@ -287,7 +287,7 @@ impl Ls<'_> {
             debug_assert_eq!(old_routes, g.seqs, "guard's copy of the routes");
         }
         let value = self.crossing_value;
-        let allowed = delta <= 0 && cost + value * delta as f64 <= -super::super::ls::EPS;
+        let allowed = delta <= 0 && cost + value * delta as f64 <= -self.eps;
         if allowed && value > 0.0 {
             let changed = changes.iter().any(|c| c.is_some());
             for k in 0..m {
