@@ -23,6 +23,11 @@ pub(crate) struct Guard {
     /// `Ls::crossing_value` is positive).
     xc: Vec<i64>,
     dk: Vec<i64>,
+    /// Whether each route crosses no other route (`None`: not known since the last change the
+    /// guard did not allow itself).
+    clean: Vec<Option<bool>>,
+    /// The routes of the move last allowed and the stamp they get when it is applied.
+    expect: (usize, usize, u64),
 }
 
 impl Guard {
@@ -34,6 +39,8 @@ impl Guard {
             stamps: Vec::new(),
             xc: Vec::new(),
             dk: Vec::new(),
+            clean: Vec::new(),
+            expect: (0, 0, u64::MAX),
         }
     }
 }
@@ -75,7 +82,7 @@ impl Geo {
     pub(super) fn range_cross(
         &self,
         r: &[u32],
-        (lo, hi): (usize, usize),
+        w: (usize, usize),
         other: &[u32],
         (olo, ohi): (usize, usize),
     ) -> usize {
@@ -83,6 +90,20 @@ impl Geo {
             return 0;
         }
         let ob = self.window_bbox(other, olo, ohi);
+        self.range_count(r, w, other, (olo, ohi), &ob, usize::MAX)
+    }
+
+    /// `range_cross` with the bounding box `ob` of the other range, counting up to `limit`.
+    fn range_count(
+        &self,
+        r: &[u32],
+        (lo, hi): (usize, usize),
+        other: &[u32],
+        (olo, ohi): (usize, usize),
+        ob: &Bbox,
+        limit: usize,
+    ) -> usize {
+        let ob = *ob;
         let depot = self.pos[0];
         let mut n = 0;
         for i in lo..hi {
@@ -105,6 +126,9 @@ impl Geo {
                     continue;
                 }
                 n += segments_cross(p, q, u, v, depot) as usize;
+                if n >= limit {
+                    return n;
+                }
             }
         }
         n
@@ -172,13 +196,24 @@ impl Geo {
         let mut d = 0;
         for &(old, new, ro, rn, bo, bn) in changes.iter().flatten() {
             if overlap(&bn, bx) {
-                d += self.range_cross(new, rn, other, all) as i64;
+                d += self.range_count(new, rn, other, all, bx, usize::MAX) as i64;
             }
             if overlap(&bo, bx) {
-                d -= self.range_cross(old, ro, other, all) as i64;
+                d -= self.range_count(old, ro, other, all, bx, usize::MAX) as i64;
             }
         }
         d
+    }
+}
+
+impl Geo {
+    /// Whether the new windows of a prepared move cross route `other` (bounding box `bx`).
+    fn new_windows_cross(&self, changes: &[Option<Windowed>; 2], other: &[u32], bx: &Bbox) -> bool {
+        let all = (0, other.len() + 1);
+        !other.is_empty()
+            && changes.iter().flatten().any(|&(_, new, _, rn, _, bn)| {
+                overlap(&bn, bx) && self.range_count(new, rn, other, all, bx, 1) > 0
+            })
     }
 }
 
@@ -205,14 +240,30 @@ impl Guard {
             self.stamps = vec![u64::MAX; m];
             self.xc = vec![0; m];
             self.dk = vec![0; m];
+            self.clean = vec![None; m];
         }
+        let (ea, eb, stamp) = self.expect;
+        let mut unexpected = false;
         for k in 0..m {
             if self.stamps[k] != ls.routes[k].modified {
                 ls.collect(k, &mut self.seqs[k]);
                 self.boxes[k] = self.geo.bbox(&self.seqs[k]);
                 self.stamps[k] = ls.routes[k].modified;
+                unexpected |= !((k == ea || k == eb) && self.stamps[k] == stamp);
             }
         }
+        if unexpected {
+            self.clean.fill(None);
+        }
+        self.expect.2 = u64::MAX;
+    }
+
+    /// Whether route `k` crosses no other route (computed when not known).
+    fn is_clean(&mut self, k: usize) -> bool {
+        if self.clean[k].is_none() {
+            self.clean[k] = Some(self.with_others(&self.seqs[k], k, k) == 0);
+        }
+        self.clean[k] == Some(true)
     }
 
     /// Crossings of `r` (in place of routes `a` and `b`) with the routes other than `a`, `b`.
@@ -252,12 +303,26 @@ impl Ls<'_> {
         };
         let m = self.routes.len();
         g.refresh(self);
+        let value = self.crossing_value;
+        // Fast path, without credit and with routes `a` and `b` crossing nothing: the move
+        // removes no crossing, so it is allowed exactly when its new windows cross nothing,
+        // and the first crossing found settles it.
+        let fast = value == 0.0 && g.is_clean(a) && (b == a || g.is_clean(b));
         let empty: [u32; 0] = [];
         let (oa, ob): (&[u32], &[u32]) = (&g.seqs[a], if b != a { &g.seqs[b] } else { &empty });
         let nb: &[u32] = if b != a { &self.bb } else { &empty };
         let na: &[u32] = &self.ba;
-        let (mut delta, changes) = g.geo.prepare((oa, na), (ob, nb));
-        if changes.iter().any(|c| c.is_some()) {
+        let (pair, changes) = g.geo.prepare((oa, na), (ob, nb));
+        let changed = changes.iter().any(|c| c.is_some());
+        let mut delta = pair;
+        if fast {
+            if pair == 0 && changed {
+                let crossed = (0..m).any(|k| {
+                    k != a && k != b && g.geo.new_windows_cross(&changes, &g.seqs[k], &g.boxes[k])
+                });
+                delta = crossed as i64;
+            }
+        } else if changed {
             for k in 0..m {
                 if k != a && k != b {
                     g.dk[k] = g.geo.against_boxed(&changes, &g.seqs[k], &g.boxes[k]);
@@ -283,13 +348,22 @@ impl Ls<'_> {
                 n
             };
             let full = total(&new_routes) - total(&old_routes);
-            debug_assert_eq!(delta, full, "guard's window count");
+            if fast {
+                debug_assert_eq!(delta > 0, full > 0, "guard's fast path");
+            } else {
+                debug_assert_eq!(delta, full, "guard's window count");
+            }
             debug_assert_eq!(old_routes, g.seqs, "guard's copy of the routes");
         }
-        let value = self.crossing_value;
         let allowed = delta <= 0 && cost + value * delta as f64 <= -self.eps;
+        if allowed {
+            // Applying the move gives routes `a` and `b` this stamp (see `Ls::commit`).
+            g.expect = (a, b, self.moves + 1);
+            if !fast {
+                g.clean.fill(None);
+            }
+        }
         if allowed && value > 0.0 {
-            let changed = changes.iter().any(|c| c.is_some());
             for k in 0..m {
                 if k != a && k != b && changed {
                     g.xc[k] += g.dk[k];
