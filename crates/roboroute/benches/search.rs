@@ -1,6 +1,7 @@
 //! Speed of the improvement search: one local search from a random giant tour to a local
 //! optimum on X-n101-k25 and X-n1001-k43 (granular neighbourhoods, SWAP*), and the rate of
-//! evaluated moves, printed once per instance. Run with `cargo bench -p roboroute --bench search`.
+//! evaluated moves, printed once per instance; one local search under the crossing guard from a
+//! crossing-free start on X-n401-k29 and X-n1001-k43. Run with `cargo bench -p roboroute --bench search`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use roboroute::formats::{self, Overrides};
@@ -56,5 +57,30 @@ fn local_search(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, local_search);
+/// The local search under the crossing guard from a crossing-free start (`--crossings avoid`).
+fn guarded_local_search(c: &mut Criterion) {
+    let Some(lib) = cvrplib() else {
+        return;
+    };
+    let mut group = c.benchmark_group("guarded_local_search");
+    group.sample_size(10);
+    for name in ["X-n401-k29", "X-n1001-k43"] {
+        let inst = formats::load(
+            &lib.join("X/Instances").join(format!("{name}.vrp")),
+            &Overrides::default(),
+        )
+        .expect("instance");
+        let bench = LocalSearchBench::new(&inst);
+        let mut seed = 0;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                seed += 1;
+                bench.run_guarded(seed)
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, local_search, guarded_local_search);
 criterion_main!(benches);

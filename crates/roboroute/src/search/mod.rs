@@ -91,12 +91,16 @@ fn avoid_search_share(sites: usize) -> f64 {
 }
 
 /// Share of the budget that the iterated local search gets under `Crossings::Avoid` before it
-/// goes on among crossing-free plans only.
-const AVOID_ILS_SHARE: f64 = 0.3;
+/// goes on among crossing-free plans only. Small: on large instances the best plans found with
+/// crossings are too tangled to repair (hundreds of crossings on X-n1001-k43), and the
+/// crossing-free ruin and recreate gains more from the time. Measured at 30 s on X-n153-k22,
+/// X-n303-k21, X-n401-k29 and X-n701-k44 (`bench --crossings avoid`): mean gap 6.97% with
+/// shares (0.3, 0.45), 5.77% with (0.1, 0.15), 5.45% with (0.02, 0.03).
+const AVOID_ILS_SHARE: f64 = 0.05;
 
 /// Under `Crossings::Avoid` on large instances, the fraction of the budget by which the repair
 /// of the best plans ends.
-const AVOID_REPAIR_UNTIL: f64 = 0.45;
+const AVOID_REPAIR_UNTIL: f64 = 0.08;
 
 /// Largest number of sites for which the search also starts from the savings and sweep plans.
 const SAVINGS_MAX: usize = 2000;
@@ -485,16 +489,41 @@ pub struct LocalSearchStats {
 /// instance's search data are built once by `new`, `run` is what is timed.
 pub struct LocalSearchBench {
     data: data::Data,
+    geo: Option<uncross::Geo>,
+    polar: Vec<u32>,
 }
 
 impl LocalSearchBench {
     /// Prepares `inst` (fixed-point distances, neighbours, route slots).
     pub fn new(inst: &Instance) -> Self {
         let probe = data::Data::new(inst, 1, 0);
-        let slots = slot_count(inst, &probe, &polar_tour(inst));
+        let polar = polar_tour(inst);
+        let slots = slot_count(inst, &probe, &polar);
         LocalSearchBench {
             data: data::Data::new(inst, slots, GRANULAR),
+            geo: uncross::Geo::new(inst),
+            polar,
         }
+    }
+
+    /// The local search under the crossing guard (`Crossings::Avoid`) from the untangled
+    /// polar split, a crossing-free plan, to a local optimum; `None` without positions.
+    pub fn run_guarded(&self, seed: u64) -> Option<LocalSearchStats> {
+        let (d, geo) = (&self.data, self.geo.as_ref()?);
+        let mut rng = rng::Rng::new(seed);
+        let pen = d.initial_penalty();
+        let mut routes = split::split(d, &pen.times(1e6), &self.polar, d.slots.len());
+        uncross::untangle(geo, d, &mut routes, &mut || false);
+        let mut ls = ls::Ls::new(d, false);
+        ls.guard = Some(uncross::Guard::new(geo.clone()));
+        ls.load(&routes);
+        ls.run(&mut rng, pen, &mut || false);
+        let distance = ls.routes.iter().map(|r| r.dist).sum();
+        Some(LocalSearchStats {
+            evaluated: ls.evaluated,
+            applied: ls.applied,
+            distance,
+        })
     }
 
     /// Splits a random giant tour (from `seed`) and runs the local search to a local optimum.

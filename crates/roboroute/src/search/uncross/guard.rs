@@ -7,6 +7,12 @@
 //! these windows change, so the guard counts the crossings of the old and new windows with the
 //! other routes (linear in the number of sites, not in the number of segment pairs), and those
 //! of the two touched routes with each other in full.
+//!
+//! When the touched routes cross no route (known per route, recomputed only after changes the
+//! guard did not allow itself) and no crossing credit is paid, a move cannot remove crossings, so
+//! it is allowed exactly when its new windows cross nothing: the guard stops at the first
+//! crossing found. This fast path made the crossing-free ruin and recreate about five times
+//! faster on X-n401-k29.
 
 use super::super::ls::Ls;
 use super::{Bbox, Geo, overlap};
