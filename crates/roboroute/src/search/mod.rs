@@ -102,6 +102,13 @@ const AVOID_ILS_SHARE: f64 = 0.05;
 /// of the best plans ends.
 const AVOID_REPAIR_UNTIL: f64 = 0.08;
 
+/// Under `Crossings::Avoid` below `ILS_MIN` sites (energy objective), the fraction of the budget
+/// by which the crossing-free elite's search ends; the crossing-free ruin and recreate gets the
+/// rest. Measured at 2 s (`bench --crossings avoid`, seeds 1-3): the price of crossing-free
+/// plans on the E instances below 100 sites fell from 1.06% to 0.95% on average, on A (seed 1)
+/// from 2.71% to 2.57%.
+const AVOID_FINISH_UNTIL: f64 = 0.6;
+
 /// Largest number of sites for which the search also starts from the savings and sweep plans.
 const SAVINGS_MAX: usize = 2000;
 
@@ -214,15 +221,24 @@ pub fn run(
     clock.limit = limit;
     clock.iterations = params.iterations;
     let chosen = if avoid {
-        if large {
-            // The repair of the best plans gets time up to `AVOID_REPAIR_UNTIL`, the crossing-free
-            // ruin and recreate the rest.
-            clock.limit = limit.map(|l| l.mul_f64(AVOID_REPAIR_UNTIL));
+        // The repair of the best plans and the crossing-free elite get time up to
+        // `AVOID_REPAIR_UNTIL` (large instances) or `AVOID_FINISH_UNTIL`, the crossing-free ruin
+        // and recreate the rest (energy objective; with only an iteration limit below
+        // `ILS_MIN` sites the elite's finish uses the iterations, deterministically).
+        let until = if large {
+            AVOID_REPAIR_UNTIL
+        } else {
+            AVOID_FINISH_UNTIL
+        };
+        if !makespan {
+            clock.limit = limit.map(|l| l.mul_f64(until));
         }
         let finish_iterations = if large { None } else { params.iterations };
         let mut chosen = uncross::finish(&data, &mut keep, &mut clock, finish_iterations);
         clock.limit = limit;
-        if large && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), keep.crossfree.clone())
+        if !makespan
+            && (large || limit.is_some())
+            && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), keep.crossfree.clone())
         {
             // Ruin and recreate among crossing-free plans, from the cheapest one found.
             ils::run_crossfree(
