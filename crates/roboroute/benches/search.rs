@@ -6,7 +6,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use roboroute::formats::{self, Overrides};
 use roboroute::search::LocalSearchBench;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 fn cvrplib() -> Option<PathBuf> {
@@ -21,6 +21,13 @@ fn cvrplib() -> Option<PathBuf> {
     }
 }
 
+/// The search data of X instance `name`.
+fn prepare(lib: &Path, name: &str) -> LocalSearchBench {
+    let path = lib.join("X/Instances").join(format!("{name}.vrp"));
+    let inst = formats::load(&path, &Overrides::default()).expect("instance");
+    LocalSearchBench::new(&inst)
+}
+
 fn local_search(c: &mut Criterion) {
     let Some(lib) = cvrplib() else {
         eprintln!("shared/data/cvrplib not found: nothing to measure");
@@ -29,12 +36,7 @@ fn local_search(c: &mut Criterion) {
     let mut group = c.benchmark_group("local_search");
     group.sample_size(10);
     for name in ["X-n101-k25", "X-n1001-k43"] {
-        let inst = formats::load(
-            &lib.join("X/Instances").join(format!("{name}.vrp")),
-            &Overrides::default(),
-        )
-        .expect("instance");
-        let bench = LocalSearchBench::new(&inst);
+        let bench = prepare(&lib, name);
         // Moves per second over a few runs, for the record.
         let t = Instant::now();
         let mut evaluated = 0;
@@ -65,12 +67,7 @@ fn guarded_local_search(c: &mut Criterion) {
     let mut group = c.benchmark_group("guarded_local_search");
     group.sample_size(10);
     for name in ["X-n401-k29", "X-n1001-k43"] {
-        let inst = formats::load(
-            &lib.join("X/Instances").join(format!("{name}.vrp")),
-            &Overrides::default(),
-        )
-        .expect("instance");
-        let bench = LocalSearchBench::new(&inst);
+        let bench = prepare(&lib, name);
         let mut seed = 0;
         group.bench_function(name, |b| {
             b.iter(|| {
