@@ -43,21 +43,11 @@ pub fn segments_cross(a: Point, b: Point, c: Point, d: Point, depot: Point) -> b
     if proper {
         return true;
     }
-    // Touching or collinear cases: collect the shared endpoints.
-    let mut touch: Vec<Point> = Vec::new();
-    if o1 == 0.0 && on_segment(a, b, c) {
-        touch.push(c);
-    }
-    if o2 == 0.0 && on_segment(a, b, d) {
-        touch.push(d);
-    }
-    if o3 == 0.0 && on_segment(c, d, a) {
-        touch.push(a);
-    }
-    if o4 == 0.0 && on_segment(c, d, b) {
-        touch.push(b);
-    }
-    touch.iter().any(|&p| p != depot)
+    // Touching or collinear cases: an endpoint of one segment on the other, other than the depot.
+    (o1 == 0.0 && c != depot && on_segment(a, b, c))
+        || (o2 == 0.0 && d != depot && on_segment(a, b, d))
+        || (o3 == 0.0 && a != depot && on_segment(c, d, a))
+        || (o4 == 0.0 && b != depot && on_segment(c, d, b))
 }
 
 /// Number of pairs of segments from different routes that cross; each route is a polyline of
