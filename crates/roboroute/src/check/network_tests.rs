@@ -126,29 +126,12 @@ fn shared_nodes_and_crossings_on_a_network() {
     );
 }
 
-/// A random walk on a `side x side` 8-connected grid from `start`.
+/// A random walk on a `side x side` 8-connected grid from `start`, as grid nodes.
 fn walk(g: &crate::graph::GridNetwork, side: i64, start: (i64, i64), steps: &[u8]) -> Vec<u32> {
-    let dirs = [
-        (1, 0),
-        (1, 1),
-        (0, 1),
-        (-1, 1),
-        (-1, 0),
-        (-1, -1),
-        (0, -1),
-        (1, -1),
-    ];
-    let mut at = start;
-    let mut out = vec![g.node(at.0, at.1).unwrap()];
-    for &s in steps {
-        let (dx, dy) = dirs[s as usize % 8];
-        let next = (at.0 + dx, at.1 + dy);
-        if (0..side).contains(&next.0) && (0..side).contains(&next.1) {
-            at = next;
-            out.push(g.node(at.0, at.1).unwrap());
-        }
-    }
-    out
+    crate::graph::random_walk(steps, start, side, side)
+        .into_iter()
+        .map(|(x, y)| g.node(x, y).unwrap())
+        .collect()
 }
 
 proptest::proptest! {

@@ -76,4 +76,22 @@ impl Buckets {
         let hi = self.cell(Point::new(a.x.max(b.x), a.y.max(b.y)));
         (lo, hi)
     }
+
+    /// Applies `f` to every bucket the box of arc `a-b` covers, when the arc may cross another.
+    pub(super) fn each_covering(
+        &mut self,
+        a: Point,
+        b: Point,
+        mut f: impl FnMut(&mut Vec<(u32, u32)>),
+    ) {
+        if !self.may_cross(a, b) {
+            return;
+        }
+        let ((x0, y0), (x1, y1)) = self.span(a, b);
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                f(&mut self.items[y * self.nx + x]);
+            }
+        }
+    }
 }

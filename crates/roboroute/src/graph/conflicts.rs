@@ -242,16 +242,9 @@ impl<'a> Occupancy<'a> {
         }
         for (k, w) in path.windows(2).enumerate() {
             let (a, b) = (self.net.pos(w[0]), self.net.pos(w[1]));
-            if !self.buckets.may_cross(a, b) {
-                continue;
-            }
-            let ((x0, y0), (x1, y1)) = self.buckets.span(a, b);
-            for y in y0..=y1 {
-                for x in x0..=x1 {
-                    let b = &mut self.buckets.items[y * self.buckets.nx + x];
-                    b.retain(|&(o, i)| (o as usize, i as usize) != (r, k));
-                }
-            }
+            let item = (r as u32, k as u32);
+            self.buckets
+                .each_covering(a, b, |bucket| bucket.retain(|&x| x != item));
         }
     }
 
@@ -267,15 +260,8 @@ impl<'a> Occupancy<'a> {
         }
         for (k, w) in path.windows(2).enumerate() {
             let (a, b) = (self.net.pos(w[0]), self.net.pos(w[1]));
-            if !self.buckets.may_cross(a, b) {
-                continue;
-            }
-            let ((x0, y0), (x1, y1)) = self.buckets.span(a, b);
-            for y in y0..=y1 {
-                for x in x0..=x1 {
-                    self.buckets.items[y * self.buckets.nx + x].push((r as u32, k as u32));
-                }
-            }
+            let item = (r as u32, k as u32);
+            self.buckets.each_covering(a, b, |bucket| bucket.push(item));
         }
         self.paths[r] = path;
     }
@@ -427,4 +413,4 @@ pub fn conflicts(net: &Network, depot: u32, paths: &[Vec<u32>]) -> (usize, usize
 
 #[cfg(test)]
 #[path = "conflicts_tests.rs"]
-mod tests;
+pub(crate) mod tests;

@@ -134,8 +134,9 @@ fn sides_of_a_turn() {
     assert_eq!(side(&g.network, w, o, north, e), s_in.map(|s| !s));
 }
 
-/// A random walk of `len` steps on a `w x h` 8-connected grid from `(x, y)`.
-fn walk(steps: &[u8], start: (i64, i64), w: i64, h: i64) -> Vec<(i64, i64)> {
+/// A random walk on a `w x h` 8-connected grid from `start` (one step per entry of `steps`,
+/// steps off the grid skipped).
+pub(crate) fn walk(steps: &[u8], start: (i64, i64), w: i64, h: i64) -> Vec<(i64, i64)> {
     let dirs = [
         (1, 0),
         (1, 1),

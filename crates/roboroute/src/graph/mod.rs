@@ -11,6 +11,9 @@ mod matrix;
 mod network;
 mod radix_heap;
 
+/// Random walks on grids, for tests of the planner's and the checker's conflict counts.
+#[cfg(test)]
+pub(crate) use conflicts::tests::walk as random_walk;
 pub use conflicts::{Occupancy, Saved, arcs_cross, conflicts, side};
 pub use dijkstra::{ShortestPaths, dijkstra};
 pub use grid::{Cell, Connectivity, Grid, GridNetwork, cell_id};
