@@ -63,7 +63,7 @@ pub(crate) fn run(
     }
     let Some((_, cur)) = start else { return };
     let mut step = Step::new(data, &mut ls, cur);
-    anneal(&mut step, clock, sink, &mut rng, pen, None);
+    anneal(&mut step, clock, sink, &mut rng, pen);
 }
 
 /// Runs the search from `start`, a crossing-free solution, keeping every accepted solution
@@ -87,19 +87,18 @@ pub(crate) fn run_crossfree(
     ls.set_penalty(pen);
     let mut step = Step::new(data, &mut ls, start);
     step.geo = Some(geo.clone());
-    anneal(&mut step, clock, sink, &mut rng, pen, Some(geo));
+    anneal(&mut step, clock, sink, &mut rng, pen);
 }
 
 /// Ruin and recreate steps from the step's current solution until the clock says stop, the
-/// temperature falling over what is left of the budget; with `geo`, steps that leave crossings
-/// between routes are undone.
+/// temperature falling over what is left of the budget; under the crossing guard, steps that
+/// leave crossings between routes are undone.
 fn anneal(
     step: &mut Step,
     clock: &mut Clock,
     sink: &mut dyn Sink,
     rng: &mut Rng,
     mut pen: Penalty,
-    geo: Option<&Geo>,
 ) {
     let data = step.ls.d;
     let used = step.cur.iter().filter(|r| !r.is_empty()).count();
@@ -120,7 +119,8 @@ fn anneal(
         step.ls
             .run_from(rng, pen, false, &mut || clock.out_of_time());
         let total = step.ls.total();
-        if total < bound && geo.is_none_or(|g| step.crossings(g) == 0) {
+        // Under the guard (crossing-free search), a step that leaves crossings is undone.
+        if total < bound && step.ls.guard_crossings().is_none_or(|n| n == 0) {
             step.accept(total);
             offer(data, step.ls, sink, clock);
         } else {
@@ -390,28 +390,6 @@ impl<'l, 'a> Step<'l, 'a> {
             }
         }
         false
-    }
-
-    /// Crossings between the routes the step changed and the other routes.
-    fn crossings(&mut self, geo: &Geo) -> usize {
-        let changed: Vec<usize> = (0..self.cur.len())
-            .filter(|&k| self.ls.routes[k].modified > self.mark)
-            .collect();
-        let routes: Vec<Vec<u32>> = changed.iter().map(|&k| self.ls.route_sites(k)).collect();
-        let mut n = 0;
-        for (i, &k) in changed.iter().enumerate() {
-            for j in 0..self.cur.len() {
-                if j == k {
-                    continue;
-                }
-                n += match changed.iter().position(|&c| c == j) {
-                    Some(p) if p > i => geo.pair(&routes[i], &routes[p]),
-                    Some(_) => 0,
-                    None => geo.pair(&routes[i], &self.cur[j]),
-                };
-            }
-        }
-        n
     }
 
     /// Rewrites route `k` under a fresh move count, so that no cached SWAP* insertion of the

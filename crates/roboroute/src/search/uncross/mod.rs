@@ -3,6 +3,7 @@
 //! Two segments of different routes cross when they share a point other than the depot
 //! (`geometry::segments_cross`, the measure of `plan::Report`). This module holds the positions
 //! (`Geo`) and the crossing counts; its parts:
+//! - `windows`: the change of crossings a move makes, counted over the segments it rewrites;
 //! - `guard`: makes the local search refuse any move that adds crossings, and optionally pay it
 //!   for those it removes, counting only the segments a move changes;
 //! - `untangle`: greedy removal of crossings by the moves that undo a crossing of two edges;
@@ -20,6 +21,7 @@ mod ruin;
 #[cfg(test)]
 mod tests;
 mod untangle;
+mod windows;
 pub(crate) use elite::{Elite, finish};
 pub(crate) use guard::Guard;
 pub(crate) use untangle::{untangle, untangle_with};
@@ -93,6 +95,18 @@ impl Geo {
             return 0;
         }
         self.range_cross(a, (0, a.len() + 1), b, (0, b.len() + 1))
+    }
+
+    /// Crossings between all the routes.
+    pub(super) fn total(&self, routes: &[Vec<u32>]) -> usize {
+        let mut n = 0;
+        for (i, r) in routes.iter().enumerate() {
+            n += routes[i + 1..]
+                .iter()
+                .map(|o| self.pair(r, o))
+                .sum::<usize>();
+        }
+        n
     }
 
     /// Crossings of routes `na` and `nb` (replacing routes `a` and `b` of `routes`) with each
