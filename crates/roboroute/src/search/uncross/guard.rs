@@ -38,6 +38,8 @@ pub(crate) struct Guard {
     expect: (usize, usize, u64),
     /// Scratch: the routes whose crossings must be recounted.
     stale: Vec<usize>,
+    /// The local search's move count at the last refresh.
+    seen: u64,
 }
 
 impl Guard {
@@ -53,6 +55,7 @@ impl Guard {
             db: Vec::new(),
             expect: (0, 0, u64::MAX),
             stale: Vec::new(),
+            seen: u64::MAX,
         }
     }
 }
@@ -62,6 +65,11 @@ impl Guard {
     /// date; the routes of the move last allowed keep the counts `apply` gave them.
     fn refresh(&mut self, ls: &Ls) {
         let m = ls.routes.len();
+        // Every change of a route follows a new move count (see `Ls::rewrite`'s callers).
+        if self.seen == ls.moves && self.expect.2 == u64::MAX && self.seqs.len() == m {
+            return;
+        }
+        self.seen = ls.moves;
         if self.seqs.len() != m {
             self.seqs = vec![Vec::new(); m];
             self.boxes = vec![[0.0; 4]; m];
@@ -141,6 +149,9 @@ impl Guard {
             let Some((old, _, ro, _, bo, _)) = c else {
                 continue;
             };
+            if self.xc[r] == 0 {
+                continue;
+            }
             for (k, (other, dk)) in self.seqs.iter().zip(d.iter_mut()).enumerate() {
                 let bx = &self.boxes[k];
                 if k != a && k != b && self.px[r * m + k] > 0 && overlap(bo, bx) {
@@ -225,7 +236,11 @@ impl Ls<'_> {
         let (mut da, mut db) = (std::mem::take(&mut g.da), std::mem::take(&mut g.db));
         let (pair, delta) = {
             let ob: &[u32] = if b != a { &g.seqs[b] } else { &empty };
-            let (pair, changes) = g.geo.prepare((&g.seqs[a], na), (ob, nb));
+            // When neither route crosses any other, the move removes nothing: its first
+            // crossing between the two (the usual reason for refusing a move) settles it.
+            let clean = g.xc[a] == 0 && g.xc[b] == 0;
+            let limit = clean.then_some(1);
+            let (pair, changes) = g.geo.prepare_upto((&g.seqs[a], na), (ob, nb), limit);
             (
                 pair,
                 g.count_change((a, b, pair), &changes, &mut da, &mut db),

@@ -46,13 +46,25 @@ impl Geo {
         r: &[u32],
         w: (usize, usize),
         other: &[u32],
+        ow: (usize, usize),
+    ) -> usize {
+        self.range_upto(r, w, other, ow, usize::MAX)
+    }
+
+    /// `range_cross`, counting up to `limit`.
+    fn range_upto(
+        &self,
+        r: &[u32],
+        w: (usize, usize),
+        other: &[u32],
         (olo, ohi): (usize, usize),
+        limit: usize,
     ) -> usize {
         if olo >= ohi {
             return 0;
         }
         let ob = self.window_bbox(other, olo, ohi);
-        self.range_count(r, w, other, (olo, ohi), &ob, usize::MAX)
+        self.range_count(r, w, other, (olo, ohi), &ob, limit)
     }
 
     /// `range_cross` with the bounding box `ob` of the other range, counting up to `limit`.
@@ -122,6 +134,26 @@ impl Geo {
         d
     }
 
+    /// Crossings between routes `a` and `b` after a move when the two crossed nothing before:
+    /// `X(W', B') + X(U, W'_b)` of `pair_delta`, counted up to `limit`.
+    fn pair_after(&self, (oa, na, wa): Change, (_, nb, wb): Change, limit: usize) -> i64 {
+        let wn = wa.map_or((0, 0), |w| (w.0, w.2 + 1));
+        let mut n = self.range_upto(na, wn, nb, (0, nb.len() + 1), limit);
+        if let Some(w) = wb {
+            let unchanged = match wa {
+                Some(x) => [(0, x.0), (x.1 + 1, oa.len() + 1)],
+                None => [(0, oa.len() + 1), (0, 0)],
+            };
+            for u in unchanged {
+                if n >= limit {
+                    break;
+                }
+                n += self.range_upto(oa, u, nb, (w.0, w.2 + 1), limit - n);
+            }
+        }
+        n as i64
+    }
+
     /// A move that changes routes `a` and `b` (`ca`, `cb`: before and after; `cb` may be an
     /// empty change): the change of crossings between the two, and what `against` needs.
     pub(super) fn prepare<'r>(
@@ -129,9 +161,24 @@ impl Geo {
         ca: (&'r [u32], &'r [u32]),
         cb: (&'r [u32], &'r [u32]),
     ) -> (i64, [Option<Windowed<'r>>; 2]) {
+        self.prepare_upto(ca, cb, None)
+    }
+
+    /// `prepare`; with `Some(limit)`, for routes `a` and `b` that cross nothing before the
+    /// move, their crossings after it are counted up to `limit` only.
+    pub(super) fn prepare_upto<'r>(
+        &self,
+        ca: (&'r [u32], &'r [u32]),
+        cb: (&'r [u32], &'r [u32]),
+        limit: Option<usize>,
+    ) -> (i64, [Option<Windowed<'r>>; 2]) {
         let wa = window(ca.0, ca.1);
         let wb = window(cb.0, cb.1);
-        let d = self.pair_delta((ca.0, ca.1, wa), (cb.0, cb.1, wb));
+        let (a, b) = ((ca.0, ca.1, wa), (cb.0, cb.1, wb));
+        let d = match limit {
+            Some(limit) => self.pair_after(a, b, limit),
+            None => self.pair_delta(a, b),
+        };
         let mut changes: [Option<Windowed>; 2] = [None, None];
         for (c, (old, new, w)) in changes.iter_mut().zip([(ca.0, ca.1, wa), (cb.0, cb.1, wb)]) {
             if let Some(w) = w {
