@@ -1,7 +1,8 @@
 //! Tests of the crossing-free tools: ruin and recreate keeps plans crossing free and complete,
-//! the paid guarded local search never adds crossings (its window count is checked against a
-//! full recount by a `debug_assert` in `guard_allows`), and `Crossings::Avoid` returns
-//! crossing-free plans.
+//! the guard allows exactly the moves that add no crossing (also in release builds, where its
+//! debug recount is off), the paid guarded local search never adds crossings (its window count
+//! is checked against a full recount by a `debug_assert` in `guard_allows`), and
+//! `Crossings::Avoid` returns crossing-free plans.
 
 use super::super::data::Data;
 use super::super::ls::Ls;
@@ -140,4 +141,74 @@ fn avoid_returns_crossing_free_plans_the_same_for_the_same_seed() {
             again.routes.iter().map(|r| &r.sites).collect::<Vec<_>>()
         );
     }
+}
+
+/// A random rewrite of routes `a` and `b`: a site moved from `a` into `b`, a reversed stretch
+/// of `a` (when `b == a`), or exchanged tails.
+fn random_move(rng: &mut Rng, ra: &[u32], rb: &[u32], same: bool) -> (Vec<u32>, Vec<u32>) {
+    let (mut na, mut nb) = (ra.to_vec(), rb.to_vec());
+    if same {
+        let (i, j) = (rng.below(na.len()), rng.below(na.len()));
+        na[i.min(j)..=i.max(j)].reverse();
+    } else if rng.below(2) == 0 {
+        let s = na.remove(rng.below(na.len()));
+        nb.insert(rng.below(nb.len() + 1), s);
+    } else {
+        let (i, j) = (rng.below(na.len() + 1), rng.below(nb.len() + 1));
+        let (ta, tb) = (na.split_off(i), nb.split_off(j));
+        na.extend(tb);
+        nb.extend(ta);
+    }
+    (na, nb)
+}
+
+#[test]
+fn the_guard_allows_exactly_the_moves_that_add_no_crossing() {
+    let inst = random_instance(40, 30.0, 11);
+    let data = Data::new(&inst, 20, 10);
+    let mut rng = Rng::new(5);
+    let mut tour: Vec<u32> = (1..=40).collect();
+    rng.shuffle(&mut tour);
+    // A tangled start: the guard's budget (the crossings a move removes) is rarely zero.
+    let routes = split::split(&data, &data.initial_penalty(), &tour, 20);
+    let mut ls = Ls::new(&data, false);
+    ls.guard = Some(Guard::new(Geo::new(&inst).unwrap()));
+    ls.load(&routes);
+    let m = routes.len();
+    let (mut allowed, mut refused) = (0, 0);
+    for trial in 0..3000 {
+        let cur = ls.export();
+        let used: Vec<usize> = (0..m).filter(|&k| !cur[k].is_empty()).collect();
+        let a = used[rng.below(used.len())];
+        let b = if rng.below(3) == 0 { a } else { rng.below(m) };
+        let (na, nb) = random_move(&mut rng, &cur[a], &cur[b], a == b);
+        let mut after = cur.clone();
+        after[a] = na.clone();
+        if b != a {
+            after[b] = nb.clone();
+        }
+        let full = count(&inst, &after) as i64 - count(&inst, &cur) as i64;
+        (ls.ba, ls.bb) = (na, nb);
+        let ok = ls.guard_allows(a, b, -1e9);
+        assert_eq!(ok, full <= 0, "trial {trial}: change of crossings {full}");
+        if ok {
+            // As `Ls::commit` does; otherwise, now and then, a change behind the guard's back.
+            allowed += 1;
+            ls.moves += 1;
+            ls.rewrite(a, &after[a]);
+            ls.rewrite(b, &after[b]);
+        } else {
+            refused += 1;
+            if trial % 7 == 0 {
+                ls.moves += 1;
+                ls.rewrite(a, &after[a]);
+                ls.rewrite(b, &after[b]);
+            }
+        }
+        assert_eq!(ls.guard_crossings(), Some(count(&inst, &ls.export())));
+    }
+    assert!(
+        allowed > 300 && refused > 300,
+        "{allowed} allowed, {refused} refused"
+    );
 }
