@@ -33,6 +33,7 @@ mod population;
 mod repair;
 mod rng;
 mod split;
+mod step;
 mod swapstar;
 #[cfg(test)]
 mod tests;
