@@ -6,7 +6,8 @@
 //! the common suffix of the old and new route). Against every other route only the segments of
 //! these windows change, so the guard counts the crossings of the old and new windows with the
 //! other routes (linear in the number of sites, not in the number of segment pairs), and those
-//! of the two touched routes with each other in full.
+//! of the two touched routes with each other (up to the first when neither crosses anything:
+//! three in four refused moves are refused for that crossing).
 //!
 //! The guard keeps the crossings of every pair of routes. A move's old windows can only cross
 //! the routes its routes cross now, so the crossings it removes are counted against those few
