@@ -27,14 +27,14 @@ pub(crate) struct Guard {
     seqs: Vec<Vec<u32>>,
     boxes: Vec<Bbox>,
     stamps: Vec<u64>,
-    /// Crossings of routes `i` and `j` at `i * m + j` (`m` routes; symmetric), and of each
-    /// route with all the others.
-    px: Vec<u32>,
+    /// For each route, the routes it crosses and how often (symmetric; short lists, empty in a
+    /// crossing-free plan, where a matrix would take the square of the number of routes), and
+    /// its crossings with all the others.
+    cross: Vec<Vec<(u32, u32)>>,
     xc: Vec<i64>,
-    /// A checked move's change of the crossings of its first and its second route with each
-    /// other route.
-    da: Vec<i64>,
-    db: Vec<i64>,
+    /// A checked move's changes `(route, other route, change)` of the crossings of its routes
+    /// with the others.
+    dk: Vec<(usize, usize, i64)>,
     /// The routes of the move last allowed and the stamp they get when it is applied.
     expect: (usize, usize, u64),
     /// Scratch: the routes whose crossings must be recounted.
@@ -50,10 +50,9 @@ impl Guard {
             seqs: Vec::new(),
             boxes: Vec::new(),
             stamps: Vec::new(),
-            px: Vec::new(),
+            cross: Vec::new(),
             xc: Vec::new(),
-            da: Vec::new(),
-            db: Vec::new(),
+            dk: Vec::new(),
             expect: (0, 0, u64::MAX),
             stale: Vec::new(),
             seen: u64::MAX,
@@ -75,10 +74,8 @@ impl Guard {
             self.seqs = vec![Vec::new(); m];
             self.boxes = vec![[0.0; 4]; m];
             self.stamps = vec![u64::MAX; m];
-            self.px = vec![0; m * m];
+            self.cross = vec![Vec::new(); m];
             self.xc = vec![0; m];
-            self.da = vec![0; m];
-            self.db = vec![0; m];
         }
         let (ea, eb, stamp) = self.expect;
         self.stale.clear();
@@ -119,47 +116,59 @@ impl Guard {
         }
     }
 
+    /// Crossings of routes `i` and `j`.
+    fn pair_count(&self, i: usize, j: usize) -> i64 {
+        self.cross[i]
+            .iter()
+            .find(|e| e.0 as usize == j)
+            .map_or(0, |e| e.1 as i64)
+    }
+
     /// Sets the crossings of routes `i` and `j` to `n`.
     fn set_pair(&mut self, i: usize, j: usize, n: i64) {
-        let m = self.seqs.len();
-        let old = self.px[i * m + j] as i64;
+        let old = self.pair_count(i, j);
         if old != n {
             debug_assert!(n >= 0, "negative crossing count");
-            self.px[i * m + j] = n as u32;
-            self.px[j * m + i] = n as u32;
+            for (r, o) in [(i, j), (j, i)] {
+                let list = &mut self.cross[r];
+                match list.iter().position(|e| e.0 as usize == o) {
+                    Some(p) if n == 0 => {
+                        list.swap_remove(p);
+                    }
+                    Some(p) => list[p].1 = n as u32,
+                    None => list.push((o as u32, n as u32)),
+                }
+            }
             self.xc[i] += n - old;
             self.xc[j] += n - old;
         }
     }
 
     /// The change of crossings of a prepared move of routes `a` and `b` (`pair`: between the
-    /// two), with the change against each other route in `da` and `db`; `None` as soon as the
-    /// move is known to add crossings.
+    /// two), with the changes against the other routes in `dk`; `None` as soon as the move is
+    /// known to add crossings.
     fn count_change(
         &self,
         (a, b, pair): (usize, usize, i64),
         changes: &[Option<Windowed>; 2],
-        da: &mut [i64],
-        db: &mut [i64],
+        dk: &mut Vec<(usize, usize, i64)>,
     ) -> Option<i64> {
-        let m = self.seqs.len();
-        da.fill(0);
-        db.fill(0);
+        dk.clear();
         let mut removed = 0;
-        for (r, c, d) in [(a, &changes[0], &mut *da), (b, &changes[1], &mut *db)] {
+        for (r, c) in [(a, &changes[0]), (b, &changes[1])] {
             let Some((old, _, ro, _, bo, _)) = c else {
                 continue;
             };
-            if self.xc[r] == 0 {
-                continue;
-            }
-            for (k, (other, dk)) in self.seqs.iter().zip(d.iter_mut()).enumerate() {
-                let bx = &self.boxes[k];
-                if k != a && k != b && self.px[r * m + k] > 0 && overlap(bo, bx) {
+            for &(k, _) in &self.cross[r] {
+                let k = k as usize;
+                let (other, bx) = (&self.seqs[k], &self.boxes[k]);
+                if k != a && k != b && overlap(bo, bx) {
                     let all = (0, other.len() + 1);
-                    let n = self.geo.range_count(old, *ro, other, all, bx, usize::MAX);
-                    *dk -= n as i64;
-                    removed += n as i64;
+                    let n = self.geo.range_count(old, *ro, other, all, bx, usize::MAX) as i64;
+                    if n > 0 {
+                        dk.push((r, k, -n));
+                        removed += n;
+                    }
                 }
             }
         }
@@ -169,20 +178,21 @@ impl Guard {
             return None;
         }
         let mut added = 0;
-        for (c, d) in [(&changes[0], &mut *da), (&changes[1], &mut *db)] {
+        for (r, c) in [(a, &changes[0]), (b, &changes[1])] {
             let Some((_, new, _, rn, _, bn)) = c else {
                 continue;
             };
-            for (k, (other, dk)) in self.seqs.iter().zip(d.iter_mut()).enumerate() {
-                let bx = &self.boxes[k];
+            for (k, (other, bx)) in self.seqs.iter().zip(&self.boxes).enumerate() {
                 if k != a && k != b && !other.is_empty() && overlap(bn, bx) {
                     let all = (0, other.len() + 1);
                     let limit = (budget - added + 1) as usize;
-                    let n = self.geo.range_count(new, *rn, other, all, bx, limit);
-                    *dk += n as i64;
-                    added += n as i64;
-                    if added > budget {
-                        return None;
+                    let n = self.geo.range_count(new, *rn, other, all, bx, limit) as i64;
+                    if n > 0 {
+                        dk.push((r, k, n));
+                        added += n;
+                        if added > budget {
+                            return None;
+                        }
                     }
                 }
             }
@@ -192,18 +202,12 @@ impl Guard {
 
     /// Updates the crossings for an allowed move of routes `a` and `b` (see `count_change`).
     fn apply(&mut self, a: usize, b: usize, pair: i64) {
-        let m = self.seqs.len();
         if b != a {
-            self.set_pair(a, b, self.px[a * m + b] as i64 + pair);
+            self.set_pair(a, b, self.pair_count(a, b) + pair);
         }
-        for k in 0..m {
-            if k != a && k != b {
-                for (r, d) in [(a, self.da[k]), (b, self.db[k])] {
-                    if d != 0 {
-                        self.set_pair(r, k, self.px[r * m + k] as i64 + d);
-                    }
-                }
-            }
+        for i in 0..self.dk.len() {
+            let (r, k, d) = self.dk[i];
+            self.set_pair(r, k, self.pair_count(r, k) + d);
         }
     }
 }
@@ -234,7 +238,7 @@ impl Ls<'_> {
         let empty: [u32; 0] = [];
         let nb: &[u32] = if b != a { &self.bb } else { &empty };
         let na: &[u32] = &self.ba;
-        let (mut da, mut db) = (std::mem::take(&mut g.da), std::mem::take(&mut g.db));
+        let mut dk = std::mem::take(&mut g.dk);
         let (pair, delta) = {
             let ob: &[u32] = if b != a { &g.seqs[b] } else { &empty };
             // When neither route crosses any other, the move removes nothing: its first
@@ -242,12 +246,9 @@ impl Ls<'_> {
             let clean = g.xc[a] == 0 && g.xc[b] == 0;
             let limit = clean.then_some(1);
             let (pair, changes) = g.geo.prepare_upto((&g.seqs[a], na), (ob, nb), limit);
-            (
-                pair,
-                g.count_change((a, b, pair), &changes, &mut da, &mut db),
-            )
+            (pair, g.count_change((a, b, pair), &changes, &mut dk))
         };
-        (g.da, g.db) = (da, db);
+        g.dk = dk;
         if cfg!(debug_assertions) {
             g.check(&self.export(), (a, na), (b, nb), delta);
         }
@@ -303,7 +304,7 @@ impl Guard {
                 if j != i {
                     let n = self.geo.pair(&old[i], &old[j]);
                     assert_eq!(
-                        self.px[i * m + j] as usize,
+                        self.pair_count(i, j) as usize,
                         n,
                         "guard's crossings of {i} and {j}"
                     );
