@@ -9,12 +9,12 @@
 //! of the two touched routes with each other (up to the first when neither crosses anything:
 //! three in four refused moves are refused for that crossing).
 //!
-//! The guard keeps the crossings of every pair of routes. A move's old windows can only cross
-//! the routes its routes cross now, so the crossings it removes are counted against those few
-//! routes first. That count is the budget of crossings the new windows may add; counting them
-//! stops as soon as the budget is exceeded, and from a crossing-free plan the first crossing
-//! found settles a move. The pair counts follow each allowed move from the move's own counts,
-//! and are recounted only for routes changed behind the guard's back.
+//! The guard keeps, for each route, the routes it crosses and how often. A move's old windows
+//! can only cross the routes its routes cross now, so the crossings it removes are counted
+//! against those few routes first. That count is the budget of crossings the new windows may
+//! add; counting them stops as soon as the budget is exceeded, and from a crossing-free plan the
+//! first crossing found settles a move. The counts follow each allowed move from the move's own
+//! counts, and are recounted only for routes changed behind the guard's back.
 
 use super::super::ls::Ls;
 use super::windows::Windowed;
