@@ -28,10 +28,8 @@ pub(crate) struct Guard {
     boxes: Vec<Bbox>,
     stamps: Vec<u64>,
     /// For each route, the routes it crosses and how often (symmetric; short lists, empty in a
-    /// crossing-free plan, where a matrix would take the square of the number of routes), and
-    /// its crossings with all the others.
+    /// crossing-free plan, where a matrix would take the square of the number of routes).
     cross: Vec<Vec<(u32, u32)>>,
-    xc: Vec<i64>,
     /// A checked move's changes `(route, other route, change)` of the crossings of its routes
     /// with the others.
     dk: Vec<(usize, usize, i64)>,
@@ -51,7 +49,6 @@ impl Guard {
             boxes: Vec::new(),
             stamps: Vec::new(),
             cross: Vec::new(),
-            xc: Vec::new(),
             dk: Vec::new(),
             expect: (0, 0, u64::MAX),
             stale: Vec::new(),
@@ -75,7 +72,6 @@ impl Guard {
             self.boxes = vec![[0.0; 4]; m];
             self.stamps = vec![u64::MAX; m];
             self.cross = vec![Vec::new(); m];
-            self.xc = vec![0; m];
         }
         let (ea, eb, stamp) = self.expect;
         self.stale.clear();
@@ -116,6 +112,11 @@ impl Guard {
         }
     }
 
+    /// Crossings of route `k` with all the others.
+    fn crossings_of(&self, k: usize) -> i64 {
+        self.cross[k].iter().map(|e| e.1 as i64).sum()
+    }
+
     /// Crossings of routes `i` and `j`.
     fn pair_count(&self, i: usize, j: usize) -> i64 {
         self.cross[i]
@@ -139,8 +140,6 @@ impl Guard {
                     None => list.push((o as u32, n as u32)),
                 }
             }
-            self.xc[i] += n - old;
-            self.xc[j] += n - old;
         }
     }
 
@@ -221,10 +220,15 @@ impl Ls<'_> {
             return;
         };
         g.refresh(self);
-        for k in 0..self.routes.len() {
-            self.routes[k].credit = value * g.xc[k] as f64;
-        }
+        self.set_credits(&g);
         self.guard = Some(g);
+    }
+
+    /// Sets each route's credit from its crossings (see `Route::credit`).
+    fn set_credits(&mut self, g: &Guard) {
+        for (k, r) in self.routes.iter_mut().enumerate() {
+            r.credit = self.crossing_value * g.crossings_of(k) as f64;
+        }
     }
 
     /// Whether rewriting route `a` as `ba` (and `b` as `bb`), at cost change `delta`, adds no
@@ -243,7 +247,7 @@ impl Ls<'_> {
             let ob: &[u32] = if b != a { &g.seqs[b] } else { &empty };
             // When neither route crosses any other, the move removes nothing: its first
             // crossing between the two (the usual reason for refusing a move) settles it.
-            let clean = g.xc[a] == 0 && g.xc[b] == 0;
+            let clean = g.cross[a].is_empty() && g.cross[b].is_empty();
             let limit = clean.then_some(1);
             let (pair, changes) = g.geo.prepare_upto((&g.seqs[a], na), (ob, nb), limit);
             (pair, g.count_change((a, b, pair), &changes, &mut dk))
@@ -258,9 +262,7 @@ impl Ls<'_> {
             g.expect = (a, b, self.moves + 1);
             g.apply(a, b, pair);
             if value > 0.0 {
-                for k in 0..self.routes.len() {
-                    self.routes[k].credit = value * g.xc[k] as f64;
-                }
+                self.set_credits(&g);
             }
         }
         self.guard = Some(g);
@@ -273,7 +275,7 @@ impl Ls<'_> {
     pub(crate) fn guard_crossings(&mut self) -> Option<usize> {
         let mut g = self.guard.take()?;
         g.refresh(self);
-        let n = (g.xc.iter().sum::<i64>() / 2) as usize;
+        let n = (0..g.cross.len()).map(|k| g.crossings_of(k)).sum::<i64>() as usize / 2;
         debug_assert_eq!(n, g.geo.total(&g.seqs), "guard's crossings");
         self.guard = Some(g);
         Some(n)
@@ -315,7 +317,7 @@ impl Guard {
                     }
                 }
             }
-            assert_eq!(self.xc[i], row, "guard's crossings of route {i}");
+            assert_eq!(self.crossings_of(i), row, "guard's crossings of route {i}");
         }
         match delta {
             Some(d) => assert_eq!(d, after - before, "guard's window count"),
