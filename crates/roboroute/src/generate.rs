@@ -12,7 +12,7 @@
 use crate::error::{Error, Result};
 use crate::formats::mission::on_network;
 use crate::graph::{Arc, ArcStatus, Connectivity, Grid, Network, Search};
-use crate::model::{Fleet, Id, Instance, Node, Point, Robot};
+use crate::model::{Fleet, Id, Instance, MAX_ROBOTS, Node, Point, Robot};
 use crate::solve::{Method, Options, solve};
 use std::fmt::Write;
 use std::sync::Arc as Shared;
@@ -58,13 +58,14 @@ impl Settings {
         let (lo, hi) = self.task_energy;
         if self.sites == 0
             || self.robots == 0
+            || self.robots > MAX_ROBOTS
             || lo > hi
             || self.travel_energy_rate.is_nan()
             || self.travel_energy_rate < 0.0
         {
-            return Err(Error::Invalid(
-                "generate: need at least one site and one robot, a task-energy range lo <= hi and a rate >= 0".into(),
-            ));
+            return Err(Error::Invalid(format!(
+                "generate: need at least one site, one to {MAX_ROBOTS} robots, a task-energy range lo <= hi and a rate >= 0"
+            )));
         }
         Ok(())
     }

@@ -189,6 +189,9 @@ fn bad_input_exits_1_with_a_message_naming_the_problem() {
         ("types.json", r#"{"sites": 3}"#.to_string(), "sites"),
         ("unknown.json", r#"{"depot": {"id": 0, "x": 0, "y": 0}, "sites": [], "robots": [{"capacity": 1}], "bogus_field": 1}"#.to_string(), "bogus_field"),
         ("broken.json", r#"{"depot": {"id": 0, "x": 0, "y": 0}, "sites": [], "#.to_string(), "broken.json:1"),
+        // A count that would need more memory than the machine has is refused before any robot is made.
+        ("fleet.json", r#"{"depot": {"id": 0, "x": 0, "y": 0}, "sites": [], "robots": [{"capacity": 1, "count": 9000000000000000000}]}"#.to_string(), "robots: more than"),
+        ("fleets.json", r#"{"depot": {"id": 0, "x": 0, "y": 0}, "sites": [], "robots": [{"capacity": 1, "count": 18446744073709551615}, {"capacity": 1}]}"#.to_string(), "robots: more than"),
     ];
     for (name, text, needle) in cases {
         let f = tmp(name);
@@ -203,6 +206,14 @@ fn bad_input_exits_1_with_a_message_naming_the_problem() {
         assert!(!err.contains("panicked"), "{name}: {err}");
         assert!(out.stdout.is_empty(), "{name}: a plan was written");
     }
+    let out = rr(&[
+        "solve",
+        &fixture("E-n22-k4.vrp"),
+        "--robots",
+        "1000000000000",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("at most"));
     let bin = tmp("binary.vrp");
     std::fs::write(&bin, b"\x00\x01\x02garbage\xff\xfe").unwrap();
     assert_eq!(rr(&["solve", bin.to_str().unwrap()]).status.code(), Some(1));

@@ -11,7 +11,7 @@ use crate::formats::Overrides;
 pub use crate::formats::mission_map::MapSpec;
 use crate::graph::{Arc, ArcStatus, Embedding, Network};
 use crate::model::{
-    Convention, Distances, Excluded, Fleet, Id, Instance, Node, Point, Reason, Robot,
+    Convention, Distances, Excluded, Fleet, Id, Instance, MAX_ROBOTS, Node, Point, Reason, Robot,
 };
 use serde::Deserialize;
 use std::collections::HashMap;
@@ -186,6 +186,16 @@ impl Mission {
             "travel_energy_rate".into(),
             self.travel_energy_rate.unwrap_or(0.0),
         )?;
+        let total = self
+            .robots
+            .iter()
+            .try_fold(0usize, |n, r| n.checked_add(r.count.unwrap_or(1)));
+        if total.is_none_or(|n| n > MAX_ROBOTS) {
+            return Err(Error::input(
+                file,
+                format!("robots: more than {MAX_ROBOTS} robots in all (their counts)"),
+            ));
+        }
         let mut robots = Vec::new();
         for (k, r) in self.robots.iter().enumerate() {
             let at = |f: &str| format!("robots[{k}].{f}");

@@ -11,7 +11,7 @@ pub mod svg;
 pub mod vrp;
 
 use crate::error::{Error, Result};
-use crate::model::{Convention, Distances, Fleet, Id, Instance, Node, Robot};
+use crate::model::{Convention, Distances, Fleet, Id, Instance, MAX_ROBOTS, Node, Robot};
 
 /// Settings given on the command line (or by a caller) that override or complete an instance
 /// file: the paper's `m` and `E_k-cap`, alpha, the distance convention and the robot limits.
@@ -127,6 +127,12 @@ pub fn from_vrp(v: vrp::VrpFile, file: &str, o: &Overrides) -> Result<Instance> 
     o.apply(&mut robot);
     robot.capacity = capacity;
     let fleet = match o.robots {
+        Some(m) if m > MAX_ROBOTS => {
+            return Err(Error::input(
+                file,
+                format!("--robots {m}: at most {MAX_ROBOTS} robots"),
+            ));
+        }
         Some(m) => Fleet::fixed(
             (1..=m as u64)
                 .map(|k| Robot {

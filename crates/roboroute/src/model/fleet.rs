@@ -113,6 +113,11 @@ impl Robot {
     }
 }
 
+/// Most robots a fixed fleet may list. Each robot is a route slot of the search, so a count
+/// from user input (a mission's `count`, `--robots`) is checked against it before robots are
+/// made: a count of 10^18 would otherwise exhaust memory.
+pub const MAX_ROBOTS: usize = 10_000;
+
 /// The robots available: a fixed list, or as many copies of one robot as a plan needs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fleet {

@@ -9,7 +9,7 @@ mod distance;
 mod fleet;
 
 pub use distance::{Convention, Distances};
-pub use fleet::{Fleet, LimitBroken, Robot};
+pub use fleet::{Fleet, LimitBroken, MAX_ROBOTS, Robot};
 
 use std::fmt;
 
