@@ -111,6 +111,15 @@ impl Robot {
     pub fn fits(&self, sites: usize, task: f64, distance: f64) -> bool {
         self.broken(sites, task, distance).is_none()
     }
+
+    /// Whether `other` is the same robot but for its id (interchangeable in a plan).
+    pub fn same_limits(&self, other: &Robot) -> bool {
+        self.capacity == other.capacity
+            && self.travel_energy_rate == other.travel_energy_rate
+            && self.reserve == other.reserve
+            && self.max_sites == other.max_sites
+            && self.max_distance == other.max_distance
+    }
 }
 
 /// Most robots a fixed fleet may list. Each robot is a route slot of the search, so a count
@@ -176,14 +185,7 @@ impl Fleet {
 
     /// Whether every robot is the same but for its id.
     pub fn is_uniform(&self) -> bool {
-        self.robots.windows(2).all(|w| {
-            let (a, b) = (&w[0], &w[1]);
-            a.capacity == b.capacity
-                && a.travel_energy_rate == b.travel_energy_rate
-                && a.reserve == b.reserve
-                && a.max_sites == b.max_sites
-                && a.max_distance == b.max_distance
-        })
+        self.robots.windows(2).all(|w| w[0].same_limits(&w[1]))
     }
 }
 

@@ -188,8 +188,15 @@ fn scale_for(max: f64, integral: bool) -> f64 {
 }
 
 impl Data {
-    /// Builds the search data with `slots` route slots (see `slots_for`) and `k` neighbours.
+    /// Builds the search data with `slots` route slots (robot `i` in slot `i`) and `k`
+    /// neighbours.
     pub(crate) fn new(inst: &Instance, slots: usize, k: usize) -> Data {
+        Data::for_robots(inst, &(0..slots).collect::<Vec<_>>(), k)
+    }
+
+    /// Builds the search data with one route slot per entry of `robots` (the robot's index in
+    /// the fleet) and `k` neighbours.
+    pub(crate) fn for_robots(inst: &Instance, robots: &[usize], k: usize) -> Data {
         let nodes = inst.nodes.len();
         let (dist, scale, symmetric) = match &inst.dist {
             Distances::Euclidean { pos, convention } => {
@@ -243,14 +250,14 @@ impl Data {
             .max()
             .unwrap_or(1)
             .max(1);
-        let robots = inst.fleet.listed();
-        let amax = robots
+        let listed = inst.fleet.listed();
+        let amax = listed
             .iter()
             .map(|r| r.travel_energy_rate)
             .fold(0.0, f64::max);
-        let uniform = robots
+        let uniform = listed
             .iter()
-            .all(|r| r.travel_energy_rate == robots[0].travel_energy_rate);
+            .all(|r| r.travel_energy_rate == listed[0].travel_energy_rate);
         let slot = |robot: usize| {
             let r = inst.fleet.robot(robot).expect("slot within the fleet");
             let u = r.usable();
@@ -269,7 +276,7 @@ impl Data {
                     .map_or(i64::MAX, |m| (m * scale * (1.0 + 1e-12)).floor() as i64),
             }
         };
-        let slots = (0..slots).map(slot).collect();
+        let slots = robots.iter().map(|&r| slot(r)).collect();
         Data {
             nodes,
             dist,

@@ -12,36 +12,44 @@
 //! (`Reason::FleetFull`). With `Crossings::Avoid` the cheapest crossing-free plan found is
 //! returned whenever one was found (see `uncross`).
 //!
-//! Modules: `data` (fixed-point distances, neighbours, slots), `split`, `individual`, `ls` with
-//! `moves` and `swapstar` (the local search), `population`, `hgs` (the genetic loop), `ils`
-//! (ruin and recreate), `uncross`
-//! (crossing-free plans), `repair` (limits on exact measures), `clock` (budget and status).
+//! Modules: `data` (fixed-point distances, neighbours, slots), `start` (polar tour, slots'
+//! robots, plan conversions), `split`, `individual`, `ls` with `moves` and `swapstar` (the local
+//! search), `population`, `hgs` (the genetic loop), `ils` with `step` (ruin and recreate),
+//! `uncross` (crossing-free plans), `keeper` (the best solutions found), `repair` (limits on
+//! exact measures), `clock` (budget and status), `bench` (the local search alone, for
+//! benchmarks).
 //!
 //! Budget: `time_limit` and/or `iterations` (offspring after the initial population, or ruin and
 //! recreate steps of `ils`); with
 //! neither, `default_time_limit` (one second per 50 sites, between 1 and 60 seconds).
 
+mod bench;
 mod clock;
 mod data;
 mod grid;
 mod hgs;
 mod ils;
 mod individual;
+mod keeper;
 mod ls;
 mod moves;
 mod population;
 mod repair;
 mod rng;
 mod split;
+mod start;
 mod step;
 mod swapstar;
 #[cfg(test)]
 mod tests;
 mod uncross;
 
-use crate::model::{Instance, Point};
-use crate::plan::{Plan, Route};
+use crate::model::Instance;
+use crate::plan::Plan;
+pub use bench::{LocalSearchBench, LocalSearchStats};
 use individual::Indiv;
+use keeper::Keeper;
+use start::{from_plan, polar_tour, slot_robots, to_plan};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
@@ -159,8 +167,9 @@ pub fn run(
     let mut clock = clock::Clock::new(limit, params.iterations, params.stop.clone(), observer);
     let probe = data::Data::new(inst, 1, 0);
     let polar = polar_tour(inst);
-    let slots = slot_count(inst, &probe, &polar);
-    let data = data::Data::new(inst, slots, GRANULAR);
+    let robots = slot_robots(inst, &probe, &polar);
+    let slots = robots.len();
+    let data = data::Data::for_robots(inst, &robots, GRANULAR);
     let makespan = params.objective == Objective::Makespan;
     let pen = data.initial_penalty();
     let mut seeds = Vec::new();
@@ -261,304 +270,4 @@ pub fn run(
         .or_else(|| keep.any.clone());
     clock.report(true);
     to_plan(inst, &data, chosen)
-}
-
-/// Sites in polar order around the depot, starting after the widest empty angle (index order
-/// without positions).
-fn polar_tour(inst: &Instance) -> Vec<u32> {
-    let n = inst.n_sites();
-    if !inst.has_positions() {
-        return (1..=n as u32).collect();
-    }
-    let o = inst.nodes[0].pos.unwrap_or(Point::new(0.0, 0.0));
-    let mut a: Vec<(f64, f64, u32)> = (1..=n)
-        .map(|i| {
-            let p = inst.nodes[i].pos.unwrap_or(o);
-            (crate::geometry::polar_angle(o, p), o.dist(&p), i as u32)
-        })
-        .collect();
-    a.sort_by(|x, y| {
-        x.0.total_cmp(&y.0)
-            .then(x.1.total_cmp(&y.1))
-            .then(x.2.cmp(&y.2))
-    });
-    let mut start = 0;
-    let mut widest = -1.0;
-    for i in 0..n {
-        let prev = if i == 0 {
-            a[n - 1].0 - std::f64::consts::TAU
-        } else {
-            a[i - 1].0
-        };
-        if a[i].0 - prev > widest {
-            widest = a[i].0 - prev;
-            start = i;
-        }
-    }
-    a.rotate_left(start);
-    a.into_iter().map(|x| x.2).collect()
-}
-
-/// Route slots: the fleet's size, or for an unlimited fleet enough for any sensible plan.
-fn slot_count(inst: &Instance, probe: &data::Data, polar: &[u32]) -> usize {
-    let n = inst.n_sites();
-    if let Some(m) = inst.fleet.size() {
-        return m.max(1);
-    }
-    let r = &inst.fleet.listed()[0];
-    let total: f64 = (1..=n).map(|i| inst.task(i)).sum();
-    let by_energy = if r.usable() > 0.0 {
-        (total / r.usable()).ceil() as usize
-    } else {
-        n
-    };
-    let by_sites = r.max_sites.map_or(1, |m| n.div_ceil(m.max(1)));
-    let lb = by_energy.max(by_sites).max(1);
-    let greedy = split::split(probe, &probe.initial_penalty().times(1e6), polar, n)
-        .iter()
-        .filter(|r| !r.is_empty())
-        .count();
-    (lb * 13 / 10 + 3).max(greedy + 2).min(n)
-}
-
-/// A plan's routes as one site list per slot (robot `k` in slot `k` for a fixed fleet); sites it
-/// leaves out go to the cheapest position.
-fn from_plan(data: &data::Data, plan: &Plan) -> Vec<Vec<u32>> {
-    let slots = data.slots.len();
-    let mut routes = vec![Vec::new(); slots];
-    let mut seen = vec![false; data.nodes];
-    let mut next_free = 0;
-    for r in &plan.routes {
-        let mut k = if data.unlimited { usize::MAX } else { r.robot };
-        if k >= slots || !routes[k].is_empty() {
-            while next_free < slots && !routes[next_free].is_empty() {
-                next_free += 1;
-            }
-            k = next_free.min(slots - 1);
-        }
-        for &s in &r.sites {
-            if s > 0 && s < data.nodes && !seen[s] {
-                seen[s] = true;
-                routes[k].push(s as u32);
-            }
-        }
-    }
-    for (s, &served) in seen.iter().enumerate().skip(1) {
-        if !served {
-            let (mut best, mut at) = (i64::MAX, (0, 0));
-            for (k, r) in routes.iter().enumerate() {
-                for i in 0..=r.len() {
-                    let a = if i == 0 { 0 } else { r[i - 1] as usize };
-                    let b = r.get(i).map_or(0, |&x| x as usize);
-                    let g = data.d(a, s) + data.d(s, b) - data.d(a, b);
-                    if g < best {
-                        (best, at) = (g, (k, i));
-                    }
-                }
-            }
-            routes[at.0].insert(at.1, s as u32);
-        }
-    }
-    routes
-}
-
-/// The plan of a solution, made to keep every limit on exact measures.
-fn to_plan(inst: &Instance, data: &data::Data, indiv: Option<Indiv>) -> Plan {
-    let Some(indiv) = indiv else {
-        return Plan::default();
-    };
-    let mut routes: Vec<(usize, Vec<usize>)> = indiv
-        .routes
-        .iter()
-        .enumerate()
-        .filter(|(_, r)| !r.is_empty())
-        .map(|(k, r)| (data.slots[k].robot, r.iter().map(|&s| s as usize).collect()))
-        .collect();
-    let unassigned = repair::repair(inst, &mut routes);
-    Plan {
-        routes: routes
-            .into_iter()
-            .map(|(robot, sites)| Route { robot, sites })
-            .collect(),
-        unassigned,
-    }
-}
-
-/// Keeps the best solutions the search produces.
-pub(crate) struct Keeper<'a> {
-    inst: &'a Instance,
-    data: &'a data::Data,
-    /// Cheapest feasible solution.
-    pub best: Option<Indiv>,
-    /// Least penalised infeasible solution (a fallback when nothing feasible is found).
-    pub any: Option<Indiv>,
-    /// Cheapest feasible solution without crossings (with `Crossings::Avoid`).
-    pub crossfree: Option<Indiv>,
-    /// The crossing-free elite that repairs what the search offers (with `Crossings::Avoid`).
-    pub elite: Option<uncross::Elite<'a>>,
-    avoid: bool,
-    makespan: bool,
-}
-
-impl<'a> Keeper<'a> {
-    fn new(inst: &'a Instance, data: &'a data::Data, avoid: bool, makespan: bool) -> Self {
-        Keeper {
-            inst,
-            data,
-            best: None,
-            any: None,
-            crossfree: None,
-            elite: None,
-            avoid,
-            makespan,
-        }
-    }
-
-    /// Number of crossings between the routes of `routes`.
-    pub(crate) fn crossings(&self, routes: &[Vec<u32>]) -> usize {
-        uncross::count(self.inst, routes)
-    }
-}
-
-impl hgs::Sink for Keeper<'_> {
-    fn offer(&mut self, indiv: &Indiv) -> bool {
-        let _ = self.makespan;
-        if !indiv.cost.feasible {
-            if self.best.is_none()
-                && self
-                    .any
-                    .as_ref()
-                    .is_none_or(|a| indiv.cost.penalised < a.cost.penalised)
-            {
-                self.any = Some(indiv.clone());
-            }
-            return false;
-        }
-        if self.avoid
-            && self
-                .crossfree
-                .as_ref()
-                .is_none_or(|c| indiv.cost.objective < c.cost.objective)
-            && self.crossings(&indiv.routes) == 0
-        {
-            self.crossfree = Some(indiv.clone());
-        }
-        if let Some(cf) = self.elite.as_mut().and_then(|e| e.offer(indiv))
-            && self
-                .crossfree
-                .as_ref()
-                .is_none_or(|c| cf.cost.objective < c.cost.objective)
-        {
-            self.crossfree = Some(cf);
-        }
-        if self
-            .best
-            .as_ref()
-            .is_none_or(|b| indiv.cost.objective < b.cost.objective)
-        {
-            self.best = Some(indiv.clone());
-            return true;
-        }
-        false
-    }
-
-    fn wants(&self, objective: f64) -> bool {
-        let below = |i: &Option<Indiv>| i.as_ref().is_none_or(|b| objective < b.cost.objective);
-        below(&self.best) || (self.avoid && below(&self.crossfree))
-    }
-
-    fn best_cost(&self) -> Option<f64> {
-        let b = self.best.as_ref()?;
-        let energy: f64 = b
-            .routes
-            .iter()
-            .enumerate()
-            .filter(|(_, r)| !r.is_empty())
-            .map(|(k, r)| {
-                let task: f64 = r.iter().map(|&s| self.data.task[s as usize]).sum();
-                let dist = self
-                    .inst
-                    .route_distance(&r.iter().map(|&s| s as usize).collect::<Vec<_>>());
-                let alpha = self.data.slots[k].alpha * self.data.scale;
-                if alpha > 0.0 {
-                    task + alpha * dist
-                } else {
-                    dist
-                }
-            })
-            .sum();
-        Some(energy)
-    }
-}
-
-/// What one local search did (see `LocalSearchBench`).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LocalSearchStats {
-    /// Pairs (site, neighbour) whose moves were evaluated.
-    pub evaluated: u64,
-    /// Moves applied.
-    pub applied: u64,
-    /// Total distance at the local optimum (fixed point).
-    pub distance: i64,
-}
-
-/// One local search from a random giant tour, for benchmarks of the search's speed: the
-/// instance's search data are built once by `new`, `run` is what is timed.
-pub struct LocalSearchBench {
-    data: data::Data,
-    geo: Option<uncross::Geo>,
-    polar: Vec<u32>,
-}
-
-impl LocalSearchBench {
-    /// Prepares `inst` (fixed-point distances, neighbours, route slots).
-    pub fn new(inst: &Instance) -> Self {
-        let probe = data::Data::new(inst, 1, 0);
-        let polar = polar_tour(inst);
-        let slots = slot_count(inst, &probe, &polar);
-        LocalSearchBench {
-            data: data::Data::new(inst, slots, GRANULAR),
-            geo: uncross::Geo::new(inst),
-            polar,
-        }
-    }
-
-    /// The local search under the crossing guard (`Crossings::Avoid`) from the untangled
-    /// polar split, a crossing-free plan, to a local optimum; `None` without positions.
-    pub fn run_guarded(&self, seed: u64) -> Option<LocalSearchStats> {
-        let (d, geo) = (&self.data, self.geo.as_ref()?);
-        let mut rng = rng::Rng::new(seed);
-        let pen = d.initial_penalty();
-        let mut routes = split::split(d, &pen.times(1e6), &self.polar, d.slots.len());
-        uncross::untangle(geo, d, &mut routes, &mut || false);
-        let mut ls = ls::Ls::new(d, false);
-        ls.guard = Some(uncross::Guard::new(geo.clone()));
-        ls.load(&routes);
-        ls.run(&mut rng, pen, &mut || false);
-        let distance = ls.routes.iter().map(|r| r.dist).sum();
-        Some(LocalSearchStats {
-            evaluated: ls.evaluated,
-            applied: ls.applied,
-            distance,
-        })
-    }
-
-    /// Splits a random giant tour (from `seed`) and runs the local search to a local optimum.
-    pub fn run(&self, seed: u64) -> LocalSearchStats {
-        let d = &self.data;
-        let mut rng = rng::Rng::new(seed);
-        let mut tour: Vec<u32> = (1..d.nodes as u32).collect();
-        rng.shuffle(&mut tour);
-        let pen = d.initial_penalty();
-        let routes = split::split(d, &pen, &tour, d.slots.len());
-        let mut ls = ls::Ls::new(d, false);
-        ls.load(&routes);
-        ls.run(&mut rng, pen, &mut || false);
-        let distance = ls.routes.iter().map(|r| r.dist).sum();
-        LocalSearchStats {
-            evaluated: ls.evaluated,
-            applied: ls.applied,
-            distance,
-        }
-    }
 }

@@ -3,8 +3,9 @@
 //! changes equal the recomputed ones (the `debug_assert` in `Ls::commit`, active in tests),
 //! determinism under an iteration limit, and golden costs on CVRPLIB instances.
 
+use super::start::{polar_tour, slot_robots};
 use super::*;
-use crate::model::{Convention, Distances, Fleet, Id, Node, Robot};
+use crate::model::{Convention, Distances, Fleet, Id, Node, Point, Robot};
 use proptest::prelude::*;
 
 pub(super) fn instance(
@@ -446,4 +447,39 @@ fn route_dist(data: &data::Data, r: &[u32]) -> i64 {
         prev = s as usize;
     }
     if r.is_empty() { 0 } else { d + data.d(prev, 0) }
+}
+
+#[test]
+fn a_fleet_far_larger_than_the_sites_keeps_one_slot_per_site_and_kind() {
+    // 12 sites; 300 robots of capacity 10, then 300 of capacity 30, then one of capacity 20.
+    let pts: Vec<(f64, f64, f64)> = (0..12)
+        .map(|i| ((i * 37 % 97) as f64, (i * 53 % 89) as f64, 4.0))
+        .collect();
+    let mut robots: Vec<Robot> = (0..601)
+        .map(|k| {
+            let cap = if k < 300 { 10.0 } else { 30.0 };
+            Robot::new(Id::Num(k as u64 + 1), cap, 0.0)
+        })
+        .collect();
+    robots[600].capacity = 20.0;
+    let inst = instance(&pts, robots, false, Convention::Exact);
+    let probe = data::Data::new(&inst, 1, 0);
+    let kept = slot_robots(&inst, &probe, &polar_tour(&inst));
+    let expected: Vec<usize> = (0..12).chain(300..312).chain([600]).collect();
+    assert_eq!(
+        kept, expected,
+        "the first robots of each kind, in fleet order"
+    );
+    for cr in [Crossings::Allow, Crossings::Avoid] {
+        let plan = run(
+            &inst,
+            &params(2, 200, cr, Objective::Energy),
+            None,
+            &mut |_| {},
+        );
+        assert_valid(&inst, &plan);
+        assert!(plan.unassigned.is_empty());
+        // Robots of capacity 30 carry 7 sites each: two of them serve all 12.
+        assert!(plan.routes.len() <= 3, "{plan:?}");
+    }
 }

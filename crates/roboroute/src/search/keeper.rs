@@ -1,0 +1,119 @@
+//! The keeper of the best solutions the search produces: the cheapest feasible one, the least
+//! penalised infeasible one (a fallback), and under `Crossings::Avoid` the cheapest
+//! crossing-free one, with the crossing-free elite that repairs what the search offers.
+
+use super::individual::Indiv;
+use super::{data, hgs, uncross};
+use crate::model::Instance;
+
+/// Keeps the best solutions the search produces.
+pub(crate) struct Keeper<'a> {
+    inst: &'a Instance,
+    data: &'a data::Data,
+    /// Cheapest feasible solution.
+    pub best: Option<Indiv>,
+    /// Least penalised infeasible solution (a fallback when nothing feasible is found).
+    pub any: Option<Indiv>,
+    /// Cheapest feasible solution without crossings (with `Crossings::Avoid`).
+    pub crossfree: Option<Indiv>,
+    /// The crossing-free elite that repairs what the search offers (with `Crossings::Avoid`).
+    pub elite: Option<uncross::Elite<'a>>,
+    avoid: bool,
+    makespan: bool,
+}
+
+impl<'a> Keeper<'a> {
+    pub(super) fn new(
+        inst: &'a Instance,
+        data: &'a data::Data,
+        avoid: bool,
+        makespan: bool,
+    ) -> Self {
+        Keeper {
+            inst,
+            data,
+            best: None,
+            any: None,
+            crossfree: None,
+            elite: None,
+            avoid,
+            makespan,
+        }
+    }
+
+    /// Number of crossings between the routes of `routes`.
+    pub(crate) fn crossings(&self, routes: &[Vec<u32>]) -> usize {
+        uncross::count(self.inst, routes)
+    }
+}
+
+impl hgs::Sink for Keeper<'_> {
+    fn offer(&mut self, indiv: &Indiv) -> bool {
+        let _ = self.makespan;
+        if !indiv.cost.feasible {
+            if self.best.is_none()
+                && self
+                    .any
+                    .as_ref()
+                    .is_none_or(|a| indiv.cost.penalised < a.cost.penalised)
+            {
+                self.any = Some(indiv.clone());
+            }
+            return false;
+        }
+        if self.avoid
+            && self
+                .crossfree
+                .as_ref()
+                .is_none_or(|c| indiv.cost.objective < c.cost.objective)
+            && self.crossings(&indiv.routes) == 0
+        {
+            self.crossfree = Some(indiv.clone());
+        }
+        if let Some(cf) = self.elite.as_mut().and_then(|e| e.offer(indiv))
+            && self
+                .crossfree
+                .as_ref()
+                .is_none_or(|c| cf.cost.objective < c.cost.objective)
+        {
+            self.crossfree = Some(cf);
+        }
+        if self
+            .best
+            .as_ref()
+            .is_none_or(|b| indiv.cost.objective < b.cost.objective)
+        {
+            self.best = Some(indiv.clone());
+            return true;
+        }
+        false
+    }
+
+    fn wants(&self, objective: f64) -> bool {
+        let below = |i: &Option<Indiv>| i.as_ref().is_none_or(|b| objective < b.cost.objective);
+        below(&self.best) || (self.avoid && below(&self.crossfree))
+    }
+
+    fn best_cost(&self) -> Option<f64> {
+        let b = self.best.as_ref()?;
+        let energy: f64 = b
+            .routes
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| !r.is_empty())
+            .map(|(k, r)| {
+                let task: f64 = r.iter().map(|&s| self.data.task[s as usize]).sum();
+                let dist = self
+                    .inst
+                    .route_distance(&r.iter().map(|&s| s as usize).collect::<Vec<_>>());
+                let alpha = self.data.slots[k].alpha * self.data.scale;
+                if alpha > 0.0 {
+                    task + alpha * dist
+                } else {
+                    dist
+                }
+            })
+            .sum();
+        Some(energy)
+    }
+}

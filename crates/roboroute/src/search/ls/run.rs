@@ -1,0 +1,140 @@
+//! The loop of the local search (HGS-CVRP, Vidal 2022, Section 4): sites in random order, each
+//! with its granular neighbours, every move tried in turn with first improvement, SWAP* between
+//! routes of overlapping sectors, until a pass applies no move; after a ruin and recreate only
+//! the pairs in changed routes are tested.
+
+use super::super::data::Penalty;
+use super::super::rng::Rng;
+use super::{Ls, MAX_LOOPS};
+
+impl Ls<'_> {
+    /// Runs the local search to a local optimum (or until `stop` says so) under `pen`.
+    pub(crate) fn run(&mut self, rng: &mut Rng, pen: Penalty, stop: &mut dyn FnMut() -> bool) {
+        self.run_from(rng, pen, true, stop);
+    }
+
+    /// The local search; with `full` false, even its first loop tests only pairs in routes
+    /// changed since the site was last tested (after a ruin and recreate of a local optimum).
+    pub(crate) fn run_from(
+        &mut self,
+        rng: &mut Rng,
+        pen: Penalty,
+        full: bool,
+        stop: &mut dyn FnMut() -> bool,
+    ) {
+        self.set_penalty(pen);
+        rng.shuffle(&mut self.order);
+        rng.shuffle(&mut self.route_order);
+        let k = self.near.len();
+        for i in 1..k {
+            if rng.below(20) == 0 {
+                let mut l = std::mem::take(&mut self.near[i]);
+                rng.shuffle(&mut l);
+                self.near[i] = l;
+            }
+        }
+        let mut loop_id = if full { 0 } else { 1 };
+        let mut done = false;
+        let mut ticks = 0u32;
+        let mut since = self.settled;
+        while !done {
+            // Every applied move lowers the penalised cost by more than `eps`, so the loops end;
+            // the bound guards against a cycle should a guard's crossing credit ever disagree
+            // with the counts (debug builds assert that it is never reached).
+            done = loop_id > 1;
+            self.improved = false;
+            if !full {
+                // Only sites in or near a route changed since the last loop can have a move
+                // to test (neighbour lists are symmetric).
+                self.mark_changed(since);
+                since = self.moves;
+            }
+            for oi in 0..self.order.len() {
+                ticks += 1;
+                if ticks.is_multiple_of(64) && stop() {
+                    return;
+                }
+                let u = self.order[oi];
+                if !full && self.stamp[u as usize] != self.stamp_id {
+                    continue;
+                }
+                let last = self.nodes[u as usize].tested;
+                self.nodes[u as usize].tested = self.moves;
+                let nl = self.near[u as usize].len();
+                for vi in 0..nl {
+                    let v = self.near[u as usize][vi];
+                    let (ru, rv) = (
+                        self.nodes[u as usize].route as usize,
+                        self.nodes[v as usize].route as usize,
+                    );
+                    if loop_id == 0 || self.routes[ru].modified.max(self.routes[rv].modified) > last
+                    {
+                        self.evaluated += 1;
+                        if self.pair_moves(u, v) {
+                            continue;
+                        }
+                        let pv = self.nodes[v as usize].prev;
+                        if pv == self.routes[rv].start && self.depot_moves(u, pv) {
+                            continue;
+                        }
+                    }
+                }
+                if loop_id > 0
+                    && let Some(e) = self.first_empty()
+                {
+                    let depot = self.routes[e].start;
+                    self.empty_moves(u, depot);
+                }
+            }
+            if self.swap_star {
+                for ri in 0..self.route_order.len() {
+                    if stop() {
+                        return;
+                    }
+                    let a = self.route_order[ri] as usize;
+                    let last = self.routes[a].tested_swapstar;
+                    self.routes[a].tested_swapstar = self.moves;
+                    for rj in 0..self.route_order.len() {
+                        let b = self.route_order[rj] as usize;
+                        let (ra, rb) = (&self.routes[a], &self.routes[b]);
+                        if ra.sites > 0
+                            && rb.sites > 0
+                            && a < b
+                            && (loop_id == 0 || ra.modified.max(rb.modified) > last)
+                            && ra.sector.overlap(&rb.sector)
+                        {
+                            self.swap_star(a, b);
+                        }
+                    }
+                }
+            }
+            debug_assert!(
+                !self.improved || loop_id < MAX_LOOPS,
+                "the local search cycles"
+            );
+            if self.improved && loop_id < MAX_LOOPS {
+                done = false;
+            }
+            loop_id += 1;
+        }
+        self.settled = self.moves;
+    }
+
+    /// Stamps the sites of routes modified after move count `since` and their neighbours.
+    pub(super) fn mark_changed(&mut self, since: u64) {
+        self.stamp_id += 1;
+        for k in 0..self.routes.len() {
+            if self.routes[k].modified <= since {
+                continue;
+            }
+            let mut v = self.nodes[self.routes[k].start as usize].next;
+            while v != self.routes[k].end {
+                self.stamp[v as usize] = self.stamp_id;
+                for &w in &self.near[v as usize] {
+                    self.stamp[w as usize] = self.stamp_id;
+                }
+                v = self.nodes[v as usize].next;
+            }
+        }
+    }
+}

@@ -1,0 +1,162 @@
+//! What the search starts from and returns: the sites in polar order around the depot (the
+//! sweep's giant tour), the route slots and their robots, and the conversions between a `Plan`
+//! and the search's per-slot site lists.
+
+use super::data;
+use super::individual::Indiv;
+use super::{repair, split};
+use crate::model::{Instance, Point};
+use crate::plan::{Plan, Route};
+
+/// Sites in polar order around the depot, starting after the widest empty angle (index order
+/// without positions).
+pub(super) fn polar_tour(inst: &Instance) -> Vec<u32> {
+    let n = inst.n_sites();
+    if !inst.has_positions() {
+        return (1..=n as u32).collect();
+    }
+    let o = inst.nodes[0].pos.unwrap_or(Point::new(0.0, 0.0));
+    let mut a: Vec<(f64, f64, u32)> = (1..=n)
+        .map(|i| {
+            let p = inst.nodes[i].pos.unwrap_or(o);
+            (crate::geometry::polar_angle(o, p), o.dist(&p), i as u32)
+        })
+        .collect();
+    a.sort_by(|x, y| {
+        x.0.total_cmp(&y.0)
+            .then(x.1.total_cmp(&y.1))
+            .then(x.2.cmp(&y.2))
+    });
+    let mut start = 0;
+    let mut widest = -1.0;
+    for i in 0..n {
+        let prev = if i == 0 {
+            a[n - 1].0 - std::f64::consts::TAU
+        } else {
+            a[i - 1].0
+        };
+        if a[i].0 - prev > widest {
+            widest = a[i].0 - prev;
+            start = i;
+        }
+    }
+    a.rotate_left(start);
+    a.into_iter().map(|x| x.2).collect()
+}
+
+/// The robot of each route slot. A fixed fleet gets a slot per robot, except that of robots
+/// alike but for their id no more than the sites are kept (a plan cannot use more: 10,000
+/// robots for 21 sites would otherwise cost a slot each in every move). An unlimited fleet gets
+/// enough copies for any sensible plan.
+pub(super) fn slot_robots(inst: &Instance, probe: &data::Data, polar: &[u32]) -> Vec<usize> {
+    let n = inst.n_sites();
+    if !inst.fleet.is_unlimited() {
+        let listed = inst.fleet.listed();
+        let mut kept: Vec<(usize, usize)> = Vec::new(); // (first robot of a kind, slots kept)
+        let mut robots = Vec::new();
+        for (k, r) in listed.iter().enumerate() {
+            let kind = match kept.iter().position(|&(f, _)| listed[f].same_limits(r)) {
+                Some(i) => i,
+                None => {
+                    kept.push((k, 0));
+                    kept.len() - 1
+                }
+            };
+            if kept[kind].1 < n.max(1) {
+                kept[kind].1 += 1;
+                robots.push(k);
+            }
+        }
+        return robots;
+    }
+    (0..slot_count(inst, probe, polar)).collect()
+}
+
+/// Route slots for an unlimited fleet: enough for any sensible plan.
+pub(super) fn slot_count(inst: &Instance, probe: &data::Data, polar: &[u32]) -> usize {
+    let n = inst.n_sites();
+    let r = &inst.fleet.listed()[0];
+    let total: f64 = (1..=n).map(|i| inst.task(i)).sum();
+    let by_energy = if r.usable() > 0.0 {
+        (total / r.usable()).ceil() as usize
+    } else {
+        n
+    };
+    let by_sites = r.max_sites.map_or(1, |m| n.div_ceil(m.max(1)));
+    let lb = by_energy.max(by_sites).max(1);
+    let greedy = split::split(probe, &probe.initial_penalty().times(1e6), polar, n)
+        .iter()
+        .filter(|r| !r.is_empty())
+        .count();
+    (lb * 13 / 10 + 3).max(greedy + 2).min(n)
+}
+
+/// A plan's routes as one site list per slot (a fixed fleet's robot in its own slot); sites it
+/// leaves out go to the cheapest position.
+pub(super) fn from_plan(data: &data::Data, plan: &Plan) -> Vec<Vec<u32>> {
+    let slots = data.slots.len();
+    let mut routes = vec![Vec::new(); slots];
+    let mut seen = vec![false; data.nodes];
+    let mut next_free = 0;
+    for r in &plan.routes {
+        let mut k = if data.unlimited {
+            usize::MAX
+        } else {
+            data.slots
+                .iter()
+                .position(|s| s.robot == r.robot)
+                .unwrap_or(usize::MAX)
+        };
+        if k >= slots || !routes[k].is_empty() {
+            while next_free < slots && !routes[next_free].is_empty() {
+                next_free += 1;
+            }
+            k = next_free.min(slots - 1);
+        }
+        for &s in &r.sites {
+            if s > 0 && s < data.nodes && !seen[s] {
+                seen[s] = true;
+                routes[k].push(s as u32);
+            }
+        }
+    }
+    for (s, &served) in seen.iter().enumerate().skip(1) {
+        if !served {
+            let (mut best, mut at) = (i64::MAX, (0, 0));
+            for (k, r) in routes.iter().enumerate() {
+                for i in 0..=r.len() {
+                    let a = if i == 0 { 0 } else { r[i - 1] as usize };
+                    let b = r.get(i).map_or(0, |&x| x as usize);
+                    let g = data.d(a, s) + data.d(s, b) - data.d(a, b);
+                    if g < best {
+                        (best, at) = (g, (k, i));
+                    }
+                }
+            }
+            routes[at.0].insert(at.1, s as u32);
+        }
+    }
+    routes
+}
+
+/// The plan of a solution, made to keep every limit on exact measures.
+pub(super) fn to_plan(inst: &Instance, data: &data::Data, indiv: Option<Indiv>) -> Plan {
+    let Some(indiv) = indiv else {
+        return Plan::default();
+    };
+    let mut routes: Vec<(usize, Vec<usize>)> = indiv
+        .routes
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| !r.is_empty())
+        .map(|(k, r)| (data.slots[k].robot, r.iter().map(|&s| s as usize).collect()))
+        .collect();
+    let unassigned = repair::repair(inst, &mut routes);
+    Plan {
+        routes: routes
+            .into_iter()
+            .map(|(robot, sites)| Route { robot, sites })
+            .collect(),
+        unassigned,
+    }
+}
