@@ -42,12 +42,24 @@ pub struct ServeArgs {
     /// Longest wait for a solver before a request is answered 503.
     #[arg(long = "queue-wait", value_name = "SECONDS", default_value_t = 10.0)]
     pub queue_wait: f64,
+    /// Longest a client may take to send a request: its headers (the connection is closed
+    /// after) and its body (408 after).
+    #[arg(long = "read-timeout", value_name = "SECONDS", default_value_t = 30.0)]
+    pub read_timeout: f64,
 }
 
 fn seconds(what: &str, s: f64) -> Result<Duration> {
     anyhow::ensure!(
         s.is_finite() && s >= 0.0,
         "{what} must be a number of seconds >= 0"
+    );
+    Ok(Duration::from_secs_f64(s))
+}
+
+fn positive_seconds(what: &str, s: f64) -> Result<Duration> {
+    anyhow::ensure!(
+        s.is_finite() && s > 0.0 && s <= 1e9,
+        "{what} must be a number of seconds > 0"
     );
     Ok(Duration::from_secs_f64(s))
 }
@@ -66,6 +78,7 @@ impl ServeArgs {
             max_solves: self.solvers.unwrap_or(d.max_solves),
             max_waiting: self.queue,
             queue_wait: seconds("--queue-wait", self.queue_wait)?,
+            read_timeout: positive_seconds("--read-timeout", self.read_timeout)?,
             map_dir: self.maps.clone(),
         })
     }

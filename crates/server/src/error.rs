@@ -1,5 +1,5 @@
 //! Errors of the service, answered as JSON `{"error": message}` with the status that fits:
-//! 400 bad input, 413 body too large, 422 a well-formed request that cannot be planned as asked,
+//! 400 bad input, 408 body not sent in time, 413 body too large, 422 a well-formed request that cannot be planned as asked,
 //! 503 every solver busy and the queue full (or the wait for a solver too long).
 
 use axum::http::{StatusCode, header};
@@ -27,6 +27,17 @@ impl ApiError {
         ApiError {
             status: StatusCode::PAYLOAD_TOO_LARGE,
             message: format!("body: larger than the limit of {limit} bytes"),
+        }
+    }
+
+    /// 408: the client did not send its request's body within `limit`.
+    pub fn timeout(limit: std::time::Duration) -> Self {
+        ApiError {
+            status: StatusCode::REQUEST_TIMEOUT,
+            message: format!(
+                "body: not received within the read timeout of {} s",
+                limit.as_secs_f64()
+            ),
         }
     }
 

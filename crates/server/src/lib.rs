@@ -59,6 +59,9 @@ pub struct Limits {
     pub max_waiting: usize,
     /// How long a request waits for a solver before it is refused with 503.
     pub queue_wait: Duration,
+    /// Longest a client may take to send a request: its headers (the connection is closed
+    /// after) and its body (408 after).
+    pub read_timeout: Duration,
     /// The folder of the map files that missions may name (`map.file`, by its file name); none:
     /// the maps embedded in the binary. No other file is ever read for a request.
     pub map_dir: Option<std::path::PathBuf>,
@@ -66,7 +69,7 @@ pub struct Limits {
 
 impl Default for Limits {
     /// 4 MiB bodies, 2000 sites, 50 000 network nodes, 2 s default and 60 s longest search, as
-    /// many solves as cores, 64 waiting for at most 10 s, no map files.
+    /// many solves as cores, 64 waiting for at most 10 s, 30 s to send a request, no map files.
     fn default() -> Self {
         Limits {
             max_body: 4 << 20,
@@ -77,6 +80,7 @@ impl Default for Limits {
             max_solves: std::thread::available_parallelism().map_or(2, |n| n.get()),
             max_waiting: 64,
             queue_wait: Duration::from_secs(10),
+            read_timeout: Duration::from_secs(30),
             map_dir: None,
         }
     }
@@ -136,7 +140,8 @@ pub fn serve_blocking(
     rt.block_on(async move {
         let listener = tokio::net::TcpListener::bind(addr).await?;
         ready(listener.local_addr()?);
-        serve(listener, router(limits), shutdown_signal()).await
+        let read_timeout = limits.read_timeout;
+        serve(listener, router(limits), read_timeout, shutdown_signal()).await
     })
 }
 
@@ -165,12 +170,49 @@ pub async fn shutdown_signal() {
 }
 
 /// Serves `app` on `listener` until `shutdown` completes, then finishes the requests in flight.
+/// A client that has not sent a request's headers within `read_timeout` of starting it is
+/// disconnected, so that idle or trickling connections cannot pile up (the router's own limit,
+/// `Limits::read_timeout`, bounds the body).
+///
+/// The accept loop is written here rather than taken from `axum::serve`, which gives no way to
+/// set hyper's header timeout.
 pub async fn serve(
     listener: tokio::net::TcpListener,
     app: axum::Router,
+    read_timeout: Duration,
     shutdown: impl std::future::Future<Output = ()> + Send + 'static,
 ) -> std::io::Result<()> {
-    axum::serve(listener, app)
-        .with_graceful_shutdown(shutdown)
-        .await
+    use hyper_util::rt::{TokioIo, TokioTimer};
+    use hyper_util::service::TowerToHyperService;
+    use tower::ServiceExt;
+    let mut builder = hyper::server::conn::http1::Builder::new();
+    builder
+        .timer(TokioTimer::new())
+        .header_read_timeout(read_timeout);
+    let graceful = hyper_util::server::graceful::GracefulShutdown::new();
+    let mut shutdown = std::pin::pin!(shutdown);
+    loop {
+        let stream = tokio::select! {
+            accepted = listener.accept() => match accepted {
+                Ok((stream, _)) => stream,
+                // Out of file descriptors and the like: wait rather than spin.
+                Err(_) => {
+                    tokio::time::sleep(Duration::from_millis(50)).await;
+                    continue;
+                }
+            },
+            () = &mut shutdown => break,
+        };
+        let service = TowerToHyperService::new(
+            app.clone()
+                .map_request(|r: axum::http::Request<_>| r.map(axum::body::Body::new)),
+        );
+        let conn = builder.serve_connection(TokioIo::new(stream), service);
+        let conn = graceful.watch(conn);
+        tokio::spawn(async move {
+            let _ = conn.await;
+        });
+    }
+    graceful.shutdown().await;
+    Ok(())
 }

@@ -30,8 +30,36 @@ pub fn router(service: Arc<Service>) -> Router {
         .route("/vroom", post(vroom_plan))
         .merge(viewer::routes())
         .fallback(not_found)
+        .layer(axum::middleware::from_fn_with_state(
+            service.clone(),
+            read_body,
+        ))
         .layer(DefaultBodyLimit::max(limit))
         .with_state(service)
+}
+
+/// Reads a request's body within `Limits::read_timeout` (408 after) and up to `max_body` bytes
+/// (413 beyond) before any handler runs, so that no handler waits on a client that trickles
+/// its body or never sends it.
+async fn read_body(
+    State(s): Shared,
+    req: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    use http_body_util::{BodyExt, LengthLimitError, Limited};
+    let (parts, body) = req.into_parts();
+    let (wait, limit) = (s.limits.read_timeout, s.limits.max_body);
+    let read = tokio::time::timeout(wait, Limited::new(body, limit).collect()).await;
+    let bytes = match read {
+        Err(_) => return ApiError::timeout(wait).into_response(),
+        Ok(Err(e)) if e.downcast_ref::<LengthLimitError>().is_some() => {
+            return ApiError::too_large(limit).into_response();
+        }
+        Ok(Err(e)) => return ApiError::bad(format!("body: {e}")).into_response(),
+        Ok(Ok(c)) => c.to_bytes(),
+    };
+    let req = axum::extract::Request::from_parts(parts, axum::body::Body::from(bytes));
+    next.run(req).await
 }
 
 /// A JSON answer with status 200.
@@ -63,6 +91,7 @@ async fn health(State(s): Shared) -> Response {
             "max_solves": s.limits.max_solves,
             "max_waiting": s.limits.max_waiting,
             "queue_wait": s.limits.queue_wait.as_secs_f64(),
+            "read_timeout": s.limits.read_timeout.as_secs_f64(),
             "maps": s.limits.map_dir.is_some(),
         },
     });

@@ -206,9 +206,14 @@ async fn a_client_that_disconnects_cancels_its_solve() {
     let addr = listener.local_addr().unwrap();
     let app = router_for(service.clone());
     let (tx, rx) = tokio::sync::oneshot::channel::<()>();
-    let server = tokio::spawn(roboroute_server::serve(listener, app, async {
-        rx.await.ok();
-    }));
+    let server = tokio::spawn(roboroute_server::serve(
+        listener,
+        app,
+        Duration::from_secs(30),
+        async {
+            rx.await.ok();
+        },
+    ));
     let body = example("inspection-plane.json");
     let mut sock = tokio::net::TcpStream::connect(addr).await.unwrap();
     let head = format!(
@@ -236,6 +241,72 @@ async fn a_client_that_disconnects_cancels_its_solve() {
         service.gate.stats()
     );
     assert_eq!(service.gate.stats().cancelled, 1);
+    tx.send(()).unwrap();
+    server.await.unwrap().unwrap();
+}
+
+/// What a client reads on a raw connection to `addr` after sending `sent`, until the service
+/// closes it (`None` when it is still open after 5 s).
+async fn answer_to(addr: std::net::SocketAddr, sent: &str) -> Option<String> {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let mut sock = tokio::net::TcpStream::connect(addr).await.unwrap();
+    sock.write_all(sent.as_bytes()).await.unwrap();
+    let mut got = Vec::new();
+    let read = tokio::time::timeout(Duration::from_secs(5), sock.read_to_end(&mut got)).await;
+    // A reset after the answer also ends the connection.
+    read.ok()
+        .map(|_| String::from_utf8_lossy(&got).into_owned())
+}
+
+/// Clients that send nothing, stop in their headers, or stop in their body do not hold a
+/// connection beyond the read timeout; a late body is answered 408.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn slow_clients_are_cut_off_at_the_read_timeout() {
+    let limits = Limits {
+        read_timeout: Duration::from_millis(300),
+        ..Limits::default()
+    };
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let addr = listener.local_addr().unwrap();
+    let (tx, rx) = tokio::sync::oneshot::channel::<()>();
+    let server = tokio::spawn(roboroute_server::serve(
+        listener,
+        router(limits),
+        Duration::from_millis(300),
+        async {
+            rx.await.ok();
+        },
+    ));
+    let start = std::time::Instant::now();
+    assert_eq!(
+        answer_to(addr, "").await.as_deref(),
+        Some(""),
+        "nothing sent"
+    );
+    let partial = "POST /plan HTTP/1.1\r\nhost: x\r\ncontent-le";
+    assert_eq!(
+        answer_to(addr, partial).await.as_deref(),
+        Some(""),
+        "headers cut"
+    );
+    let late = "POST /plan HTTP/1.1\r\nhost: x\r\ncontent-length: 1000\r\n\r\n{\"sites\":";
+    let got = answer_to(addr, late)
+        .await
+        .expect("an answer, then the end");
+    assert!(got.starts_with("HTTP/1.1 408"), "{got}");
+    assert!(got.contains("read timeout of 0.3 s"), "{got}");
+    assert!(
+        start.elapsed() < Duration::from_secs(4),
+        "{:?}",
+        start.elapsed()
+    );
+    // A request sent in time is answered as usual.
+    let ok = answer_to(
+        addr,
+        "GET /health HTTP/1.1\r\nhost: x\r\nconnection: close\r\n\r\n",
+    )
+    .await;
+    assert!(ok.expect("answer").starts_with("HTTP/1.1 200"));
     tx.send(()).unwrap();
     server.await.unwrap().unwrap();
 }
