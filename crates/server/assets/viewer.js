@@ -56,9 +56,40 @@ function addCells(pos, plan) {
   }
 }
 
-function projector(pos) {
+// Grid maps fetched from GET /maps/NAME, by file name: the map, or null when it failed.
+const maps = new Map();
+
+// The map of mission `m` when it is on a grid map and fetched; fetches it (and draws again)
+// otherwise.
+function gridOf(m) {
+  if (!m.map || typeof m.map.file !== "string") return null;
+  const name = m.map.file.split(/[\\/]/).pop();
+  if (maps.has(name)) return maps.get(name);
+  maps.set(name, null);
+  fetch(`/maps/${encodeURIComponent(name)}`)
+    .then((res) => (res.ok ? res.json() : null))
+    .catch(() => null)
+    .then((g) => {
+      maps.set(name, g);
+      if (g && current.mission === m) draw(m, current.plan);
+    });
+  return null;
+}
+
+// The map's obstacle cells and the cells the mission blocks, one rectangle per run of cells.
+function drawGrid(g, m, P) {
+  const cell = (x, y, len, cls) => {
+    const [ax, ay] = P([x - 0.5, -(y - 0.5)]), [bx, by] = P([x + len - 0.5, -(y + 0.5)]);
+    el("rect", { x: ax.toFixed(1), y: ay.toFixed(1), width: (bx - ax).toFixed(1),
+      height: (by - ay).toFixed(1), class: cls }, $("obstacles"));
+  };
+  for (const [x, y, len] of g.obstacles) cell(x, y, len, "obstacle");
+  for (const b of m.map.blocked || []) if (Array.isArray(b) && b.length === 2) cell(b[0], b[1], 1, "blocked");
+}
+
+function projector(pos, extra = []) {
   let [x0, y0, x1, y1] = [Infinity, Infinity, -Infinity, -Infinity];
-  for (const [x, y] of pos.values()) {
+  for (const [x, y] of [...pos.values(), ...extra]) {
     x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
   }
   if (!isFinite(x0)) return null;
@@ -68,7 +99,7 @@ function projector(pos) {
 }
 
 function clear() {
-  for (const g of ["network", "routes", "sites", "depot"]) $(g).replaceChildren();
+  for (const g of ["obstacles", "network", "routes", "sites", "depot"]) $(g).replaceChildren();
 }
 
 // Draws the mission, and the plan's routes when there is one.
@@ -77,8 +108,12 @@ function draw(m, plan) {
   if (!m) return;
   const pos = positions(m);
   if (m.map) addCells(pos, plan);
-  const P = projector(pos);
+  const grid = gridOf(m);
+  // The whole map in view, corners included.
+  const corners = grid ? [[-0.5, 0.5], [grid.width - 0.5, -(grid.height - 0.5)]] : [];
+  const P = projector(pos, corners);
   if (!P) return;
+  if (grid) drawGrid(grid, m, P);
   if (m.network && Array.isArray(m.network.arcs)) {
     for (const a of m.network.arcs) {
       const p = pos.get(String(a.from)), q = pos.get(String(a.to));

@@ -98,6 +98,18 @@ async fn health(State(s): Shared) -> Response {
     json_response(body.to_string())
 }
 
+/// The file of the service's map called `base` (a plain file name in the map folder); `None`
+/// for any other name, so that no request can name a file elsewhere.
+pub(crate) fn map_file(base: &str, s: &Service) -> Option<std::path::PathBuf> {
+    let plain = !base.is_empty()
+        && !base.starts_with('.')
+        && base
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '-' | '_'));
+    let path = s.limits.map_dir.as_ref()?.join(base);
+    (plain && path.is_file()).then_some(path)
+}
+
 /// The mission's text with `map.file` resolved by its file name in the service's map folder
 /// (`../maps/NAME.map` names `NAME.map`), so that a request can never make the service read any
 /// other file; other missions unchanged.
@@ -117,16 +129,7 @@ fn resolve_map<'t>(text: &'t str, s: &Service) -> Result<std::borrow::Cow<'t, st
         .file_name()
         .and_then(|b| b.to_str())
         .unwrap_or("");
-    let plain = !base.starts_with('.')
-        && base
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '-' | '_'));
-    let known = s
-        .limits
-        .map_dir
-        .as_ref()
-        .is_some_and(|d| d.join(base).is_file());
-    if base.is_empty() || !plain || !known {
+    if map_file(base, s).is_none() {
         return Err(ApiError::bad(format!(
             "map.file: `{name}` is not one of this service's maps"
         )));

@@ -4,6 +4,10 @@
 //! its capacity and the crossings, and offers the plan's JSON for download. The example missions
 //! of `examples/` are embedded too and served at `GET /examples` and `GET /examples/NAME`.
 //!
+//! On a grid map the page draws the map's obstacles, from `GET /maps/NAME` (the service's map
+//! of that file name: its size and its obstacle cells as runs `[x, y, length]`, row by row from
+//! the top).
+//!
 //! The page reads `?example=NAME&method=M&time_limit=T&plan=1` so that a test (or a link) can
 //! open an example and plan it without clicking.
 
@@ -95,6 +99,7 @@ pub fn routes() -> Router<Arc<Service>> {
         )
         .route("/examples", get(list))
         .route("/examples/{name}", get(example))
+        .route("/maps/{name}", get(map))
 }
 
 fn page(body: &'static str, kind: &'static str) -> Response {
@@ -121,6 +126,35 @@ async fn example(Path(name): Path<String>) -> Response {
             message: format!("examples: no example `{name}`; GET /examples lists them"),
         }
         .into_response(),
+    }
+}
+
+/// The service's map `name`: `{"name", "width", "height", "obstacles": [[x, y, length], ...]}`.
+async fn map(
+    axum::extract::State(s): axum::extract::State<Arc<Service>>,
+    Path(name): Path<String>,
+) -> Response {
+    let not_found = || crate::ApiError {
+        status: StatusCode::NOT_FOUND,
+        message: format!("maps: no map `{name}` in this service"),
+    };
+    let Some(path) = crate::routes::map_file(&name, &s) else {
+        return not_found().into_response();
+    };
+    // Reading and parsing a map of up to 32768 x 32768 cells blocks: off the executor.
+    let read = tokio::task::spawn_blocking(move || roboroute::formats::grid_map::load(&path)).await;
+    match read {
+        Ok(Ok(grid)) => {
+            let body = serde_json::json!({
+                "name": name,
+                "width": grid.width(),
+                "height": grid.height(),
+                "obstacles": grid.runs(roboroute::graph::Cell::Obstacle),
+            });
+            crate::routes::json_response(body.to_string())
+        }
+        Ok(Err(e)) => crate::ApiError::unprocessable(format!("maps: {e}")).into_response(),
+        Err(_) => crate::ApiError::internal("maps: the reading thread failed").into_response(),
     }
 }
 

@@ -311,6 +311,61 @@ async fn slow_clients_are_cut_off_at_the_read_timeout() {
     server.await.unwrap().unwrap();
 }
 
+/// `GET /maps/NAME` gives the service's map of that file name, its obstacles as runs that cover
+/// exactly the map's obstacle cells; any other name is 404.
+#[tokio::test]
+async fn maps_give_their_obstacles_as_runs_and_nothing_else_is_served() {
+    use roboroute::graph::Cell;
+    let name = "warehouse-20-40-10-2-1.map";
+    let (status, v) = call_json(&app(), "GET", &format!("/maps/{name}"), "").await;
+    assert_eq!(status, 200, "{v}");
+    let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../maps")
+        .join(name);
+    let grid = roboroute::formats::grid_map::load(&file).unwrap();
+    assert_eq!(
+        (
+            v["name"].as_str(),
+            v["width"].as_u64(),
+            v["height"].as_u64()
+        ),
+        (
+            Some(name),
+            Some(grid.width() as u64),
+            Some(grid.height() as u64)
+        )
+    );
+    let mut covered = vec![false; grid.width() * grid.height()];
+    for r in v["obstacles"].as_array().unwrap() {
+        let [x, y, len] = [0, 1, 2].map(|i| r[i].as_u64().unwrap() as usize);
+        assert!(
+            len > 0 && x + len <= grid.width() && y < grid.height(),
+            "{r}"
+        );
+        for c in x..x + len {
+            assert!(
+                !covered[y * grid.width() + c],
+                "cell ({c}, {y}) in two runs"
+            );
+            covered[y * grid.width() + c] = true;
+        }
+    }
+    for y in 0..grid.height() {
+        for x in 0..grid.width() {
+            let obstacle = grid.get(x as i64, y as i64) == Some(Cell::Obstacle);
+            assert_eq!(covered[y * grid.width() + x], obstacle, "cell ({x}, {y})");
+        }
+    }
+    for bad in ["nope.map", "..%2FCargo.toml", "%2Fetc%2Fpasswd", ".hidden"] {
+        let (status, v) = call_json(&app(), "GET", &format!("/maps/{bad}"), "").await;
+        assert_eq!(status, 404, "{bad}: {v}");
+        assert!(
+            v["error"].as_str().unwrap().starts_with("maps: no map"),
+            "{v}"
+        );
+    }
+}
+
 #[tokio::test]
 async fn viewer_page_assets_and_examples() {
     let (status, kind, body) = call(&app(), "GET", "/", "").await;

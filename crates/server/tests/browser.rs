@@ -233,3 +233,29 @@ fn viewer_plans_the_plane_example() {
 fn viewer_plans_the_network_example() {
     check_example("network-aisles.json", "sweep");
 }
+
+#[test]
+#[ignore = "needs chromium; run by .ci/browser-test"]
+fn viewer_draws_the_map_obstacles_under_a_warehouse_plan() {
+    let base = start_service();
+    let example = "warehouse-1-50.json";
+    let want = plan_reference(&base, example, "sweep");
+    let mut r = ureq::get(format!("{base}/maps/warehouse-20-40-10-2-1.map"))
+        .call()
+        .unwrap();
+    let map: Value = serde_json::from_str(&r.body_mut().read_to_string().unwrap()).unwrap();
+    let runs = map["obstacles"].as_array().unwrap().len();
+    assert!(runs > 0);
+    let dom = dump_dom(&format!(
+        "{base}/?example={example}&method=sweep&time_limit=1&plan=1"
+    ));
+    assert_eq!(attrs(&dom, "id=\"status\"", "data-state"), vec!["done"]);
+    // One rectangle per run of obstacle cells, under the routes.
+    let drawn = attrs(&dom, "class=\"obstacle\"", "width");
+    assert_eq!(drawn.len(), runs, "obstacle runs drawn");
+    assert!(drawn.iter().all(|w| w.parse::<f64>().unwrap() > 0.0));
+    let obstacles_at = dom.find("id=\"obstacles\"").unwrap();
+    assert!(obstacles_at < dom.find("id=\"routes\"").unwrap());
+    let routes = attrs(&dom, "class=\"route\"", "data-robot").len();
+    assert_eq!(routes, want["routes"].as_array().unwrap().len());
+}

@@ -108,6 +108,35 @@ impl Grid {
         self.cells[y * self.width + x] = cell;
     }
 
+    /// The horizontal runs of `kind` cells, row by row from the top: `[x, y, length]` for cells
+    /// `(x, y) .. (x + length - 1, y)`. A warehouse map's shelves are a few hundred runs where
+    /// they are thousands of cells, so drawings use runs.
+    ///
+    /// ```
+    /// use roboroute::graph::{Cell, Grid};
+    /// use Cell::{Free as F, Obstacle as O};
+    /// let g = Grid::new(4, 2, vec![O, O, F, O, F, O, O, O]);
+    /// assert_eq!(g.runs(O), vec![[0, 0, 2], [3, 0, 1], [1, 1, 3]]);
+    /// ```
+    pub fn runs(&self, kind: Cell) -> Vec<[usize; 3]> {
+        let mut out = Vec::new();
+        for (y, row) in self.cells.chunks(self.width.max(1)).enumerate() {
+            let mut x = 0;
+            while x < row.len() {
+                if row[x] != kind {
+                    x += 1;
+                    continue;
+                }
+                let start = x;
+                while x < row.len() && row[x] == kind {
+                    x += 1;
+                }
+                out.push([start, y, x - start]);
+            }
+        }
+        out
+    }
+
     /// Number of free cells.
     pub fn free_count(&self) -> usize {
         self.cells.iter().filter(|&&c| c == Cell::Free).count()

@@ -65,25 +65,14 @@ pub(super) fn grid_cells(
         (Cell::Blocked, "blocked", "#b3b3b3"),
     ] {
         let mut d = String::new();
-        for y in 0..grid.height() as i64 {
-            let mut x = 0i64;
-            while x < grid.width() as i64 {
-                if grid.get(x, y) != Some(kind) {
-                    x += 1;
-                    continue;
-                }
-                let start = x;
-                while grid.get(x, y) == Some(kind) {
-                    x += 1;
-                }
-                let (px, py) = xy(Point::new(start as f64 - 0.5, y as f64 - 0.5));
-                let _ = write!(
-                    d,
-                    r#"<rect x="{px:.1}" y="{py:.1}" width="{:.1}" height="{:.1}"/>"#,
-                    (x - start) as f64 * s,
-                    s
-                );
-            }
+        for [x, y, len] in grid.runs(kind) {
+            let (px, py) = xy(Point::new(x as f64 - 0.5, y as f64 - 0.5));
+            let _ = write!(
+                d,
+                r#"<rect x="{px:.1}" y="{py:.1}" width="{:.1}" height="{:.1}"/>"#,
+                len as f64 * s,
+                s
+            );
         }
         if !d.is_empty() {
             let _ = writeln!(
