@@ -89,13 +89,17 @@ impl Geo {
             if !overlap(&sb, &ob) {
                 continue;
             }
+            // Segment `j` of `other` runs from `u` to `v`; each end point is read once.
+            let mut v = self.p(if olo == 0 { 0 } else { other[olo - 1] });
             for j in olo..ohi {
-                let (u, v) = self.seg(other, j);
-                if u == v
-                    || u.x.max(v.x) < sb[0]
+                let u = v;
+                v = self.p(other.get(j).copied().unwrap_or(0));
+                // The boxes first: most segments are far, and the test is cheaper than `==`.
+                if u.x.max(v.x) < sb[0]
                     || u.x.min(v.x) > sb[2]
                     || u.y.max(v.y) < sb[1]
                     || u.y.min(v.y) > sb[3]
+                    || u == v
                 {
                     continue;
                 }
