@@ -1,10 +1,11 @@
 //! `POST /vroom`: VROOM's HTTP convention (the body of `vroom-express`'s `POST /`), so that a
-//! VROOM user can switch by changing the URL. The problem is read by [`input`], planned by the
+//! VROOM user can switch by changing the URL. The problem is read by [`input`] (its fields checked by `checks`), planned by the
 //! service's solver (method `best` unless the query asks for another, e.g. `/vroom?method=savings`)
 //! and answered by [`output`] in VROOM's solution shape. Errors are VROOM's
 //! `{"code": 2, "error": message}` (input) or `{"code": 1, ...}` (busy, internal), with the same
 //! HTTP statuses as the other endpoints. What is and is not supported: `docs/service.md`.
 
+mod checks;
 pub mod input;
 pub mod output;
 
