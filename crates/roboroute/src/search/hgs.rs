@@ -23,6 +23,11 @@ const RESTART_AFTER: u64 = 20_000;
 pub(crate) trait Sink {
     /// Offers a solution; returns true when it improves the best feasible one.
     fn offer(&mut self, indiv: &Indiv) -> bool;
+    /// `offer` for a solution known to have no crossing between its routes (the crossing-free
+    /// search's, whose guard counted them), so that they need not be counted again.
+    fn offer_crossing_free(&mut self, indiv: &Indiv) -> bool {
+        self.offer(indiv)
+    }
     /// Cost of the best feasible solution, for the status.
     fn best_cost(&self) -> Option<f64>;
     /// Whether a feasible solution of objective `objective` (search units) would be kept.

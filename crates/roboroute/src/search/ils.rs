@@ -51,7 +51,7 @@ pub(crate) fn run(
             clock.out_of_time()
         });
         let total = ls.total();
-        offer(data, &ls, sink, clock);
+        offer(data, &mut ls, sink, clock);
         if start.as_ref().is_none_or(|b| total < b.0) {
             start = Some((total, ls.export()));
         }
@@ -141,7 +141,7 @@ fn anneal(
 }
 
 /// Offers the local search's current routes when they are feasible and the sink wants them.
-fn offer(data: &Data, ls: &Ls, sink: &mut dyn Sink, clock: &mut Clock) {
+fn offer(data: &Data, ls: &mut Ls, sink: &mut dyn Sink, clock: &mut Clock) {
     if !ls.feasible() {
         // An infeasible start is still worth keeping as a fallback.
         if sink.best_cost().is_none() {
@@ -151,7 +151,13 @@ fn offer(data: &Data, ls: &Ls, sink: &mut dyn Sink, clock: &mut Clock) {
     }
     if sink.wants(ls.total() + EPS) {
         let indiv = Indiv::new(data, &ls.pen, ls.export(), false);
-        if sink.offer(&indiv) {
+        // Under the guard (crossing-free search) the guard has counted the crossings.
+        let offered = if ls.guard_crossings() == Some(0) {
+            sink.offer_crossing_free(&indiv)
+        } else {
+            sink.offer(&indiv)
+        };
+        if offered {
             clock.best = sink.best_cost();
         }
     }

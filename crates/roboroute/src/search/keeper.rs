@@ -47,8 +47,9 @@ impl<'a> Keeper<'a> {
     }
 }
 
-impl hgs::Sink for Keeper<'_> {
-    fn offer(&mut self, indiv: &Indiv) -> bool {
+impl Keeper<'_> {
+    /// `Sink::offer`; `crossing_free`: the routes are known to cross nothing.
+    fn offer_known(&mut self, indiv: &Indiv, crossing_free: bool) -> bool {
         let _ = self.makespan;
         if !indiv.cost.feasible {
             if self.best.is_none()
@@ -66,11 +67,15 @@ impl hgs::Sink for Keeper<'_> {
                 .crossfree
                 .as_ref()
                 .is_none_or(|c| indiv.cost.objective < c.cost.objective)
-            && self.crossings(&indiv.routes) == 0
+            && (crossing_free || self.crossings(&indiv.routes) == 0)
         {
+            debug_assert_eq!(self.crossings(&indiv.routes), 0, "known crossing free");
             self.crossfree = Some(indiv.clone());
         }
-        if let Some(cf) = self.elite.as_mut().and_then(|e| e.offer(indiv))
+        if let Some(cf) = self
+            .elite
+            .as_mut()
+            .and_then(|e| e.offer_known(indiv, crossing_free))
             && self
                 .crossfree
                 .as_ref()
@@ -87,6 +92,16 @@ impl hgs::Sink for Keeper<'_> {
             return true;
         }
         false
+    }
+}
+
+impl hgs::Sink for Keeper<'_> {
+    fn offer(&mut self, indiv: &Indiv) -> bool {
+        self.offer_known(indiv, false)
+    }
+
+    fn offer_crossing_free(&mut self, indiv: &Indiv) -> bool {
+        self.offer_known(indiv, true)
     }
 
     fn wants(&self, objective: f64) -> bool {

@@ -121,6 +121,11 @@ const AVOID_FINISH_UNTIL: f64 = 0.6;
 /// Largest number of sites for which the search also starts from the savings and sweep plans.
 const SAVINGS_MAX: usize = 2000;
 
+/// Beyond `SAVINGS_MAX` sites, the least time limit per site for which `Crossings::Avoid` makes
+/// the Gillett-Miller sweep (it takes 2.7 s on Flanders2's 30,000 sites, whose limit must then
+/// be 15 s or more).
+const SWEEP_SECONDS_PER_SITE: f64 = 0.0005;
+
 /// Number of sites from which the search is the iterated local search (`ils`) rather than the
 /// genetic search (under the energy objective). Measured at 30 s on X-n153-k22 .. X-n1001-k43
 /// (`bench`), the iterated local search is ahead from here on; below, on the A and E sets at
@@ -197,11 +202,23 @@ pub fn run(
     if n <= SAVINGS_MAX {
         seeds.push(from_plan(&data, &crate::construct::savings(inst)));
     }
-    // Gillett-Miller sweep: crossing-free on the plane, the fallback of `Crossings::Avoid`.
-    if avoid && n <= SAVINGS_MAX {
-        let routes = from_plan(&data, &crate::construct::sweep(inst));
+    // Gillett-Miller sweep: crossing-free on the plane but for sites at equal angles, the
+    // fallback of `Crossings::Avoid`. Beyond `SAVINGS_MAX` sites it is the crossing-free search's
+    // start (untangled) when the budget allows it, not a seed of the search: on Flanders1
+    // (20,000 sites) it costs 0.56 s and 10.79 M against 12.5 M for the untangled polar split,
+    // which a local search under the guard takes 10 s to bring there.
+    let sweep_fits = limit.is_none_or(|l| l.as_secs_f64() >= n as f64 * SWEEP_SECONDS_PER_SITE);
+    if avoid && (n <= SAVINGS_MAX || sweep_fits) {
+        let mut routes = from_plan(&data, &crate::construct::sweep(inst));
+        if n > SAVINGS_MAX
+            && let Some(geo) = uncross::Geo::new(inst)
+        {
+            uncross::untangle(&geo, &data, &mut routes, &mut || clock.out_of_time());
+        }
         keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
-        seeds.push(routes);
+        if n <= SAVINGS_MAX {
+            seeds.push(routes);
+        }
     }
     let settings = hgs::Settings {
         sizes: Default::default(),

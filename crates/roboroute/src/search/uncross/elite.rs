@@ -129,13 +129,14 @@ impl<'a> Elite<'a> {
     }
 
     /// Offers a solution of the search: a feasible one that could join the elite is untangled
-    /// and improved under the guard. Returns the cheapest member when it changed.
-    pub(crate) fn offer(&mut self, indiv: &Indiv) -> Option<Indiv> {
+    /// and improved under the guard; with `crossing_free` the routes are known to cross nothing
+    /// and are not counted again. Returns the cheapest member when it changed.
+    pub(crate) fn offer_known(&mut self, indiv: &Indiv, crossing_free: bool) -> Option<Indiv> {
         if !indiv.cost.feasible || !self.admits(indiv.cost.objective) {
             return None;
         }
         let before = self.best().map(|b| b.cost.objective);
-        if self.crossings(&indiv.routes) == 0 {
+        if crossing_free || self.crossings(&indiv.routes) == 0 {
             self.insert(indiv.clone());
         } else if !self.out_of_time()
             && (self.deadline.is_none()

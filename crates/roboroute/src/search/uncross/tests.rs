@@ -1,7 +1,8 @@
 //! Tests of the crossing-free tools: ruin and recreate keeps plans crossing free and complete,
 //! the guard allows exactly the moves that add no crossing (also in release builds, where its
 //! debug recount is off), the paid guarded local search never adds crossings (its window count
-//! is checked against a full recount by a `debug_assert` in `guard_allows`), and
+//! is checked against a full recount by a `debug_assert` in `guard_allows`), the untangling's
+//! sweep finds the crossings a comparison of every pair of routes finds, in the same order, and
 //! `Crossings::Avoid` returns crossing-free plans.
 
 use super::super::data::Data;
@@ -211,4 +212,76 @@ fn the_guard_allows_exactly_the_moves_that_add_no_crossing() {
         allowed > 300 && refused > 300,
         "{allowed} allowed, {refused} refused"
     );
+}
+
+/// The untangling's crossings, by the old comparison of every pair of routes: the first
+/// `max` in the order (route met first from `from` on, the other route, edge, edge).
+fn crossings_by_pairs(
+    geo: &Geo,
+    routes: &[Vec<u32>],
+    from: usize,
+    max: usize,
+) -> Vec<(usize, usize, usize, usize)> {
+    let mut found = Vec::new();
+    let m = routes.len();
+    for da in 0..m {
+        let a = (from + da) % m;
+        for b in 0..m {
+            if (b + m - from) % m <= da || routes[a].is_empty() || routes[b].is_empty() {
+                continue;
+            }
+            for i in 0..=routes[a].len() {
+                let (p, q) = geo.seg(&routes[a], i);
+                for j in 0..=routes[b].len() {
+                    let (r, s) = geo.seg(&routes[b], j);
+                    if p != q && r != s && crate::geometry::segments_cross(p, q, r, s, geo.pos[0]) {
+                        found.push((a, i, b, j));
+                        if found.len() >= max {
+                            return found;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn the_untangling_finds_the_crossings_the_pairwise_comparison_finds() {
+    for seed in 1..6 {
+        let mut inst = random_instance(50, 40.0, seed);
+        // Sites on one spot and on the depot's spot: segments that are a point, touching ends.
+        for (i, j) in [(5, 6), (7, 8), (9, 0)] {
+            let p = inst.nodes[j].pos;
+            inst.nodes[i].pos = p;
+        }
+        let pos: Vec<Point> = inst.nodes.iter().map(|n| n.pos.unwrap()).collect();
+        inst.dist = Distances::Euclidean {
+            pos,
+            convention: Convention::Exact,
+        };
+        let geo = Geo::new(&inst).unwrap();
+        let mut rng = Rng::new(seed);
+        let mut sites: Vec<u32> = (1..=50).collect();
+        rng.shuffle(&mut sites);
+        // Seven tangled routes (random orders) and an empty one.
+        let mut routes: Vec<Vec<u32>> = sites.chunks(7).map(|c| c.to_vec()).collect();
+        routes.insert(3, Vec::new());
+        let total = count(&inst, &routes);
+        assert!(total > 24, "a tangled plan: {total} crossings");
+        for from in 0..routes.len() {
+            for max in [1, 24, usize::MAX] {
+                let want = crossings_by_pairs(&geo, &routes, from, max);
+                let mut got = super::untangle::crossings(&geo, &routes, from);
+                if max == usize::MAX {
+                    assert_eq!(want.len(), total, "every crossing once");
+                } else {
+                    got.truncate(max);
+                    let want: Vec<_> = want.into_iter().take(max.min(24)).collect();
+                    assert_eq!(got, want, "seed {seed}, from {from}, first {max}");
+                }
+            }
+        }
+    }
 }

@@ -10,7 +10,7 @@
 //! of `Slot::cost`, for a guarded local search under strict penalties to restore them.
 
 use super::super::data::{Data, Penalty};
-use super::{Bbox, Geo, overlap};
+use super::Geo;
 use crate::geometry::segments_cross;
 
 /// Crossings looked at per step.
@@ -72,37 +72,66 @@ fn insert_best(data: &Data, r: &[u32], s: u32) -> Vec<u32> {
 }
 
 /// Up to `FOUND_MAX` crossings (route, edge, route, edge), looking at route pairs from route
-/// `from` on so that successive steps see different crossings.
-fn crossings(geo: &Geo, routes: &[Vec<u32>], from: usize) -> Vec<(usize, usize, usize, usize)> {
-    let mut found = Vec::new();
+/// `from` on so that successive steps see different crossings: the first in the order of (the
+/// route met first in the rotated order, the other route, edge, edge).
+///
+/// The crossings are found by a sweep over the segments sorted by their leftmost point (as
+/// `geometry::count_crossings`), not by comparing every pair of routes: on 20,000 sites and 829
+/// sector-shaped routes, whose boxes all hold the depot, the pairs took 3.5 s for a plan
+/// without a crossing.
+pub(super) fn crossings(
+    geo: &Geo,
+    routes: &[Vec<u32>],
+    from: usize,
+) -> Vec<(usize, usize, usize, usize)> {
     let m = routes.len();
-    let boxes: Vec<Bbox> = routes.iter().map(|r| geo.bbox(r)).collect();
-    for da in 0..m {
-        let a = (from + da) % m;
-        for b in 0..m {
-            // Each pair once, from the route met first in the rotated order.
-            if (b + m - from) % m <= da
-                || routes[a].is_empty()
-                || routes[b].is_empty()
-                || !overlap(&boxes[a], &boxes[b])
-            {
-                continue;
-            }
-            for i in 0..=routes[a].len() {
-                let (p, q) = geo.seg(&routes[a], i);
-                for j in 0..=routes[b].len() {
-                    let (r, s) = geo.seg(&routes[b], j);
-                    if p != q && r != s && segments_cross(p, q, r, s, geo.pos[0]) {
-                        found.push((a, i, b, j));
-                        if found.len() >= FOUND_MAX {
-                            return found;
-                        }
-                    }
-                }
+    // (route, edge, xmin, xmax), for the edges that are not a point.
+    let mut segs: Vec<(usize, usize, f64, f64)> = Vec::new();
+    for (r, route) in routes.iter().enumerate() {
+        if route.is_empty() {
+            continue;
+        }
+        for i in 0..=route.len() {
+            let (p, q) = geo.seg(route, i);
+            if p != q {
+                segs.push((r, i, p.x.min(q.x), p.x.max(q.x)));
             }
         }
     }
+    segs.sort_by(|s, t| s.2.total_cmp(&t.2));
+    let depot = geo.pos[0];
+    let mut active: Vec<usize> = Vec::new();
+    // (rotated index of the route met first, that route, its edge, the other route, its edge)
+    let mut found: Vec<(usize, usize, usize, usize, usize)> = Vec::new();
+    for k in 0..segs.len() {
+        let (ra, i, xmin, _) = segs[k];
+        active.retain(|&t| segs[t].3 >= xmin);
+        let (p, q) = geo.seg(&routes[ra], i);
+        let (ylo, yhi) = (p.y.min(q.y), p.y.max(q.y));
+        for &t in &active {
+            let (rb, j, _, _) = segs[t];
+            if rb == ra {
+                continue;
+            }
+            let (u, v) = geo.seg(&routes[rb], j);
+            if u.y.max(v.y) < ylo || u.y.min(v.y) > yhi || !segments_cross(p, q, u, v, depot) {
+                continue;
+            }
+            let rot = |r: usize| (r + m - from) % m;
+            found.push(if rot(ra) < rot(rb) {
+                (rot(ra), ra, i, rb, j)
+            } else {
+                (rot(rb), rb, j, ra, i)
+            });
+        }
+        active.push(k);
+    }
+    found.sort_unstable_by_key(|&(ra, _, i, b, j)| (ra, b, i, j));
+    found.truncate(FOUND_MAX);
     found
+        .into_iter()
+        .map(|(_, a, i, b, j)| (a, i, b, j))
+        .collect()
 }
 
 /// The moves that undo the crossing of edge `i` of `ra` and edge `j` of `rb`.
