@@ -5,7 +5,7 @@
 
 use super::super::data::Penalty;
 use super::super::rng::Rng;
-use super::{Ls, MAX_LOOPS};
+use super::{Ls, MAX_LOOPS, NONE};
 
 impl Ls<'_> {
     /// Runs the local search to a local optimum (or until `stop` says so) under `pen`.
@@ -25,6 +25,9 @@ impl Ls<'_> {
         self.set_penalty(pen);
         rng.shuffle(&mut self.order);
         rng.shuffle(&mut self.route_order);
+        for (i, &k) in self.route_order.iter().enumerate() {
+            self.route_pos[k as usize] = i as u32;
+        }
         let k = self.near.len();
         for i in 1..k {
             if rng.below(20) == 0 {
@@ -94,18 +97,7 @@ impl Ls<'_> {
                     let a = self.route_order[ri] as usize;
                     let last = self.routes[a].tested_swapstar;
                     self.routes[a].tested_swapstar = self.moves;
-                    for rj in 0..self.route_order.len() {
-                        let b = self.route_order[rj] as usize;
-                        let (ra, rb) = (&self.routes[a], &self.routes[b]);
-                        if ra.sites > 0
-                            && rb.sites > 0
-                            && a < b
-                            && (loop_id == 0 || ra.modified.max(rb.modified) > last)
-                            && ra.sector.overlap(&rb.sector)
-                        {
-                            self.swap_star(a, b);
-                        }
-                    }
+                    self.swap_star_pairs(a, last, loop_id == 0);
                 }
             }
             debug_assert!(
@@ -118,6 +110,59 @@ impl Ls<'_> {
             loop_id += 1;
         }
         self.settled = self.moves;
+    }
+
+    /// SWAP* between route `a`, last tested at move count `last`, and the routes after it in
+    /// `route_order` order: every pair when `all` or once `a` is modified after `last`, else
+    /// only the routes modified after `last` (the others cannot pass the test), found from the
+    /// routes by last modification. The same pairs in the same order as testing every pair.
+    fn swap_star_pairs(&mut self, a: usize, last: u64, all: bool) {
+        let m = self.route_order.len();
+        let test = |ls: &mut Self, b: usize| {
+            let (ra, rb) = (&ls.routes[a], &ls.routes[b]);
+            if ra.sites > 0
+                && rb.sites > 0
+                && a < b
+                && (all || ra.modified.max(rb.modified) > last)
+                && ra.sector.overlap(&rb.sector)
+            {
+                ls.swap_star(a, b);
+            }
+        };
+        let mut from = 0;
+        if !all && self.routes[a].modified <= last {
+            let mut pairs = std::mem::take(&mut self.pairs);
+            pairs.clear();
+            let (next, _, first) = &self.recent;
+            let mut b = *first;
+            while b != NONE && self.routes[b as usize].modified > last {
+                pairs.push(b);
+                b = next[b as usize];
+            }
+            debug_assert_eq!(
+                pairs.len(),
+                (0..m).filter(|&b| self.routes[b].modified > last).count(),
+                "the routes by last modification miss a route"
+            );
+            pairs.sort_unstable_by_key(|&b| self.route_pos[b as usize]);
+            let mut i = 0;
+            // Until `a` is modified (by a SWAP* move with a listed route), only listed routes.
+            while i < pairs.len() && self.routes[a].modified <= last {
+                let b = pairs[i] as usize;
+                from = self.route_pos[b] as usize + 1;
+                test(self, b);
+                i += 1;
+            }
+            let done = self.routes[a].modified <= last;
+            self.pairs = pairs;
+            if done {
+                return;
+            }
+        }
+        for rj in from..m {
+            let b = self.route_order[rj] as usize;
+            test(self, b);
+        }
     }
 
     /// Stamps the sites of routes modified after move count `since` and their neighbours.
