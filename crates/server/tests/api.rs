@@ -300,13 +300,13 @@ async fn slow_clients_are_cut_off_at_the_read_timeout() {
         "{:?}",
         start.elapsed()
     );
-    // A request sent in time is answered as usual.
-    let ok = answer_to(
-        addr,
-        "GET /health HTTP/1.1\r\nhost: x\r\nconnection: close\r\n\r\n",
-    )
-    .await;
-    assert!(ok.expect("answer").starts_with("HTTP/1.1 200"));
+    // A request sent in time is answered as usual; the connection, kept alive, is closed once
+    // it has been idle for the read timeout.
+    let ok = answer_to(addr, "GET /health HTTP/1.1\r\nhost: x\r\n\r\n").await;
+    assert!(
+        ok.expect("answer, then the end")
+            .starts_with("HTTP/1.1 200")
+    );
     tx.send(()).unwrap();
     server.await.unwrap().unwrap();
 }
