@@ -241,6 +241,9 @@ pub fn run(
         }
     }
     if large {
+        if let Some(e) = keep.elite.as_mut() {
+            e.sparse = true;
+        }
         ils::run(&data, &seeds, &mut clock, &mut keep, params.seed);
     } else {
         hgs::run(&data, &settings, &seeds, &mut clock, &mut keep, params.seed);

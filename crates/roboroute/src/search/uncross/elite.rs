@@ -61,6 +61,12 @@ pub(crate) struct Elite<'a> {
     /// Repairs tried and repairs that gave a crossing-free solution.
     pub tried: u64,
     pub gained: u64,
+    /// Without a deadline, repair only the 1st, 2nd, 4th, 8th... solution with crossings
+    /// offered (`offered` counts them): a bound that keeps iteration-limited runs deterministic.
+    /// Set for the iterated local search, whose steps each improve on a large instance early
+    /// on, and each repair costs about a second on X-n801-k40.
+    pub sparse: bool,
+    offered: u64,
 }
 
 impl<'a> Elite<'a> {
@@ -82,6 +88,8 @@ impl<'a> Elite<'a> {
             spent: Duration::ZERO,
             tried: 0,
             gained: 0,
+            sparse: false,
+            offered: 0,
         }
     }
 
@@ -138,10 +146,15 @@ impl<'a> Elite<'a> {
         let before = self.best().map(|b| b.cost.objective);
         if crossing_free || self.crossings(&indiv.routes) == 0 {
             self.insert(indiv.clone());
-        } else if !self.out_of_time()
-            && (self.deadline.is_none()
-                || self.spent.as_secs_f64() <= REPAIR_SHARE * self.born.elapsed().as_secs_f64())
-        {
+        } else if !self.out_of_time() && {
+            self.offered += 1;
+            match self.deadline {
+                None => !self.sparse || self.offered.is_power_of_two(),
+                Some(_) => {
+                    self.spent.as_secs_f64() <= REPAIR_SHARE * self.born.elapsed().as_secs_f64()
+                }
+            }
+        } {
             let t = Instant::now();
             let mut routes = indiv.routes.clone();
             self.repair(&mut routes);
