@@ -1,29 +1,29 @@
-//! Reading request bodies: UTF-8 and size checks, and the two shapes of a planning request (a
-//! bare mission, or `{"mission": ..., "options": ...}`), keeping the mission's own text so that
-//! the library's messages give the right line of the body.
+//! Reading request bodies: within the read timeout, size and UTF-8 checks, and the two shapes
+//! of a planning request (a bare mission, or `{"mission": ..., "options": ...}`), keeping the
+//! mission's own text so that the library's messages give the right line of the body.
 
 use crate::Limits;
 use crate::error::ApiError;
 use crate::options::{PlanOptions, from_value};
-use axum::body::Bytes;
-use axum::extract::rejection::BytesRejection;
-use axum::http::StatusCode;
+use axum::body::Body;
 use serde::Deserialize;
 use serde_json::Value;
 use serde_json::value::RawValue;
 
-/// The body as text, or the error that fits: 413 over the limit, 400 otherwise.
-pub fn body_text(body: Result<Bytes, BytesRejection>, limits: &Limits) -> Result<String, ApiError> {
-    let bytes = body.map_err(|e| {
-        if e.status() == StatusCode::PAYLOAD_TOO_LARGE {
-            ApiError::too_large(limits.max_body)
-        } else {
-            ApiError::bad(format!("body: {e}"))
+/// The body as text, read within `Limits::read_timeout` (408 after) and up to `max_body` bytes
+/// (413 beyond), so that no handler waits on a client that trickles its body or never sends
+/// it; 400 for a body that is not UTF-8 or fails to arrive.
+pub async fn body_text(body: Body, limits: &Limits) -> Result<String, ApiError> {
+    use http_body_util::{BodyExt, LengthLimitError, Limited};
+    let (wait, limit) = (limits.read_timeout, limits.max_body);
+    let bytes = match tokio::time::timeout(wait, Limited::new(body, limit).collect()).await {
+        Err(_) => return Err(ApiError::timeout(wait)),
+        Ok(Err(e)) if e.downcast_ref::<LengthLimitError>().is_some() => {
+            return Err(ApiError::too_large(limit));
         }
-    })?;
-    if bytes.len() > limits.max_body {
-        return Err(ApiError::too_large(limits.max_body));
-    }
+        Ok(Err(e)) => return Err(ApiError::bad(format!("body: {e}"))),
+        Ok(Ok(c)) => c.to_bytes(),
+    };
     String::from_utf8(bytes.to_vec()).map_err(|e| {
         ApiError::bad(format!(
             "body: not UTF-8 text (invalid byte at offset {})",

@@ -7,8 +7,7 @@ use crate::options::{MethodName, PlanOptions};
 use crate::request::{PlanRequest, body_text, too_many};
 use crate::{viewer, vroom};
 use axum::Router;
-use axum::body::Bytes;
-use axum::extract::rejection::BytesRejection;
+use axum::body::Body;
 use axum::extract::{DefaultBodyLimit, RawQuery, State};
 use axum::http::{Method, Uri, header};
 use axum::response::{IntoResponse, Response};
@@ -22,7 +21,6 @@ type Shared = State<Arc<Service>>;
 
 /// All routes of `service`.
 pub fn router(service: Arc<Service>) -> Router {
-    let limit = service.limits.max_body;
     Router::new()
         .route("/health", get(health))
         .route("/plan", post(plan))
@@ -30,36 +28,9 @@ pub fn router(service: Arc<Service>) -> Router {
         .route("/vroom", post(vroom_plan))
         .merge(viewer::routes())
         .fallback(not_found)
-        .layer(axum::middleware::from_fn_with_state(
-            service.clone(),
-            read_body,
-        ))
-        .layer(DefaultBodyLimit::max(limit))
+        // Bodies are read, and bounded, by `request::body_text`.
+        .layer(DefaultBodyLimit::disable())
         .with_state(service)
-}
-
-/// Reads a request's body within `Limits::read_timeout` (408 after) and up to `max_body` bytes
-/// (413 beyond) before any handler runs, so that no handler waits on a client that trickles
-/// its body or never sends it.
-async fn read_body(
-    State(s): Shared,
-    req: axum::extract::Request,
-    next: axum::middleware::Next,
-) -> Response {
-    use http_body_util::{BodyExt, LengthLimitError, Limited};
-    let (parts, body) = req.into_parts();
-    let (wait, limit) = (s.limits.read_timeout, s.limits.max_body);
-    let read = tokio::time::timeout(wait, Limited::new(body, limit).collect()).await;
-    let bytes = match read {
-        Err(_) => return ApiError::timeout(wait).into_response(),
-        Ok(Err(e)) if e.downcast_ref::<LengthLimitError>().is_some() => {
-            return ApiError::too_large(limit).into_response();
-        }
-        Ok(Err(e)) => return ApiError::bad(format!("body: {e}")).into_response(),
-        Ok(Ok(c)) => c.to_bytes(),
-    };
-    let req = axum::extract::Request::from_parts(parts, axum::body::Body::from(bytes));
-    next.run(req).await
 }
 
 /// A JSON answer with status 200.
@@ -171,12 +142,8 @@ pub fn load(text: &str, s: &Service) -> Result<Instance, ApiError> {
     Ok(inst)
 }
 
-async fn plan(
-    State(s): Shared,
-    RawQuery(q): RawQuery,
-    body: Result<Bytes, BytesRejection>,
-) -> Result<Response, ApiError> {
-    let text = body_text(body, &s.limits)?;
+async fn plan(State(s): Shared, RawQuery(q): RawQuery, body: Body) -> Result<Response, ApiError> {
+    let text = body_text(body, &s.limits).await?;
     let query = PlanOptions::from_query(q.as_deref())?;
     let req = PlanRequest::parse(&text, &s.limits)?;
     let options = query.or(req.options);
@@ -196,11 +163,8 @@ async fn plan(
     Ok(json_response(out))
 }
 
-async fn check(
-    State(s): Shared,
-    body: Result<Bytes, BytesRejection>,
-) -> Result<Response, ApiError> {
-    let text = body_text(body, &s.limits)?;
+async fn check(State(s): Shared, body: Body) -> Result<Response, ApiError> {
+    let text = body_text(body, &s.limits).await?;
     let req = crate::request::CheckRequest::parse(&text, &s.limits)?;
     let service = s.clone();
     let out = s
@@ -213,11 +177,7 @@ async fn check(
     Ok(json_response(out))
 }
 
-async fn vroom_plan(
-    State(s): Shared,
-    RawQuery(q): RawQuery,
-    body: Result<Bytes, BytesRejection>,
-) -> Response {
+async fn vroom_plan(State(s): Shared, RawQuery(q): RawQuery, body: Body) -> Response {
     match vroom::handle(s, q, body).await {
         Ok(r) => r,
         Err(e) => vroom::error_response(e),

@@ -148,3 +148,20 @@ async fn unsupported_features_are_refused_in_vroom_shape() {
         assert!(msg.contains(field), "{field}: {msg}");
     }
 }
+
+/// A body over the limit is refused in VROOM's shape too (the body is read by the endpoint).
+#[tokio::test]
+async fn a_body_over_the_limit_is_refused_in_vroom_shape() {
+    let small = router(Limits {
+        max_body: 100,
+        ..Limits::default()
+    });
+    let big = json!({"vehicles": [], "jobs": [], "pad": "x".repeat(200)}).to_string();
+    let (status, sol) = call_json(&small, "POST", "/vroom", big).await;
+    assert_eq!(status, 413, "{sol}");
+    assert_eq!(sol["code"], 2, "{sol}");
+    assert!(
+        sol["error"].as_str().unwrap().contains("100 bytes"),
+        "{sol}"
+    );
+}

@@ -13,8 +13,7 @@ use crate::Service;
 use crate::error::ApiError;
 use crate::options::{MethodName, PlanOptions};
 use crate::request::{body_text, json};
-use axum::body::Bytes;
-use axum::extract::rejection::BytesRejection;
+use axum::body::Body;
 use axum::http::header;
 use axum::response::{IntoResponse, Response};
 use std::sync::Arc;
@@ -24,10 +23,10 @@ use std::time::Instant;
 pub async fn handle(
     s: Arc<Service>,
     query: Option<String>,
-    body: Result<Bytes, BytesRejection>,
+    body: Body,
 ) -> Result<Response, ApiError> {
     let started = Instant::now();
-    let text = body_text(body, &s.limits)?;
+    let text = body_text(body, &s.limits).await?;
     let options = PlanOptions::from_query(query.as_deref())?;
     let value = json(&text)?;
     if !value.is_object() {
