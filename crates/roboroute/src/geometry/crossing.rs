@@ -53,8 +53,22 @@ pub fn segments_cross(a: Point, b: Point, c: Point, d: Point, depot: Point) -> b
 /// Number of pairs of segments from different routes that cross; each route is a polyline of
 /// points (the depot at both ends for a plain route, every map point for an expanded path).
 pub fn count_crossings(depot: Point, routes: &[Vec<Point>]) -> usize {
+    let mut count = 0;
+    for_each_crossing(depot, routes, |_, _| count += 1);
+    count
+}
+
+/// Calls `f` with `(route, segment)` of both sides of every pair of segments from different
+/// routes that cross (segment `i` of a route joins its points `i` and `i + 1`), each pair once,
+/// in the order of the sweep. Segments that are a point are left out.
+pub fn for_each_crossing(
+    depot: Point,
+    routes: &[Vec<Point>],
+    mut f: impl FnMut((usize, usize), (usize, usize)),
+) {
     struct Seg {
         route: usize,
+        index: usize,
         a: Point,
         b: Point,
         xmin: f64,
@@ -62,12 +76,13 @@ pub fn count_crossings(depot: Point, routes: &[Vec<Point>]) -> usize {
     }
     let mut segs: Vec<Seg> = Vec::new();
     for (r, pts) in routes.iter().enumerate() {
-        for w in pts.windows(2) {
+        for (i, w) in pts.windows(2).enumerate() {
             if w[0] == w[1] {
                 continue;
             }
             segs.push(Seg {
                 route: r,
+                index: i,
                 a: w[0],
                 b: w[1],
                 xmin: w[0].x.min(w[1].x),
@@ -77,7 +92,6 @@ pub fn count_crossings(depot: Point, routes: &[Vec<Point>]) -> usize {
     }
     segs.sort_by(|s, t| s.xmin.total_cmp(&t.xmin));
     let mut active: Vec<usize> = Vec::new();
-    let mut count = 0;
     for i in 0..segs.len() {
         let s = &segs[i];
         active.retain(|&j| segs[j].xmax >= s.xmin);
@@ -91,12 +105,11 @@ pub fn count_crossings(depot: Point, routes: &[Vec<Point>]) -> usize {
                 continue;
             }
             if segments_cross(s.a, s.b, t.a, t.b, depot) {
-                count += 1;
+                f((s.route, s.index), (t.route, t.index));
             }
         }
         active.push(i);
     }
-    count
 }
 
 #[cfg(test)]

@@ -11,7 +11,8 @@
 
 use super::super::data::{Data, Penalty};
 use super::Geo;
-use crate::geometry::segments_cross;
+use crate::geometry::for_each_crossing;
+use crate::model::Point;
 
 /// Crossings looked at per step.
 const FOUND_MAX: usize = 24;
@@ -75,57 +76,35 @@ fn insert_best(data: &Data, r: &[u32], s: u32) -> Vec<u32> {
 /// `from` on so that successive steps see different crossings: the first in the order of (the
 /// route met first in the rotated order, the other route, edge, edge).
 ///
-/// The crossings are found by a sweep over the segments sorted by their leftmost point (as
-/// `geometry::count_crossings`), not by comparing every pair of routes: on 20,000 sites and 829
-/// sector-shaped routes, whose boxes all hold the depot, the pairs took 3.5 s for a plan
-/// without a crossing.
+/// The crossings come from the sweep of `geometry::for_each_crossing`, not from comparing every
+/// pair of routes: on 20,000 sites and 829 sector-shaped routes, whose boxes all hold the depot,
+/// the pairs took 3.5 s for a plan without a crossing.
 pub(super) fn crossings(
     geo: &Geo,
     routes: &[Vec<u32>],
     from: usize,
 ) -> Vec<(usize, usize, usize, usize)> {
     let m = routes.len();
-    // (route, edge, xmin, xmax), for the edges that are not a point.
-    let mut segs: Vec<(usize, usize, f64, f64)> = Vec::new();
-    for (r, route) in routes.iter().enumerate() {
-        if route.is_empty() {
-            continue;
-        }
-        for i in 0..=route.len() {
-            let (p, q) = geo.seg(route, i);
-            if p != q {
-                segs.push((r, i, p.x.min(q.x), p.x.max(q.x)));
-            }
-        }
-    }
-    segs.sort_by(|s, t| s.2.total_cmp(&t.2));
-    let depot = geo.pos[0];
-    let mut active: Vec<usize> = Vec::new();
+    // Segment `i` of a route joins its points `i` and `i + 1`, as `Geo::seg`'s edge `i`.
+    let lines: Vec<Vec<Point>> = routes
+        .iter()
+        .map(|r| {
+            (0..=r.len())
+                .map(|i| geo.seg(r, i).0)
+                .chain([geo.pos[0]])
+                .collect()
+        })
+        .collect();
+    let rot = |r: usize| (r + m - from) % m;
     // (rotated index of the route met first, that route, its edge, the other route, its edge)
     let mut found: Vec<(usize, usize, usize, usize, usize)> = Vec::new();
-    for k in 0..segs.len() {
-        let (ra, i, xmin, _) = segs[k];
-        active.retain(|&t| segs[t].3 >= xmin);
-        let (p, q) = geo.seg(&routes[ra], i);
-        let (ylo, yhi) = (p.y.min(q.y), p.y.max(q.y));
-        for &t in &active {
-            let (rb, j, _, _) = segs[t];
-            if rb == ra {
-                continue;
-            }
-            let (u, v) = geo.seg(&routes[rb], j);
-            if u.y.max(v.y) < ylo || u.y.min(v.y) > yhi || !segments_cross(p, q, u, v, depot) {
-                continue;
-            }
-            let rot = |r: usize| (r + m - from) % m;
-            found.push(if rot(ra) < rot(rb) {
-                (rot(ra), ra, i, rb, j)
-            } else {
-                (rot(rb), rb, j, ra, i)
-            });
-        }
-        active.push(k);
-    }
+    for_each_crossing(geo.pos[0], &lines, |(ra, i), (rb, j)| {
+        found.push(if rot(ra) < rot(rb) {
+            (rot(ra), ra, i, rb, j)
+        } else {
+            (rot(rb), rb, j, ra, i)
+        });
+    });
     found.sort_unstable_by_key(|&(ra, _, i, b, j)| (ra, b, i, j));
     found.truncate(FOUND_MAX);
     found
