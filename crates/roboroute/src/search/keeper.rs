@@ -19,16 +19,10 @@ pub(crate) struct Keeper<'a> {
     /// The crossing-free elite that repairs what the search offers (with `Crossings::Avoid`).
     pub elite: Option<uncross::Elite<'a>>,
     avoid: bool,
-    makespan: bool,
 }
 
 impl<'a> Keeper<'a> {
-    pub(super) fn new(
-        inst: &'a Instance,
-        data: &'a data::Data,
-        avoid: bool,
-        makespan: bool,
-    ) -> Self {
+    pub(super) fn new(inst: &'a Instance, data: &'a data::Data, avoid: bool) -> Self {
         Keeper {
             inst,
             data,
@@ -37,7 +31,6 @@ impl<'a> Keeper<'a> {
             crossfree: None,
             elite: None,
             avoid,
-            makespan,
         }
     }
 
@@ -50,7 +43,6 @@ impl<'a> Keeper<'a> {
 impl Keeper<'_> {
     /// `Sink::offer`; `crossing_free`: the routes are known to cross nothing.
     fn offer_known(&mut self, indiv: &Indiv, crossing_free: bool) -> bool {
-        let _ = self.makespan;
         if !indiv.cost.feasible {
             if self.best.is_none()
                 && self

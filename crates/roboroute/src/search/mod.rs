@@ -190,7 +190,7 @@ pub fn run(
         uncross::untangle(&geo, &data, &mut sweep, &mut || clock.out_of_time());
     }
     seeds.push(sweep.clone());
-    let mut keep = Keeper::new(inst, &data, avoid, makespan);
+    let mut keep = Keeper::new(inst, &data, avoid);
     if avoid && let Some(geo) = uncross::Geo::new(inst) {
         let mut elite = uncross::Elite::new(&data, geo, makespan, params.seed);
         (elite.deadline, elite.stop) = (clock.deadline(), params.stop.clone());

@@ -16,7 +16,7 @@ mod cost;
 mod route;
 mod run;
 
-pub(crate) use route::{Node, Route, Sector};
+pub(crate) use route::{ByChange, Node, Route, Sector};
 
 /// Largest slots times nodes for which SWAP*'s insertion positions are cached.
 pub(crate) const CACHE_MAX: usize = 1 << 22;
@@ -26,9 +26,6 @@ const MAX_LOOPS: usize = 1000;
 
 /// Moves must gain more than this to be applied (costs are integers or fixed point).
 pub(crate) const EPS: f64 = 1e-5;
-
-/// The end of the list of routes by last modification.
-const NONE: u32 = u32::MAX;
 
 /// The local search's state, reused across calls (no allocation inside a call once warm).
 pub(crate) struct Ls<'a> {
@@ -42,10 +39,9 @@ pub(crate) struct Ls<'a> {
     route_order: Vec<u32>,
     /// Each route's index in `route_order` (set at each run).
     route_pos: Vec<u32>,
-    /// The routes from the last modified on (a doubly linked list: next, previous, first), so
-    /// that SWAP* finds the routes modified since a route's last test without a scan of all
-    /// pairs (900 route slots on 20,000 sites).
-    recent: (Vec<u32>, Vec<u32>, u32),
+    /// The routes from the last changed on (SWAP*'s pairs and `mark_changed` take the routes
+    /// changed since a move count from it).
+    recent: ByChange,
     /// SWAP* scratch: the routes a route must be paired with.
     pairs: Vec<u32>,
     pub moves: u64,
@@ -103,15 +99,7 @@ impl<'a> Ls<'a> {
             order: (1..n as u32).collect(),
             route_order: (0..r as u32).collect(),
             route_pos: (0..r as u32).collect(),
-            recent: (
-                (1..=r as u32)
-                    .map(|k| if k == r as u32 { NONE } else { k })
-                    .collect(),
-                (0..r as u32)
-                    .map(|k| k.checked_sub(1).unwrap_or(NONE))
-                    .collect(),
-                if r == 0 { NONE } else { 0 },
-            ),
+            recent: ByChange::new(r),
             pairs: Vec::with_capacity(r),
             moves: 1,
             improved: false,
@@ -301,29 +289,7 @@ impl<'a> Ls<'a> {
         r.penalty = pcost - (slot.weight * dist) as f64;
         r.modified = self.moves;
         r.sector = sector;
-        self.touch(k);
-    }
-
-    /// Moves route `k` to the front of the routes by last modification.
-    fn touch(&mut self, k: usize) {
-        let (next, prev, first) = &mut self.recent;
-        let k32 = k as u32;
-        if *first == k32 {
-            return;
-        }
-        let (n, p) = (next[k], prev[k]);
-        if p != NONE {
-            next[p as usize] = n;
-        }
-        if n != NONE {
-            prev[n as usize] = p;
-        }
-        next[k] = *first;
-        prev[k] = NONE;
-        if *first != NONE {
-            prev[*first as usize] = k32;
-        }
-        *first = k32;
+        self.recent.touch(k);
     }
 
     /// The first empty route, if any.

@@ -1,7 +1,8 @@
 //! The records of the local search's linked routes: a node (a site or a route's depot end) with
 //! its cached prefix data (HGS-CVRP's, Vidal 2022, Section 4: distance, task energy, reversal
-//! cost, position), a route with its totals and penalised cost, and a route's polar sector
-//! (HGS-CVRP's `CircleSector`, for SWAP*'s pairs of routes).
+//! cost, position), a route with its totals and penalised cost, a route's polar sector
+//! (HGS-CVRP's `CircleSector`, for SWAP*'s pairs of routes), and the routes in order of their
+//! last change.
 
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Node {
@@ -71,4 +72,67 @@ pub(crate) struct Route {
     /// times the route's crossings; 0 without the guard). Kept here, beside `pcost`, so that
     /// the move filters read no other cache line.
     pub credit: f64,
+}
+
+/// The end of `ByChange`'s list.
+const NONE: u32 = u32::MAX;
+
+/// The routes from the last changed on, as a doubly linked list over route indices: the local
+/// search finds the routes changed since a move count without a scan of every route slot (900
+/// of them on 20,000 sites).
+#[derive(Clone, Debug)]
+pub(crate) struct ByChange {
+    next: Vec<u32>,
+    prev: Vec<u32>,
+    first: u32,
+}
+
+impl ByChange {
+    /// Routes `0..m`, in index order.
+    pub(super) fn new(m: usize) -> Self {
+        let m32 = m as u32;
+        ByChange {
+            next: (1..=m32).map(|k| if k == m32 { NONE } else { k }).collect(),
+            prev: (0..m32).map(|k| k.checked_sub(1).unwrap_or(NONE)).collect(),
+            first: if m == 0 { NONE } else { 0 },
+        }
+    }
+
+    /// Route `k` was just changed: to the front.
+    pub(super) fn touch(&mut self, k: usize) {
+        let k32 = k as u32;
+        if self.first == k32 {
+            return;
+        }
+        let (n, p) = (self.next[k], self.prev[k]);
+        if p != NONE {
+            self.next[p as usize] = n;
+        }
+        if n != NONE {
+            self.prev[n as usize] = p;
+        }
+        self.next[k] = self.first;
+        self.prev[k] = NONE;
+        if self.first != NONE {
+            self.prev[self.first as usize] = k32;
+        }
+        self.first = k32;
+    }
+
+    /// The routes of `routes` modified after move count `since`, the last changed first (their
+    /// `modified` stamps fall along the list, since every change moves its route to the front).
+    pub(super) fn since<'r>(
+        &'r self,
+        routes: &'r [Route],
+        since: u64,
+    ) -> impl Iterator<Item = usize> + 'r {
+        let mut k = self.first;
+        std::iter::from_fn(move || {
+            (k != NONE && routes[k as usize].modified > since).then(|| {
+                let at = k as usize;
+                k = self.next[at];
+                at
+            })
+        })
+    }
 }

@@ -5,7 +5,7 @@
 
 use super::super::data::Penalty;
 use super::super::rng::Rng;
-use super::{Ls, MAX_LOOPS, NONE};
+use super::{Ls, MAX_LOOPS};
 
 impl Ls<'_> {
     /// Runs the local search to a local optimum (or until `stop` says so) under `pen`.
@@ -133,12 +133,7 @@ impl Ls<'_> {
         if !all && self.routes[a].modified <= last {
             let mut pairs = std::mem::take(&mut self.pairs);
             pairs.clear();
-            let (next, _, first) = &self.recent;
-            let mut b = *first;
-            while b != NONE && self.routes[b as usize].modified > last {
-                pairs.push(b);
-                b = next[b as usize];
-            }
+            pairs.extend(self.recent.since(&self.routes, last).map(|b| b as u32));
             debug_assert_eq!(
                 pairs.len(),
                 (0..m).filter(|&b| self.routes[b].modified > last).count(),
@@ -168,10 +163,7 @@ impl Ls<'_> {
     /// Stamps the sites of routes modified after move count `since` and their neighbours.
     pub(super) fn mark_changed(&mut self, since: u64) {
         self.stamp_id += 1;
-        for k in 0..self.routes.len() {
-            if self.routes[k].modified <= since {
-                continue;
-            }
+        for k in self.recent.since(&self.routes, since) {
             let mut v = self.nodes[self.routes[k].start as usize].next;
             while v != self.routes[k].end {
                 self.stamp[v as usize] = self.stamp_id;

@@ -146,15 +146,7 @@ impl<'a> Elite<'a> {
         let before = self.best().map(|b| b.cost.objective);
         if crossing_free || self.crossings(&indiv.routes) == 0 {
             self.insert(indiv.clone());
-        } else if !self.out_of_time() && {
-            self.offered += 1;
-            match self.deadline {
-                None => !self.sparse || self.offered.is_power_of_two(),
-                Some(_) => {
-                    self.spent.as_secs_f64() <= REPAIR_SHARE * self.born.elapsed().as_secs_f64()
-                }
-            }
-        } {
+        } else if !self.out_of_time() && self.repair_due() {
             let t = Instant::now();
             let mut routes = indiv.routes.clone();
             self.repair(&mut routes);
@@ -162,6 +154,17 @@ impl<'a> Elite<'a> {
         }
         let after = self.best()?;
         (before != Some(after.cost.objective)).then(|| after.clone())
+    }
+
+    /// Whether the solution with crossings now offered is to be repaired: within the repairs'
+    /// share of the time under a deadline; without one, every time, or with `sparse` the 1st,
+    /// 2nd, 4th, 8th... time.
+    fn repair_due(&mut self) -> bool {
+        self.offered += 1;
+        match self.deadline {
+            None => !self.sparse || self.offered.is_power_of_two(),
+            Some(_) => self.spent.as_secs_f64() <= REPAIR_SHARE * self.born.elapsed().as_secs_f64(),
+        }
     }
 
     /// The stop test of the local search and the untangling: the deadline or the stop flag.
