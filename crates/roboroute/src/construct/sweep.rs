@@ -9,7 +9,8 @@
 
 use super::improve_tour;
 use super::paper::sweep_order;
-use crate::model::{Instance, Reason};
+use crate::geometry::polar_angle;
+use crate::model::{Instance, Point, Reason};
 use crate::plan::{Plan, Route};
 use rayon::prelude::*;
 
@@ -28,7 +29,17 @@ fn cheapest(inst: &Instance, tour: &[usize], c: usize) -> (f64, usize) {
 }
 
 /// One sweep trial over `order`; returns the plan and its (unassigned, energy, distance).
-fn trial(inst: &Instance, order: &[usize], symmetric: bool) -> (Plan, (usize, f64, f64)) {
+///
+/// A cluster never ends inside a group of sites at the same polar angle (`angle`, by node)
+/// when it holds other sites: a ray from the depot shared by two clusters makes their routes
+/// cross, since the farther cluster's route passes by the nearer's sites (Ghent1's integer
+/// coordinates gave 28 crossings).
+fn trial(
+    inst: &Instance,
+    order: &[usize],
+    angle: &[f64],
+    symmetric: bool,
+) -> (Plan, (usize, f64, f64)) {
     let mut plan = Plan::default();
     let mut next = 0;
     let mut k = 0;
@@ -68,6 +79,32 @@ fn trial(inst: &Instance, order: &[usize], symmetric: bool) -> (Plan, (usize, f6
             len += add;
             next += 1;
         }
+        // The cluster is full at `order[next]`: it gives the sites it took on the same ray
+        // from the depot to the next cluster, unless they are all it has.
+        if next < order.len() {
+            let ray = angle[order[next]];
+            let on_ray = order[..next]
+                .iter()
+                .rev()
+                .take_while(|&&s| angle[s] == ray)
+                .take(tour.len())
+                .count();
+            let given = &order[next - on_ray..next];
+            let kept: Vec<usize> = tour
+                .iter()
+                .copied()
+                .filter(|s| !given.contains(s))
+                .collect();
+            let rest = inst.route_task(&kept);
+            // (Without the triangle inequality a shorter tour may be longer.)
+            if on_ray > 0
+                && !kept.is_empty()
+                && robot.fits(kept.len(), rest, inst.route_distance(&kept))
+            {
+                tour = kept;
+                next -= on_ray;
+            }
+        }
         if tour.is_empty() {
             if inst.fleet.is_unlimited() {
                 plan.unassigned.push((order[next], Reason::FleetFull));
@@ -104,11 +141,27 @@ pub fn sweep(inst: &Instance) -> Plan {
         return Plan::default();
     }
     let symmetric = inst.dist.is_symmetric();
+    let pos = |i: usize| inst.nodes[i].pos.unwrap_or(Point::new(0.0, 0.0));
+    let angle: Vec<f64> = (0..inst.nodes.len())
+        .map(|i| polar_angle(pos(0), pos(i)))
+        .collect();
     let starts: Vec<usize> = if n <= 64 {
         (0..n).collect()
     } else {
         (0..64).map(|k| k * n / 64).collect()
     };
+    // A sweep starts at the first site of a ray, not inside one (see `trial`).
+    let mut starts: Vec<usize> = starts
+        .into_iter()
+        .map(|mut s| {
+            while s > 0 && s < n && angle[base[s]] == angle[base[s - 1]] {
+                s += 1;
+            }
+            s % n
+        })
+        .collect();
+    starts.sort_unstable();
+    starts.dedup();
     let trials: Vec<(usize, bool)> = starts
         .iter()
         .flat_map(|&s| [(s, false), (s, true)])
@@ -120,7 +173,7 @@ pub fn sweep(inst: &Instance) -> Plan {
             if backward {
                 order.reverse();
             }
-            trial(inst, &order, symmetric)
+            trial(inst, &order, &angle, symmetric)
         })
         .collect();
     // Tours are improved on the most promising trials only (all of them up to 1000 sites).
@@ -168,4 +221,65 @@ fn improve_plan(inst: &Instance, plan: &Plan, symmetric: bool) -> (Plan, (usize,
     }
     let score = (plan.unassigned.len(), energy, distance);
     (plan, score)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::formats::{Overrides, load_text};
+    use crate::plan::Report;
+    use crate::solve::{Method, Options, solve};
+
+    #[test]
+    fn clusters_do_not_share_a_ray_from_the_depot() {
+        // Five sites on each of twelve rays from the depot (integer coordinates, as in many
+        // CVRPLIB instances), seven sites per robot: most clusters would end inside a ray.
+        let rays = [
+            (1, 0),
+            (2, 1),
+            (1, 1),
+            (1, 2),
+            (0, 1),
+            (-1, 2),
+            (-1, 1),
+            (-2, -1),
+            (-1, -1),
+            (0, -1),
+            (1, -1),
+            (2, -1),
+        ];
+        let mut sites = Vec::new();
+        for (r, (dx, dy)) in rays.iter().enumerate() {
+            for k in 1..=5 {
+                let (x, y) = (dx * k * 3, dy * k * 3);
+                sites.push(format!(
+                    r#"{{"id": "r{r}k{k}", "x": {x}, "y": {y}, "task_energy": 1}}"#
+                ));
+            }
+        }
+        let text = format!(
+            r#"{{"depot": {{"id": "d", "x": 0, "y": 0}}, "sites": [{}],
+                "robots": [{{"capacity": 100, "max_sites": 7, "count": 20}}]}}"#,
+            sites.join(",")
+        );
+        let inst = load_text(&text, "rays.json", None, &Overrides::default()).unwrap();
+        let r = Report::new(
+            &inst,
+            &solve(&inst, &Options::method(Method::Sweep)).unwrap(),
+        );
+        assert!(r.feasible && r.unassigned.is_empty());
+        assert_eq!(r.crossings, Some(0));
+        for k in 0..r.routes.len() {
+            let ids: Vec<String> = r.site_ids(&inst, k).map(|i| i.to_string()).collect();
+            for ray in 0..rays.len() {
+                let on = ids
+                    .iter()
+                    .filter(|i| i.starts_with(&format!("r{ray}k")))
+                    .count();
+                assert!(
+                    on == 0 || on == 5,
+                    "route {k} has {on} sites of ray {ray}: {ids:?}"
+                );
+            }
+        }
+    }
 }
