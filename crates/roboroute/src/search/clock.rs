@@ -3,6 +3,7 @@
 //! seed gives the same plan on every machine.
 
 use super::Status;
+use super::hgs::Sink;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
@@ -20,8 +21,10 @@ pub(crate) struct Clock<'o> {
     last: Duration,
     /// Offspring generated so far.
     pub iteration: u64,
-    /// Cost of the best feasible plan so far (in the caller's units).
+    /// Cost of the plan the search would return now (in the caller's units).
     pub best: Option<f64>,
+    /// The sink's change count when `best` was read (see `follow`).
+    seen: u64,
 }
 
 impl<'o> Clock<'o> {
@@ -40,6 +43,7 @@ impl<'o> Clock<'o> {
             last: Duration::ZERO,
             iteration: 0,
             best: None,
+            seen: 0,
         }
     }
 
@@ -54,6 +58,20 @@ impl<'o> Clock<'o> {
             return true;
         }
         self.limit.is_some_and(|l| self.start.elapsed() >= l)
+    }
+
+    /// Takes the status's cost from `sink` when the plan it would return has changed.
+    pub(crate) fn follow(&mut self, sink: &dyn Sink) {
+        if sink.changes() != self.seen {
+            self.seen = sink.changes();
+            self.best = sink.best_cost();
+        }
+    }
+
+    /// `out_of_time` after a `report`: the stop test of long steps outside the search loops.
+    pub(crate) fn reported_out(&mut self) -> bool {
+        self.report(false);
+        self.out_of_time()
     }
 
     /// When the time limit ends, if there is one.

@@ -28,8 +28,11 @@ pub(crate) trait Sink {
     fn offer_crossing_free(&mut self, indiv: &Indiv) -> bool {
         self.offer(indiv)
     }
-    /// Cost of the best feasible solution, for the status.
+    /// Cost of the plan the search would return now, for the status: the best feasible
+    /// solution, or under `Crossings::Avoid` the best crossing-free one when there is one.
     fn best_cost(&self) -> Option<f64>;
+    /// How many times the plan the search would return has changed (the status follows it).
+    fn changes(&self) -> u64;
     /// Whether a feasible solution of objective `objective` (search units) would be kept.
     fn wants(&self, objective: f64) -> bool;
 }
@@ -152,10 +155,8 @@ impl Run<'_, '_, '_> {
     fn educate(&mut self, routes: &[Vec<u32>], sink: &mut dyn Sink) -> bool {
         self.ls.load(routes);
         let clock = &mut *self.clock;
-        self.ls.run(&mut self.rng, self.pen, &mut || {
-            clock.report(false);
-            clock.out_of_time()
-        });
+        self.ls
+            .run(&mut self.rng, self.pen, &mut || clock.reported_out());
         let indiv = Indiv::new(self.data, &self.pen, self.ls.export(), self.makespan);
         if self.hist.len() < PENALTY_EVERY as usize {
             self.hist.push(indiv.cost.kept);
@@ -166,8 +167,7 @@ impl Run<'_, '_, '_> {
         if !feasible && self.rng.below(2) == 0 && !self.clock.out_of_time() {
             let clock = &mut *self.clock;
             self.ls.run(&mut self.rng, self.pen.times(10.0), &mut || {
-                clock.report(false);
-                clock.out_of_time()
+                clock.reported_out()
             });
             let fixed = Indiv::new(self.data, &self.pen, self.ls.export(), self.makespan);
             if fixed.cost.feasible {
@@ -175,9 +175,7 @@ impl Run<'_, '_, '_> {
                 self.pop.add(fixed);
             }
         }
-        if better {
-            self.clock.best = sink.best_cost();
-        }
+        self.clock.follow(sink);
         better
     }
 

@@ -21,9 +21,19 @@ use super::uncross::{Geo, Guard};
 /// Start and final temperature, in mean edge costs of the start solution.
 const T_START: f64 = 0.5;
 const T_END: f64 = 0.005;
-/// Steps between penalty updates, and the targeted fraction of feasible current solutions.
+/// Steps between penalty updates (at most), and the targeted fraction of feasible current
+/// solutions.
 const PENALTY_EVERY: u64 = 100;
 const TARGET_FEASIBLE: f64 = 0.5;
+
+/// Steps between penalty updates on `sites` sites: `PENALTY_EVERY` up to 2000 sites, fewer
+/// beyond (down to 10 from 20,000), where steps are slow. With 100 the crossing-free search on
+/// Ghent1 (10,000 sites, about 25 steps a second) adapted its penalties four times in 30 s and
+/// spent most of its steps on plans that break the limits: `solve --time-limit 30` ended at
+/// 803777 with 100 steps, 781360 with 20.
+fn penalty_every(sites: usize) -> u64 {
+    (200_000 / sites.max(1)).clamp(10, PENALTY_EVERY as usize) as u64
+}
 
 /// Runs the search from the best of `seeds` after a local search, until the clock says stop.
 pub(crate) fn run(
@@ -46,10 +56,7 @@ pub(crate) fn run(
             break;
         }
         ls.load(s);
-        ls.run(&mut rng, pen, &mut || {
-            clock.report(false);
-            clock.out_of_time()
-        });
+        ls.run(&mut rng, pen, &mut || clock.reported_out());
         let total = ls.total();
         offer(data, &mut ls, sink, clock);
         if start.as_ref().is_none_or(|b| total < b.0) {
@@ -101,6 +108,7 @@ fn anneal(
     let f0 = clock.fraction();
     let mut feasible = 0u64;
     let mut steps = 0u64;
+    let every = penalty_every(data.sites());
     while !clock.done() {
         clock.iteration += 1;
         steps += 1;
@@ -124,8 +132,8 @@ fn anneal(
         if step.ls.feasible() {
             feasible += 1;
         }
-        if steps.is_multiple_of(PENALTY_EVERY) {
-            let frac = feasible as f64 / PENALTY_EVERY as f64;
+        if steps.is_multiple_of(every) {
+            let frac = feasible as f64 / every as f64;
             let step_to = |w: f64| adapt(w, frac, TARGET_FEASIBLE).clamp(0.1, 1e6);
             pen = Penalty {
                 energy: step_to(pen.energy),
@@ -152,14 +160,12 @@ fn offer(data: &Data, ls: &mut Ls, sink: &mut dyn Sink, clock: &mut Clock) {
     if sink.wants(ls.total() + EPS) {
         let indiv = Indiv::new(data, &ls.pen, ls.export(), false);
         // Under the guard (crossing-free search) the guard has counted the crossings.
-        let offered = if ls.guard_crossings() == Some(0) {
-            sink.offer_crossing_free(&indiv)
+        if ls.guard_crossings() == Some(0) {
+            sink.offer_crossing_free(&indiv);
         } else {
-            sink.offer(&indiv)
-        };
-        if offered {
-            clock.best = sink.best_cost();
+            sink.offer(&indiv);
         }
+        clock.follow(sink);
     }
 }
 
@@ -216,6 +222,32 @@ mod tests {
                     let r = crate::plan::Report::new(&inst, &plan);
                     prop_assert_eq!(r.crossings, Some(0));
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn the_last_status_gives_the_cost_of_the_plan_returned() {
+        // 60 sites: the genetic search; 120: the iterated local search. With travel energy
+        // (alpha 0.1) the cost is the total energy, without it the total distance.
+        for (n, alpha) in [(60, 0.0), (120, 0.1)] {
+            let robot = Robot::new(Id::Num(1), 60.0 + 40.0 * alpha, alpha);
+            let inst = instance(&points(n, 11), vec![robot], true, Convention::Exact);
+            for cr in [Crossings::Avoid, Crossings::Allow] {
+                let mut last = None;
+                let p = params(5, 150, cr, Objective::Energy);
+                let plan = run(&inst, &p, None, &mut |s| last = s.best);
+                let r = crate::plan::Report::new(&inst, &plan);
+                let cost = if alpha > 0.0 {
+                    r.total_energy
+                } else {
+                    r.total_distance
+                };
+                let shown = last.expect("a cost in the last status");
+                assert!(
+                    (shown - cost).abs() < 1e-6,
+                    "{n} sites, {cr:?}: {shown} shown, {cost}"
+                );
             }
         }
     }

@@ -19,6 +19,8 @@ pub(crate) struct Keeper<'a> {
     /// The crossing-free elite that repairs what the search offers (with `Crossings::Avoid`).
     pub elite: Option<uncross::Elite<'a>>,
     avoid: bool,
+    /// Times `best` or `crossfree` changed (see `Sink::changes`).
+    changes: u64,
 }
 
 impl<'a> Keeper<'a> {
@@ -31,12 +33,36 @@ impl<'a> Keeper<'a> {
             crossfree: None,
             elite: None,
             avoid,
+            changes: 0,
         }
     }
 
     /// Number of crossings between the routes of `routes`.
     pub(crate) fn crossings(&self, routes: &[Vec<u32>]) -> usize {
         uncross::count(self.inst, routes)
+    }
+
+    /// Total energy of `indiv` in the caller's units (total distance when no robot spends
+    /// travel energy), for the status.
+    pub(crate) fn plan_cost(&self, indiv: &Indiv) -> f64 {
+        indiv
+            .routes
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| !r.is_empty())
+            .map(|(k, r)| {
+                let task: f64 = r.iter().map(|&s| self.data.task[s as usize]).sum();
+                let dist = self
+                    .inst
+                    .route_distance(&r.iter().map(|&s| s as usize).collect::<Vec<_>>());
+                let alpha = self.data.slots[k].alpha * self.data.scale;
+                if alpha > 0.0 {
+                    task + alpha * dist
+                } else {
+                    dist
+                }
+            })
+            .sum()
     }
 }
 
@@ -62,7 +88,7 @@ impl Keeper<'_> {
             && (crossing_free || self.crossings(&indiv.routes) == 0)
         {
             debug_assert_eq!(self.crossings(&indiv.routes), 0, "known crossing free");
-            self.crossfree = Some(indiv.clone());
+            self.set_crossfree(indiv.clone());
         }
         if let Some(cf) = self
             .elite
@@ -73,7 +99,7 @@ impl Keeper<'_> {
                 .as_ref()
                 .is_none_or(|c| cf.cost.objective < c.cost.objective)
         {
-            self.crossfree = Some(cf);
+            self.set_crossfree(cf);
         }
         if self
             .best
@@ -81,9 +107,16 @@ impl Keeper<'_> {
             .is_none_or(|b| indiv.cost.objective < b.cost.objective)
         {
             self.best = Some(indiv.clone());
+            self.changes += 1;
             return true;
         }
         false
+    }
+
+    /// Makes `indiv` the cheapest crossing-free solution.
+    pub(crate) fn set_crossfree(&mut self, indiv: Indiv) {
+        self.crossfree = Some(indiv);
+        self.changes += 1;
     }
 }
 
@@ -101,26 +134,16 @@ impl hgs::Sink for Keeper<'_> {
         below(&self.best) || (self.avoid && below(&self.crossfree))
     }
 
+    fn changes(&self) -> u64 {
+        self.changes
+    }
+
     fn best_cost(&self) -> Option<f64> {
-        let b = self.best.as_ref()?;
-        let energy: f64 = b
-            .routes
-            .iter()
-            .enumerate()
-            .filter(|(_, r)| !r.is_empty())
-            .map(|(k, r)| {
-                let task: f64 = r.iter().map(|&s| self.data.task[s as usize]).sum();
-                let dist = self
-                    .inst
-                    .route_distance(&r.iter().map(|&s| s as usize).collect::<Vec<_>>());
-                let alpha = self.data.slots[k].alpha * self.data.scale;
-                if alpha > 0.0 {
-                    task + alpha * dist
-                } else {
-                    dist
-                }
-            })
-            .sum();
-        Some(energy)
+        let chosen = match (&self.crossfree, &self.best) {
+            (Some(c), _) if self.avoid => c,
+            (_, Some(b)) => b,
+            _ => return None,
+        };
+        Some(self.plan_cost(chosen))
     }
 }

@@ -187,7 +187,7 @@ pub fn run(
     let mut sweep = split::split(&data, &pen.times(1e6), &polar, slots);
     let avoid = params.crossings == Crossings::Avoid && inst.has_positions();
     if avoid && let Some(geo) = uncross::Geo::new(inst) {
-        uncross::untangle(&geo, &data, &mut sweep, &mut || clock.out_of_time());
+        uncross::untangle(&geo, &data, &mut sweep, &mut || clock.reported_out());
     }
     seeds.push(sweep.clone());
     let mut keep = Keeper::new(inst, &data, avoid);
@@ -213,13 +213,14 @@ pub fn run(
         if n > SAVINGS_MAX
             && let Some(geo) = uncross::Geo::new(inst)
         {
-            uncross::untangle(&geo, &data, &mut routes, &mut || clock.out_of_time());
+            uncross::untangle(&geo, &data, &mut routes, &mut || clock.reported_out());
         }
         keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
         if n <= SAVINGS_MAX {
             seeds.push(routes);
         }
     }
+    clock.follow(&keep);
     let settings = hgs::Settings {
         sizes: Default::default(),
         makespan,

@@ -127,13 +127,7 @@ impl<'a> Elite<'a> {
 
     /// Crossings between the routes.
     fn crossings(&self, routes: &[Vec<u32>]) -> usize {
-        let mut n = 0;
-        for a in 0..routes.len() {
-            for b in a + 1..routes.len() {
-                n += self.geo.pair(&routes[a], &routes[b]);
-            }
-        }
-        n
+        self.geo.total(routes)
     }
 
     /// Offers a solution of the search: a feasible one that could join the elite is untangled
@@ -333,15 +327,22 @@ pub(crate) fn finish(
             elite.offspring(pen);
         }
         done += 1;
+        take_best(&elite, keep);
+        clock.follow(keep);
         clock.report(false);
     }
+    take_best(&elite, keep);
+    keep.crossfree.clone().or_else(|| keep.best.clone())
+}
+
+/// Makes the elite's cheapest member the keeper's crossing-free solution when it is cheaper.
+fn take_best(elite: &Elite, keep: &mut Keeper) {
     if let Some(b) = elite.best()
         && keep
             .crossfree
             .as_ref()
             .is_none_or(|c| b.cost.objective < c.cost.objective)
     {
-        keep.crossfree = Some(b.clone());
+        keep.set_crossfree(b.clone());
     }
-    keep.crossfree.clone().or_else(|| keep.best.clone())
 }

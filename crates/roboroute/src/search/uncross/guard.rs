@@ -19,12 +19,22 @@
 use super::super::ls::Ls;
 use super::windows::Windowed;
 use super::{Bbox, Geo, overlap};
+use crate::geometry::for_each_crossing;
+use crate::model::Point;
+
+/// Number of changed routes from which the guard recounts every pair with a sweep rather than
+/// the changed routes against every other: a new plan loaded into the local search has every
+/// route changed, and on Ghent1 (10,000 sites, 600 routes whose boxes all hold the depot) the
+/// pairs took a tenth of a 30 s run.
+pub(super) const SWEEP_FROM: usize = 16;
 
 /// The guard's positions, a copy of every route (sites and bounding box), refreshed when the
 /// route's modification stamp changes, and the crossings between the routes.
 pub(crate) struct Guard {
     geo: Geo,
     seqs: Vec<Vec<u32>>,
+    /// The points of each route, depot to depot (what the counts read).
+    pts: Vec<Vec<Point>>,
     boxes: Vec<Bbox>,
     stamps: Vec<u64>,
     /// For each route, the routes it crosses and how often (symmetric; short lists, empty in a
@@ -46,6 +56,7 @@ impl Guard {
         Guard {
             geo,
             seqs: Vec::new(),
+            pts: Vec::new(),
             boxes: Vec::new(),
             stamps: Vec::new(),
             cross: Vec::new(),
@@ -69,6 +80,7 @@ impl Guard {
         self.seen = ls.moves;
         if self.seqs.len() != m {
             self.seqs = vec![Vec::new(); m];
+            self.pts = vec![Vec::new(); m];
             self.boxes = vec![[0.0; 4]; m];
             self.stamps = vec![u64::MAX; m];
             self.cross = vec![Vec::new(); m];
@@ -81,6 +93,15 @@ impl Guard {
             if self.stamps[k] != now {
                 ls.collect(k, &mut self.seqs[k]);
                 self.boxes[k] = self.geo.bbox(&self.seqs[k]);
+                let (seq, pts) = (&self.seqs[k], &mut self.pts[k]);
+                pts.clear();
+                let ends = [0].into_iter();
+                pts.extend(
+                    ends.clone()
+                        .chain(seq.iter().copied())
+                        .chain(ends)
+                        .map(|s| self.geo.p(s)),
+                );
                 self.stamps[k] = now;
                 if !(expected && now == stamp) {
                     self.stale.push(k);
@@ -90,12 +111,33 @@ impl Guard {
                 self.stale.push(k);
             }
         }
-        let stale = std::mem::take(&mut self.stale);
-        for &k in &stale {
-            self.recount(k);
+        if self.stale.len() > SWEEP_FROM {
+            self.recount_all();
+        } else {
+            let stale = std::mem::take(&mut self.stale);
+            for &k in &stale {
+                self.recount(k);
+            }
+            self.stale = stale;
         }
-        self.stale = stale;
         self.expect.2 = u64::MAX;
+    }
+
+    /// Recounts the crossings of every pair of routes, with the sweep of
+    /// `geometry::for_each_crossing`.
+    fn recount_all(&mut self) {
+        for list in &mut self.cross {
+            list.clear();
+        }
+        let cross = &mut self.cross;
+        for_each_crossing(self.geo.p(0), &self.pts, |(i, _), (j, _)| {
+            for (r, o) in [(i, j), (j, i)] {
+                match cross[r].iter_mut().find(|e| e.0 as usize == o) {
+                    Some(e) => e.1 += 1,
+                    None => cross[r].push((o as u32, 1)),
+                }
+            }
+        });
     }
 
     /// Recounts the crossings of route `k` with every other route.
@@ -160,10 +202,9 @@ impl Guard {
             };
             for &(k, _) in &self.cross[r] {
                 let k = k as usize;
-                let (other, bx) = (&self.seqs[k], &self.boxes[k]);
+                let (other, bx) = (&self.pts[k], &self.boxes[k]);
                 if k != a && k != b && overlap(bo, bx) {
-                    let all = (0, other.len() + 1);
-                    let n = self.geo.range_count(old, *ro, other, all, bx, usize::MAX) as i64;
+                    let n = self.geo.points_count(old, *ro, other, bx, usize::MAX) as i64;
                     if n > 0 {
                         dk.push((r, k, -n));
                         removed += n;
@@ -181,11 +222,10 @@ impl Guard {
             let Some((_, new, _, rn, _, bn)) = c else {
                 continue;
             };
-            for (k, (other, bx)) in self.seqs.iter().zip(&self.boxes).enumerate() {
-                if k != a && k != b && !other.is_empty() && overlap(bn, bx) {
-                    let all = (0, other.len() + 1);
+            for (k, (other, bx)) in self.pts.iter().zip(&self.boxes).enumerate() {
+                if k != a && k != b && other.len() > 2 && overlap(bn, bx) {
                     let limit = (budget - added + 1) as usize;
-                    let n = self.geo.range_count(new, *rn, other, all, bx, limit) as i64;
+                    let n = self.geo.points_count(new, *rn, other, bx, limit) as i64;
                     if n > 0 {
                         dk.push((r, k, n));
                         added += n;

@@ -28,19 +28,23 @@ pub(crate) use untangle::{untangle, untangle_with};
 
 /// Crossings between the routes (site lists) on the plane.
 pub(crate) fn count(inst: &Instance, routes: &[Vec<u32>]) -> usize {
-    let pos = |i: usize| inst.nodes[i].pos.unwrap_or(Point::new(0.0, 0.0));
-    let lines: Vec<Vec<Point>> = routes
+    let pos = |s: u32| inst.nodes[s as usize].pos.unwrap_or(Point::new(0.0, 0.0));
+    count_crossings(pos(0), &lines(pos, routes))
+}
+
+/// The non-empty routes as polylines from the depot to the depot.
+fn lines(pos: impl Fn(u32) -> Point, routes: &[Vec<u32>]) -> Vec<Vec<Point>> {
+    routes
         .iter()
         .filter(|r| !r.is_empty())
         .map(|r| {
             std::iter::once(0)
-                .chain(r.iter().map(|&s| s as usize))
+                .chain(r.iter().copied())
                 .chain([0])
-                .map(pos)
+                .map(&pos)
                 .collect()
         })
-        .collect();
-    count_crossings(pos(0), &lines)
+        .collect()
 }
 
 pub(super) type Bbox = [f64; 4];
@@ -97,43 +101,18 @@ impl Geo {
         self.range_cross(a, (0, a.len() + 1), b, (0, b.len() + 1))
     }
 
-    /// Crossings between all the routes.
+    /// Crossings between all the routes: a comparison of every pair of routes for a few
+    /// routes, the sweep of `geometry::for_each_crossing` for more (see `guard::SWEEP_FROM`).
     pub(super) fn total(&self, routes: &[Vec<u32>]) -> usize {
+        if routes.len() > guard::SWEEP_FROM {
+            return count_crossings(self.pos[0], &lines(|s| self.p(s), routes));
+        }
         let mut n = 0;
         for (i, r) in routes.iter().enumerate() {
             n += routes[i + 1..]
                 .iter()
                 .map(|o| self.pair(r, o))
                 .sum::<usize>();
-        }
-        n
-    }
-
-    /// Crossings of routes `na` and `nb` (replacing routes `a` and `b` of `routes`) with each
-    /// other and with the other routes.
-    pub(super) fn involving(
-        &self,
-        routes: &[Vec<u32>],
-        a: usize,
-        na: &[u32],
-        b: usize,
-        nb: &[u32],
-    ) -> usize {
-        let bx = {
-            let (x, y) = (self.bbox(na), self.bbox(nb));
-            [
-                x[0].min(y[0]),
-                x[1].min(y[1]),
-                x[2].max(y[2]),
-                x[3].max(y[3]),
-            ]
-        };
-        let mut n = if a != b { self.pair(na, nb) } else { 0 };
-        for (k, r) in routes.iter().enumerate() {
-            if k == a || k == b || r.is_empty() || !overlap(&self.bbox(r), &bx) {
-                continue;
-            }
-            n += self.pair(na, r) + self.pair(nb, r);
         }
         n
     }

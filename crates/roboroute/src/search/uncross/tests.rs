@@ -285,3 +285,32 @@ fn the_untangling_finds_the_crossings_the_pairwise_comparison_finds() {
         }
     }
 }
+
+#[test]
+fn the_untangling_keeps_its_crossings_up_to_date_through_its_moves() {
+    for seed in 1..4 {
+        let inst = random_instance(60, 400.0, seed);
+        let (geo, data) = (Geo::new(&inst).unwrap(), Data::new(&inst, 8, 10));
+        let mut rng = Rng::new(seed);
+        let mut sites: Vec<u32> = (1..=60).collect();
+        rng.shuffle(&mut sites);
+        // Eight tangled routes (random orders), one slot each.
+        let tangled: Vec<Vec<u32>> = sites.chunks(8).map(|c| c.to_vec()).collect();
+        let before = count(&inst, &tangled);
+        let pen = data.initial_penalty();
+        for pen in [None, Some(&pen)] {
+            let mut routes = tangled.clone();
+            // Each move's recount is checked against a new sweep by a `debug_assert`.
+            let left = super::untangle_with(&geo, &data, &mut routes, pen, &mut || false);
+            assert_eq!(
+                left,
+                count(&inst, &routes),
+                "seed {seed}: the crossings left"
+            );
+            assert!(
+                left < before / 2,
+                "seed {seed}: {before} -> {left} crossings"
+            );
+        }
+    }
+}

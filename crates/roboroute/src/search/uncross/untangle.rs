@@ -10,7 +10,7 @@
 //! of `Slot::cost`, for a guarded local search under strict penalties to restore them.
 
 use super::super::data::{Data, Penalty};
-use super::Geo;
+use super::{Bbox, Geo};
 use crate::geometry::for_each_crossing;
 use crate::model::Point;
 
@@ -72,45 +72,118 @@ fn insert_best(data: &Data, r: &[u32], s: u32) -> Vec<u32> {
     out
 }
 
-/// Up to `FOUND_MAX` crossings (route, edge, route, edge), looking at route pairs from route
-/// `from` on so that successive steps see different crossings: the first in the order of (the
-/// route met first in the rotated order, the other route, edge, edge).
-///
-/// The crossings come from the sweep of `geometry::for_each_crossing`, not from comparing every
-/// pair of routes: on 20,000 sites and 829 sector-shaped routes, whose boxes all hold the depot,
-/// the pairs took 3.5 s for a plan without a crossing.
-pub(super) fn crossings(
-    geo: &Geo,
-    routes: &[Vec<u32>],
-    from: usize,
-) -> Vec<(usize, usize, usize, usize)> {
-    let m = routes.len();
-    // Segment `i` of a route joins its points `i` and `i + 1`, as `Geo::seg`'s edge `i`.
-    let lines: Vec<Vec<Point>> = routes
-        .iter()
-        .map(|r| {
-            (0..=r.len())
-                .map(|i| geo.seg(r, i).0)
-                .chain([geo.pos[0]])
-                .collect()
-        })
-        .collect();
-    let rot = |r: usize| (r + m - from) % m;
-    // (rotated index of the route met first, that route, its edge, the other route, its edge)
-    let mut found: Vec<(usize, usize, usize, usize, usize)> = Vec::new();
-    for_each_crossing(geo.pos[0], &lines, |(ra, i), (rb, j)| {
-        found.push(if rot(ra) < rot(rb) {
-            (rot(ra), ra, i, rb, j)
-        } else {
-            (rot(rb), rb, j, ra, i)
+/// A crossing: (route, edge, other route, its edge).
+type Crossing = (usize, usize, usize, usize);
+
+/// Every crossing of a plan, kept up to date while the untangling rewrites two routes at a
+/// time: only the crossings of the two rewritten routes are counted again (against each route
+/// whose box meets theirs), not the whole plan swept again, which on 10,000 sites and a few
+/// hundred crossings took most of a repair.
+pub(super) struct Tangle {
+    all: Vec<Crossing>,
+    boxes: Vec<Bbox>,
+}
+
+impl Tangle {
+    /// The crossings of `routes`, from the sweep of `geometry::for_each_crossing` rather than a
+    /// comparison of every pair of routes: on 20,000 sites and 829 sector-shaped routes, whose
+    /// boxes all hold the depot, the pairs took 3.5 s for a plan without a crossing.
+    pub(super) fn new(geo: &Geo, routes: &[Vec<u32>]) -> Self {
+        // Segment `i` of a route joins its points `i` and `i + 1`, as `Geo::seg`'s edge `i`.
+        let lines: Vec<Vec<Point>> = routes
+            .iter()
+            .map(|r| {
+                (0..=r.len())
+                    .map(|i| geo.seg(r, i).0)
+                    .chain([geo.pos[0]])
+                    .collect()
+            })
+            .collect();
+        let mut all = Vec::new();
+        for_each_crossing(geo.pos[0], &lines, |(ra, i), (rb, j)| {
+            all.push((ra, i, rb, j))
         });
-    });
-    found.sort_unstable_by_key(|&(ra, _, i, b, j)| (ra, b, i, j));
-    found.truncate(FOUND_MAX);
-    found
-        .into_iter()
-        .map(|(_, a, i, b, j)| (a, i, b, j))
-        .collect()
+        let boxes = routes.iter().map(|r| geo.bbox(r)).collect();
+        Tangle { all, boxes }
+    }
+
+    /// Number of crossings.
+    pub(super) fn len(&self) -> usize {
+        self.all.len()
+    }
+
+    /// Up to `FOUND_MAX` crossings, looking at route pairs from route `from` on (of `m`) so
+    /// that successive steps see different crossings: the first in the order of (the route met
+    /// first in the rotated order, the other route, edge, edge).
+    pub(super) fn first(&self, from: usize, m: usize) -> Vec<Crossing> {
+        let rot = |r: usize| (r + m - from) % m;
+        let key = |&(ra, i, rb, j): &Crossing| {
+            if rot(ra) < rot(rb) {
+                (rot(ra), rb, i, j, ra)
+            } else {
+                (rot(rb), ra, j, i, rb)
+            }
+        };
+        let mut keys: Vec<_> = self.all.iter().map(key).collect();
+        if keys.len() > FOUND_MAX {
+            keys.select_nth_unstable(FOUND_MAX);
+            keys.truncate(FOUND_MAX);
+        }
+        keys.sort_unstable();
+        keys.into_iter()
+            .map(|(_, b, i, j, a)| (a, i, b, j))
+            .collect()
+    }
+
+    /// Crossings of route `a` or route `b` (with each other or with any other route).
+    fn touching(&self, a: usize, b: usize) -> usize {
+        let on = |r: usize| r == a || r == b;
+        self.all.iter().filter(|c| on(c.0) || on(c.2)).count()
+    }
+
+    /// Counts again the crossings of routes `a` and `b`, rewritten in `routes`.
+    fn update(&mut self, geo: &Geo, routes: &[Vec<u32>], a: usize, b: usize) {
+        let on = |r: usize| r == a || r == b;
+        self.all.retain(|c| !on(c.0) && !on(c.2));
+        for r in [a, b] {
+            self.boxes[r] = geo.bbox(&routes[r]);
+        }
+        let rewritten: &[usize] = if a == b { &[a] } else { &[a, b] };
+        for (n, &r) in rewritten.iter().enumerate() {
+            for k in 0..routes.len() {
+                // The crossings of `a` and `b` are counted with `a`'s.
+                if k == r || (n == 1 && k == a) || routes[r].is_empty() || routes[k].is_empty() {
+                    continue;
+                }
+                if super::overlap(&self.boxes[r], &self.boxes[k]) {
+                    let all = &mut self.all;
+                    geo.each_crossing(&routes[r], &routes[k], |i, j| all.push((r, i, k, j)));
+                }
+            }
+        }
+        debug_assert_eq!(
+            self.sorted(),
+            Tangle::new(geo, routes).sorted(),
+            "the untangling's crossings"
+        );
+    }
+
+    /// The crossings in a canonical order (the route of lower index first), for checks.
+    fn sorted(&self) -> Vec<Crossing> {
+        let mut v: Vec<Crossing> = self
+            .all
+            .iter()
+            .map(|&(a, i, b, j)| if a < b { (a, i, b, j) } else { (b, j, a, i) })
+            .collect();
+        v.sort_unstable();
+        v
+    }
+}
+
+/// Up to `FOUND_MAX` crossings of `routes`, from route `from` on (see `Tangle::first`).
+#[cfg(test)]
+pub(super) fn crossings(geo: &Geo, routes: &[Vec<u32>], from: usize) -> Vec<Crossing> {
+    Tangle::new(geo, routes).first(from, routes.len())
 }
 
 /// The moves that undo the crossing of edge `i` of `ra` and edge `j` of `rb`.
@@ -172,11 +245,12 @@ pub(crate) fn untangle_with(
     stop: &mut dyn FnMut() -> bool,
 ) -> usize {
     let n = data.sites();
+    let mut tangle = Tangle::new(geo, routes);
     for step in 0..4 * n + 10 {
         if stop() {
             break;
         }
-        let found = crossings(geo, routes, step % routes.len().max(1));
+        let found = tangle.first(step % routes.len().max(1), routes.len());
         if found.is_empty() {
             return 0;
         }
@@ -189,7 +263,7 @@ pub(crate) fn untangle_with(
             let (Some(ca), Some(cb)) = (cost(data, pen, a, ra), cost(data, pen, b, rb)) else {
                 continue;
             };
-            let old_x = geo.involving(routes, a, ra, b, rb) as i64;
+            let old_x = tangle.touching(a, b) as i64;
             for (na, nb) in moves(data, ra, i, rb, j) {
                 let (Some(na_c), Some(nb_c)) = (cost(data, pen, a, &na), cost(data, pen, b, &nb))
                 else {
@@ -225,12 +299,7 @@ pub(crate) fn untangle_with(
         };
         routes[a] = na;
         routes[b] = nb;
+        tangle.update(geo, routes, a, b);
     }
-    let mut left = 0;
-    for a in 0..routes.len() {
-        for b in a + 1..routes.len() {
-            left += geo.pair(&routes[a], &routes[b]);
-        }
-    }
-    left
+    tangle.len()
 }

@@ -6,6 +6,7 @@
 
 use super::{Bbox, Geo, overlap};
 use crate::geometry::segments_cross;
+use crate::model::Point;
 
 /// The changed segments of a route going from `old` to `new`: segments `lo..=hi_old` of `old`
 /// became segments `lo..=hi_new` of `new` (segment `i` ends at site `i`, see `Geo::seg`); `None`
@@ -77,6 +78,40 @@ impl Geo {
         ob: &Bbox,
         limit: usize,
     ) -> usize {
+        // Segment `j` of `other` runs from the point of node `j - 1` to that of node `j`.
+        let points = || {
+            let first = if olo == 0 { 0 } else { other[olo - 1] };
+            std::iter::once(first)
+                .chain((olo..ohi).map(|j| other.get(j).copied().unwrap_or(0)))
+                .map(|s| self.p(s))
+        };
+        self.count_run(r, (lo, hi), points, ob, limit)
+    }
+
+    /// `range_count` against a whole route given as its points, depot to depot (the guard's
+    /// copies: a contiguous run instead of a lookup of every node's position).
+    pub(super) fn points_count(
+        &self,
+        r: &[u32],
+        w: (usize, usize),
+        other: &[Point],
+        ob: &Bbox,
+        limit: usize,
+    ) -> usize {
+        self.count_run(r, w, || other.iter().copied(), ob, limit)
+    }
+
+    /// Crossings of segments `lo..hi` of route `r` with the polyline `points` yields (each
+    /// call the same points), whose bounding box is `ob`, counting up to `limit`.
+    #[inline]
+    fn count_run<I: Iterator<Item = Point>>(
+        &self,
+        r: &[u32],
+        (lo, hi): (usize, usize),
+        points: impl Fn() -> I,
+        ob: &Bbox,
+        limit: usize,
+    ) -> usize {
         let ob = *ob;
         let depot = self.pos[0];
         let mut n = 0;
@@ -89,11 +124,14 @@ impl Geo {
             if !overlap(&sb, &ob) {
                 continue;
             }
-            // Segment `j` of `other` runs from `u` to `v`; each end point is read once.
-            let mut v = self.p(if olo == 0 { 0 } else { other[olo - 1] });
-            for j in olo..ohi {
+            let mut run = points();
+            let Some(mut v) = run.next() else {
+                continue;
+            };
+            // Each end point is read once.
+            for next in run {
                 let u = v;
-                v = self.p(other.get(j).copied().unwrap_or(0));
+                v = next;
                 // The boxes first: most segments are far, and the test is cheaper than `==`.
                 if u.x.max(v.x) < sb[0]
                     || u.x.min(v.x) > sb[2]
@@ -110,6 +148,27 @@ impl Geo {
             }
         }
         n
+    }
+
+    /// Calls `f(i, j)` for every crossing of segment `i` of route `r` with segment `j` of route
+    /// `other` (segments that are a point are left out, as in `geometry::for_each_crossing`).
+    pub(super) fn each_crossing(&self, r: &[u32], other: &[u32], mut f: impl FnMut(usize, usize)) {
+        let rb = self.bbox(r);
+        let depot = self.pos[0];
+        for j in 0..=other.len() {
+            let (u, v) = self.seg(other, j);
+            let ob = [u.x.min(v.x), u.y.min(v.y), u.x.max(v.x), u.y.max(v.y)];
+            if u == v || !overlap(&ob, &rb) {
+                continue;
+            }
+            for i in 0..=r.len() {
+                let (p, q) = self.seg(r, i);
+                let sb = [p.x.min(q.x), p.y.min(q.y), p.x.max(q.x), p.y.max(q.y)];
+                if p != q && overlap(&sb, &ob) && segments_cross(p, q, u, v, depot) {
+                    f(i, j);
+                }
+            }
+        }
     }
 
     /// Change of the crossings between routes `a` and `b` when `oa` becomes `na` with window
