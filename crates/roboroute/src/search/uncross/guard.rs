@@ -17,6 +17,7 @@
 //! counts, and are recounted only for routes changed behind the guard's back.
 
 use super::super::ls::Ls;
+use super::arc::Arc;
 use super::windows::Windowed;
 use super::{Bbox, Geo, overlap};
 use crate::geometry::for_each_crossing;
@@ -36,6 +37,10 @@ pub(crate) struct Guard {
     /// The points of each route, depot to depot (what the counts read).
     pts: Vec<Vec<Point>>,
     boxes: Vec<Bbox>,
+    /// The polar arc of each route's sites (see `arc`).
+    arcs: Vec<Arc>,
+    /// Scratch of the arcs' computation.
+    angles: Vec<f64>,
     stamps: Vec<u64>,
     /// For each route, the routes it crosses and how often (symmetric; short lists, empty in a
     /// crossing-free plan, where a matrix would take the square of the number of routes).
@@ -58,6 +63,8 @@ impl Guard {
             seqs: Vec::new(),
             pts: Vec::new(),
             boxes: Vec::new(),
+            arcs: Vec::new(),
+            angles: Vec::new(),
             stamps: Vec::new(),
             cross: Vec::new(),
             dk: Vec::new(),
@@ -82,6 +89,7 @@ impl Guard {
             self.seqs = vec![Vec::new(); m];
             self.pts = vec![Vec::new(); m];
             self.boxes = vec![[0.0; 4]; m];
+            self.arcs = vec![Arc::of(std::iter::empty(), &mut self.angles); m];
             self.stamps = vec![u64::MAX; m];
             self.cross = vec![Vec::new(); m];
         }
@@ -93,6 +101,7 @@ impl Guard {
             if self.stamps[k] != now {
                 ls.collect(k, &mut self.seqs[k]);
                 self.boxes[k] = self.geo.bbox(&self.seqs[k]);
+                self.arcs[k] = self.geo.arc(&self.seqs[k], &mut self.angles);
                 let (seq, pts) = (&self.seqs[k], &mut self.pts[k]);
                 pts.clear();
                 let ends = [0].into_iter();
@@ -192,18 +201,19 @@ impl Guard {
         &self,
         (a, b, pair): (usize, usize, i64),
         changes: &[Option<Windowed>; 2],
+        arcs: &[(Arc, Arc); 2],
         dk: &mut Vec<(usize, usize, i64)>,
     ) -> Option<i64> {
         dk.clear();
         let mut removed = 0;
-        for (r, c) in [(a, &changes[0]), (b, &changes[1])] {
+        for (r, c, (ao, _)) in [(a, &changes[0], &arcs[0]), (b, &changes[1], &arcs[1])] {
             let Some((old, _, ro, _, bo, _)) = c else {
                 continue;
             };
             for &(k, _) in &self.cross[r] {
                 let k = k as usize;
                 let (other, bx) = (&self.pts[k], &self.boxes[k]);
-                if k != a && k != b && overlap(bo, bx) {
+                if k != a && k != b && overlap(bo, bx) && ao.meets(&self.arcs[k]) {
                     let n = self.geo.points_count(old, *ro, other, bx, usize::MAX) as i64;
                     if n > 0 {
                         dk.push((r, k, -n));
@@ -218,12 +228,13 @@ impl Guard {
             return None;
         }
         let mut added = 0;
-        for (r, c) in [(a, &changes[0]), (b, &changes[1])] {
+        for (r, c, (_, an)) in [(a, &changes[0], &arcs[0]), (b, &changes[1], &arcs[1])] {
             let Some((_, new, _, rn, _, bn)) = c else {
                 continue;
             };
             for (k, (other, bx)) in self.pts.iter().zip(&self.boxes).enumerate() {
-                if k != a && k != b && other.len() > 2 && overlap(bn, bx) {
+                if k != a && k != b && other.len() > 2 && overlap(bn, bx) && an.meets(&self.arcs[k])
+                {
                     let limit = (budget - added + 1) as usize;
                     let n = self.geo.points_count(new, *rn, other, bx, limit) as i64;
                     if n > 0 {
@@ -290,7 +301,18 @@ impl Ls<'_> {
             let clean = g.cross[a].is_empty() && g.cross[b].is_empty();
             let limit = clean.then_some(1);
             let (pair, changes) = g.geo.prepare_upto((&g.seqs[a], na), (ob, nb), limit);
-            (pair, g.count_change((a, b, pair), &changes, &mut dk))
+            let mut angles = std::mem::take(&mut g.angles);
+            let mut arcs = [(Arc::EMPTY, Arc::EMPTY); 2];
+            for (arc, c) in arcs.iter_mut().zip(&changes) {
+                if let Some((old, new, ro, rn, _, _)) = c {
+                    *arc = (
+                        g.geo.window_arc(old, *ro, &mut angles),
+                        g.geo.window_arc(new, *rn, &mut angles),
+                    );
+                }
+            }
+            g.angles = angles;
+            (pair, g.count_change((a, b, pair), &changes, &arcs, &mut dk))
         };
         g.dk = dk;
         if cfg!(debug_assertions) {

@@ -12,9 +12,10 @@
 //!   the search inside the crossing-free plans that returns the cheapest one found (the sweep
 //!   seed is one).
 
-use crate::geometry::count_crossings;
+use crate::geometry::{count_crossings, polar_angle};
 use crate::model::{Instance, Point};
 
+mod arc;
 mod elite;
 mod guard;
 mod ruin;
@@ -57,17 +58,33 @@ pub(super) fn overlap(a: &Bbox, b: &Bbox) -> bool {
 #[derive(Clone, Debug)]
 pub(crate) struct Geo {
     pub(super) pos: Vec<Point>,
+    /// Polar angle of each node around the depot (NaN at the depot's position).
+    pub(super) angle: Vec<f64>,
 }
 
 impl Geo {
     pub(crate) fn new(inst: &Instance) -> Option<Geo> {
-        inst.has_positions().then(|| Geo {
-            pos: inst
-                .nodes
-                .iter()
-                .map(|n| n.pos.unwrap_or(Point::new(0.0, 0.0)))
-                .collect(),
-        })
+        if !inst.has_positions() || inst.nodes.is_empty() {
+            return None;
+        }
+        let pos: Vec<Point> = inst
+            .nodes
+            .iter()
+            .map(|n| n.pos.unwrap_or(Point::new(0.0, 0.0)))
+            .collect();
+        // Sites at the depot's position have no direction (see `arc`).
+        let depot = pos[0];
+        let angle = pos
+            .iter()
+            .map(|&p| {
+                if p == depot {
+                    f64::NAN
+                } else {
+                    polar_angle(depot, p)
+                }
+            })
+            .collect();
+        Some(Geo { pos, angle })
     }
 
     #[inline]
