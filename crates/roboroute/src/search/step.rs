@@ -7,7 +7,7 @@
 use super::data::Data;
 use super::ls::Ls;
 use super::rng::Rng;
-use super::uncross::Geo;
+use super::uncross::{Arc, Geo};
 use crate::geometry::segments_cross;
 
 /// Mean number of sites a ruin removes (SISR's c-bar).
@@ -33,8 +33,11 @@ pub(super) struct Step<'l, 'a> {
     per_route: f64,
     /// With positions: insertions that add no crossing come first.
     pub(super) geo: Option<Geo>,
-    /// Bounding box of each route, with the route's `modified` stamp when computed.
-    boxes: Vec<(u64, [f64; 4])>,
+    /// Bounding box and polar arc of each route, with the route's `modified` stamp when
+    /// computed.
+    boxes: Vec<(u64, [f64; 4], Arc)>,
+    /// Scratch of the arcs.
+    angles: Vec<f64>,
     /// Insertion candidates (cost, route, node before, node after).
     cands: Vec<(f64, usize, u32, u32)>,
 }
@@ -55,7 +58,8 @@ impl<'l, 'a> Step<'l, 'a> {
             buf: Vec::new(),
             per_route: data.sites() as f64 / used as f64,
             geo: None,
-            boxes: vec![(u64::MAX, [0.0; 4]); data.slots.len()],
+            boxes: vec![(u64::MAX, [0.0; 4], Arc::EMPTY); data.slots.len()],
+            angles: Vec::new(),
             cands: Vec::new(),
         }
     }
@@ -210,6 +214,8 @@ impl<'l, 'a> Step<'l, 'a> {
             pa.x.max(ps.x).max(pb.x),
             pa.y.max(ps.y).max(pb.y),
         ];
+        let ends = [ls.site(a) as u32, s, ls.site(b) as u32];
+        let arc = geo.arc_of(ends.into_iter(), &mut self.angles);
         for j in 0..ls.routes.len() {
             let r = &ls.routes[j];
             if j == k || r.sites == 0 {
@@ -228,10 +234,19 @@ impl<'l, 'a> Step<'l, 'a> {
                     ];
                     v = ls.nodes[v as usize].next;
                 }
-                self.boxes[j] = (r.modified, bx);
+                let sites = std::iter::successors(Some(ls.nodes[r.start as usize].next), |&v| {
+                    Some(ls.nodes[v as usize].next)
+                })
+                .take_while(|&v| v != r.end);
+                self.boxes[j] = (r.modified, bx, geo.arc_of(sites, &mut self.angles));
             }
-            let bx = self.boxes[j].1;
+            let (_, bx, route_arc) = &self.boxes[j];
             if bx[0] > sb[2] || sb[0] > bx[2] || bx[1] > sb[3] || sb[1] > bx[3] {
+                continue;
+            }
+            // Disjoint arcs meet only at the depot (see `uncross::arc`); debug builds check it.
+            let apart = !arc.meets(route_arc);
+            if apart && !cfg!(debug_assertions) {
                 continue;
             }
             let mut u = r.start;
@@ -239,6 +254,7 @@ impl<'l, 'a> Step<'l, 'a> {
                 let w = ls.nodes[u as usize].next;
                 let (pu, pw) = (geo.p(ls.site(u) as u32), geo.p(ls.site(w) as u32));
                 if segments_cross(pa, ps, pu, pw, depot) || segments_cross(ps, pb, pu, pw, depot) {
+                    debug_assert!(!apart, "an insertion crosses a route whose arc it misses");
                     return true;
                 }
                 u = w;

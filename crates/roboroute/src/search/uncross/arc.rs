@@ -20,7 +20,7 @@ const SLACK: f64 = 1e-9;
 /// radians; `span` is `None` for an arc that cannot filter (half a turn or more, or a site at
 /// the depot's position), and the arc of no site is empty.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct Arc {
+pub(crate) struct Arc {
     start: f64,
     span: Option<f64>,
     empty: bool,
@@ -28,7 +28,7 @@ pub(super) struct Arc {
 
 impl Arc {
     /// The arc of no site.
-    pub(super) const EMPTY: Arc = Arc {
+    pub(crate) const EMPTY: Arc = Arc {
         start: 0.0,
         span: Some(0.0),
         empty: true,
@@ -72,7 +72,7 @@ impl Arc {
     }
 
     /// Whether the two arcs may share a direction (always, when either cannot filter).
-    pub(super) fn meets(&self, other: &Arc) -> bool {
+    pub(crate) fn meets(&self, other: &Arc) -> bool {
         if self.empty || other.empty {
             return false;
         }
@@ -88,7 +88,15 @@ impl Arc {
 impl super::Geo {
     /// The arc of the sites of route `r`.
     pub(super) fn arc(&self, r: &[u32], scratch: &mut Vec<f64>) -> Arc {
-        Arc::of(r.iter().map(|&s| self.angle[s as usize]), scratch)
+        self.arc_of(r.iter().copied(), scratch)
+    }
+
+    /// The arc of `sites` (the depot, 0, left out).
+    pub(crate) fn arc_of(&self, sites: impl Iterator<Item = u32>, scratch: &mut Vec<f64>) -> Arc {
+        Arc::of(
+            sites.filter(|&s| s != 0).map(|s| self.angle[s as usize]),
+            scratch,
+        )
     }
 
     /// The arc of the sites at the ends of segments `lo..hi` of route `r` (see `Geo::seg`).

@@ -23,10 +23,12 @@ use super::{Bbox, Geo, overlap};
 use crate::geometry::for_each_crossing;
 use crate::model::Point;
 
-/// Number of changed routes from which the guard recounts every pair with a sweep rather than
-/// the changed routes against every other: a new plan loaded into the local search has every
-/// route changed, and on Ghent1 (10,000 sites, 600 routes whose boxes all hold the depot) the
-/// pairs took a tenth of a 30 s run.
+/// Number of changed routes (and quarter of the routes) from which the guard recounts every
+/// pair with a sweep rather than the changed routes against the others: a new plan loaded into
+/// the local search has every route changed, and on Ghent1 (10,000 sites, 600 routes whose
+/// boxes all hold the depot) the pairs took a tenth of a 30 s run; the few routes a
+/// ruin-and-recreate step changes are cheaper to count against the routes their arcs meet
+/// (with 16, the sweep after every step took a quarter of the run).
 pub(super) const SWEEP_FROM: usize = 16;
 
 /// The guard's positions, a copy of every route (sites and bounding box), refreshed when the
@@ -120,7 +122,7 @@ impl Guard {
                 self.stale.push(k);
             }
         }
-        if self.stale.len() > SWEEP_FROM {
+        if self.stale.len() > SWEEP_FROM.max(m / 4) {
             self.recount_all();
         } else {
             let stale = std::mem::take(&mut self.stale);
@@ -151,16 +153,24 @@ impl Guard {
 
     /// Recounts the crossings of route `k` with every other route.
     fn recount(&mut self, k: usize) {
+        let seq = std::mem::take(&mut self.seqs[k]);
+        let all = (0, seq.len() + 1);
         for j in 0..self.seqs.len() {
             if j != k {
-                let n = if overlap(&self.boxes[k], &self.boxes[j]) {
-                    self.geo.pair(&self.seqs[k], &self.seqs[j]) as i64
+                let meet = !seq.is_empty()
+                    && overlap(&self.boxes[k], &self.boxes[j])
+                    && self.arcs[k].meets(&self.arcs[j]);
+                let n = if meet {
+                    self.geo
+                        .points_count(&seq, all, &self.pts[j], &self.boxes[j], usize::MAX)
+                        as i64
                 } else {
                     0
                 };
                 self.set_pair(k, j, n);
             }
         }
+        self.seqs[k] = seq;
     }
 
     /// Crossings of route `k` with all the others.

@@ -23,6 +23,7 @@ mod ruin;
 mod tests;
 mod untangle;
 mod windows;
+pub(crate) use arc::Arc;
 pub(crate) use elite::{Elite, finish};
 pub(crate) use guard::Guard;
 pub(crate) use untangle::{untangle, untangle_with};
