@@ -202,8 +202,9 @@ pub fn run(
     if n <= SAVINGS_MAX {
         seeds.push(from_plan(&data, &crate::construct::savings(inst)));
     }
-    // Gillett-Miller sweep: crossing-free on the plane but for sites at equal angles, the
-    // fallback of `Crossings::Avoid`. Beyond `SAVINGS_MAX` sites it is the crossing-free search's
+    // Gillett-Miller sweep: crossing-free on the plane when its clusters span less than half a
+    // turn (no cluster ends inside a ray of sites at one angle), the fallback of
+    // `Crossings::Avoid`. Beyond `SAVINGS_MAX` sites it is the crossing-free search's
     // start (untangled) when the budget allows it, not a seed of the search: on Flanders1
     // (20,000 sites) it costs 0.56 s and 10.79 M against 12.5 M for the untangled polar split,
     // which a local search under the guard takes 10 s to bring there.

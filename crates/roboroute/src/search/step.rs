@@ -222,9 +222,13 @@ impl<'l, 'a> Step<'l, 'a> {
                 continue;
             }
             if self.boxes[j].0 != r.modified {
+                // One walk over the route for its box and its arc.
                 let mut bx = [depot.x, depot.y, depot.x, depot.y];
-                let mut v = ls.nodes[r.start as usize].next;
-                while v != r.end {
+                let sites = std::iter::successors(Some(ls.nodes[r.start as usize].next), |&v| {
+                    Some(ls.nodes[v as usize].next)
+                })
+                .take_while(|&v| v != r.end)
+                .inspect(|&v| {
                     let p = geo.p(v);
                     bx = [
                         bx[0].min(p.x),
@@ -232,13 +236,9 @@ impl<'l, 'a> Step<'l, 'a> {
                         bx[2].max(p.x),
                         bx[3].max(p.y),
                     ];
-                    v = ls.nodes[v as usize].next;
-                }
-                let sites = std::iter::successors(Some(ls.nodes[r.start as usize].next), |&v| {
-                    Some(ls.nodes[v as usize].next)
-                })
-                .take_while(|&v| v != r.end);
-                self.boxes[j] = (r.modified, bx, geo.arc_of(sites, &mut self.angles));
+                });
+                let arc = geo.arc_of(sites, &mut self.angles);
+                self.boxes[j] = (r.modified, bx, arc);
             }
             let (_, bx, route_arc) = &self.boxes[j];
             if bx[0] > sb[2] || sb[0] > bx[2] || bx[1] > sb[3] || sb[1] > bx[3] {
