@@ -7,7 +7,7 @@
 use super::data::Data;
 use super::ls::Ls;
 use super::rng::Rng;
-use super::uncross::{Arc, Geo};
+use super::uncross::{Cone, Geo};
 use crate::geometry::segments_cross;
 
 /// Mean number of sites a ruin removes (SISR's c-bar).
@@ -33,10 +33,10 @@ pub(super) struct Step<'l, 'a> {
     per_route: f64,
     /// With positions: insertions that add no crossing come first.
     pub(super) geo: Option<Geo>,
-    /// Bounding box and polar arc of each route, with the route's `modified` stamp when
+    /// Bounding box and cone (around the depot) of each route, with the route's `modified` stamp when
     /// computed.
-    boxes: Vec<(u64, [f64; 4], Arc)>,
-    /// Scratch of the arcs.
+    boxes: Vec<(u64, [f64; 4], Cone)>,
+    /// Scratch of the cones.
     angles: Vec<f64>,
     /// Insertion candidates (cost, route, node before, node after).
     cands: Vec<(f64, usize, u32, u32)>,
@@ -58,7 +58,7 @@ impl<'l, 'a> Step<'l, 'a> {
             buf: Vec::new(),
             per_route: data.sites() as f64 / used as f64,
             geo: None,
-            boxes: vec![(u64::MAX, [0.0; 4], Arc::EMPTY); data.slots.len()],
+            boxes: vec![(u64::MAX, [0.0; 4], Cone::EMPTY); data.slots.len()],
             angles: Vec::new(),
             cands: Vec::new(),
         }
@@ -215,14 +215,14 @@ impl<'l, 'a> Step<'l, 'a> {
             pa.y.max(ps.y).max(pb.y),
         ];
         let ends = [ls.site(a) as u32, s, ls.site(b) as u32];
-        let arc = geo.arc_of(ends.into_iter(), &mut self.angles);
+        let cone = geo.cone_of(ends.into_iter(), &mut self.angles);
         for j in 0..ls.routes.len() {
             let r = &ls.routes[j];
             if j == k || r.sites == 0 {
                 continue;
             }
             if self.boxes[j].0 != r.modified {
-                // One walk over the route for its box and its arc.
+                // One walk over the route for its box and its cone.
                 let mut bx = [depot.x, depot.y, depot.x, depot.y];
                 let sites = std::iter::successors(Some(ls.nodes[r.start as usize].next), |&v| {
                     Some(ls.nodes[v as usize].next)
@@ -237,15 +237,15 @@ impl<'l, 'a> Step<'l, 'a> {
                         bx[3].max(p.y),
                     ];
                 });
-                let arc = geo.arc_of(sites, &mut self.angles);
-                self.boxes[j] = (r.modified, bx, arc);
+                let own = geo.cone_of(sites, &mut self.angles);
+                self.boxes[j] = (r.modified, bx, own);
             }
-            let (_, bx, route_arc) = &self.boxes[j];
+            let (_, bx, route_cone) = &self.boxes[j];
             if bx[0] > sb[2] || sb[0] > bx[2] || bx[1] > sb[3] || sb[1] > bx[3] {
                 continue;
             }
-            // Disjoint arcs meet only at the depot (see `uncross::arc`); debug builds check it.
-            let apart = !arc.meets(route_arc);
+            // Disjoint cones meet only at the depot (see `uncross::cone`); debug builds check it.
+            let apart = !cone.meets(route_cone);
             if apart && !cfg!(debug_assertions) {
                 continue;
             }
@@ -254,7 +254,7 @@ impl<'l, 'a> Step<'l, 'a> {
                 let w = ls.nodes[u as usize].next;
                 let (pu, pw) = (geo.p(ls.site(u) as u32), geo.p(ls.site(w) as u32));
                 if segments_cross(pa, ps, pu, pw, depot) || segments_cross(ps, pb, pu, pw, depot) {
-                    debug_assert!(!apart, "an insertion crosses a route whose arc it misses");
+                    debug_assert!(!apart, "an insertion crosses a route whose cone it misses");
                     return true;
                 }
                 u = w;

@@ -14,10 +14,13 @@
 //! against those few routes first. That count is the budget of crossings the new windows may
 //! add; counting them stops as soon as the budget is exceeded, and from a crossing-free plan the
 //! first crossing found settles a move. The counts follow each allowed move from the move's own
-//! counts, and are recounted only for routes changed behind the guard's back.
+//! counts, and are recounted only for routes changed behind the guard's back (against the
+//! routes their cones meet, or with one sweep when many changed).
+//!
+//! Only routes whose box and cone around the depot (`cone`) meet a window's are counted against it.
 
 use super::super::ls::Ls;
-use super::arc::Arc;
+use super::cone::Cone;
 use super::windows::Windowed;
 use super::{Bbox, Geo, overlap};
 use crate::geometry::for_each_crossing;
@@ -27,7 +30,7 @@ use crate::model::Point;
 /// pair with a sweep rather than the changed routes against the others: a new plan loaded into
 /// the local search has every route changed, and on Ghent1 (10,000 sites, 600 routes whose
 /// boxes all hold the depot) the pairs took a tenth of a 30 s run; the few routes a
-/// ruin-and-recreate step changes are cheaper to count against the routes their arcs meet
+/// ruin-and-recreate step changes are cheaper to count against the routes their cones meet
 /// (with 16, the sweep after every step took a quarter of the run).
 pub(super) const SWEEP_FROM: usize = 16;
 
@@ -39,9 +42,9 @@ pub(crate) struct Guard {
     /// The points of each route, depot to depot (what the counts read).
     pts: Vec<Vec<Point>>,
     boxes: Vec<Bbox>,
-    /// The polar arc of each route's sites (see `arc`).
-    arcs: Vec<Arc>,
-    /// Scratch of the arcs' computation.
+    /// The cone of each route's sites (see `cone`).
+    cones: Vec<Cone>,
+    /// Scratch of the cones' computation.
     angles: Vec<f64>,
     stamps: Vec<u64>,
     /// For each route, the routes it crosses and how often (symmetric; short lists, empty in a
@@ -65,7 +68,7 @@ impl Guard {
             seqs: Vec::new(),
             pts: Vec::new(),
             boxes: Vec::new(),
-            arcs: Vec::new(),
+            cones: Vec::new(),
             angles: Vec::new(),
             stamps: Vec::new(),
             cross: Vec::new(),
@@ -91,7 +94,7 @@ impl Guard {
             self.seqs = vec![Vec::new(); m];
             self.pts = vec![Vec::new(); m];
             self.boxes = vec![[0.0; 4]; m];
-            self.arcs = vec![Arc::of(std::iter::empty(), &mut self.angles); m];
+            self.cones = vec![Cone::of(std::iter::empty(), &mut self.angles); m];
             self.stamps = vec![u64::MAX; m];
             self.cross = vec![Vec::new(); m];
         }
@@ -103,7 +106,7 @@ impl Guard {
             if self.stamps[k] != now {
                 ls.collect(k, &mut self.seqs[k]);
                 self.boxes[k] = self.geo.bbox(&self.seqs[k]);
-                self.arcs[k] = self.geo.arc(&self.seqs[k], &mut self.angles);
+                self.cones[k] = self.geo.cone(&self.seqs[k], &mut self.angles);
                 let (seq, pts) = (&self.seqs[k], &mut self.pts[k]);
                 pts.clear();
                 let ends = [0].into_iter();
@@ -159,7 +162,7 @@ impl Guard {
             if j != k {
                 let meet = !seq.is_empty()
                     && overlap(&self.boxes[k], &self.boxes[j])
-                    && self.arcs[k].meets(&self.arcs[j]);
+                    && self.cones[k].meets(&self.cones[j]);
                 let n = if meet {
                     self.geo
                         .points_count(&seq, all, &self.pts[j], &self.boxes[j], usize::MAX)
@@ -211,19 +214,19 @@ impl Guard {
         &self,
         (a, b, pair): (usize, usize, i64),
         changes: &[Option<Windowed>; 2],
-        arcs: &[(Arc, Arc); 2],
+        cones: &[(Cone, Cone); 2],
         dk: &mut Vec<(usize, usize, i64)>,
     ) -> Option<i64> {
         dk.clear();
         let mut removed = 0;
-        for (r, c, (ao, _)) in [(a, &changes[0], &arcs[0]), (b, &changes[1], &arcs[1])] {
+        for (r, c, (ao, _)) in [(a, &changes[0], &cones[0]), (b, &changes[1], &cones[1])] {
             let Some((old, _, ro, _, bo, _)) = c else {
                 continue;
             };
             for &(k, _) in &self.cross[r] {
                 let k = k as usize;
                 let (other, bx) = (&self.pts[k], &self.boxes[k]);
-                if k != a && k != b && overlap(bo, bx) && ao.meets(&self.arcs[k]) {
+                if k != a && k != b && overlap(bo, bx) && ao.meets(&self.cones[k]) {
                     let n = self.geo.points_count(old, *ro, other, bx, usize::MAX) as i64;
                     if n > 0 {
                         dk.push((r, k, -n));
@@ -238,12 +241,16 @@ impl Guard {
             return None;
         }
         let mut added = 0;
-        for (r, c, (_, an)) in [(a, &changes[0], &arcs[0]), (b, &changes[1], &arcs[1])] {
+        for (r, c, (_, an)) in [(a, &changes[0], &cones[0]), (b, &changes[1], &cones[1])] {
             let Some((_, new, _, rn, _, bn)) = c else {
                 continue;
             };
             for (k, (other, bx)) in self.pts.iter().zip(&self.boxes).enumerate() {
-                if k != a && k != b && other.len() > 2 && overlap(bn, bx) && an.meets(&self.arcs[k])
+                if k != a
+                    && k != b
+                    && other.len() > 2
+                    && overlap(bn, bx)
+                    && an.meets(&self.cones[k])
                 {
                     let limit = (budget - added + 1) as usize;
                     let n = self.geo.points_count(new, *rn, other, bx, limit) as i64;
@@ -312,17 +319,20 @@ impl Ls<'_> {
             let limit = clean.then_some(1);
             let (pair, changes) = g.geo.prepare_upto((&g.seqs[a], na), (ob, nb), limit);
             let mut angles = std::mem::take(&mut g.angles);
-            let mut arcs = [(Arc::EMPTY, Arc::EMPTY); 2];
-            for (arc, c) in arcs.iter_mut().zip(&changes) {
+            let mut cones = [(Cone::EMPTY, Cone::EMPTY); 2];
+            for (cone, c) in cones.iter_mut().zip(&changes) {
                 if let Some((old, new, ro, rn, _, _)) = c {
-                    *arc = (
-                        g.geo.window_arc(old, *ro, &mut angles),
-                        g.geo.window_arc(new, *rn, &mut angles),
+                    *cone = (
+                        g.geo.window_cone(old, *ro, &mut angles),
+                        g.geo.window_cone(new, *rn, &mut angles),
                     );
                 }
             }
             g.angles = angles;
-            (pair, g.count_change((a, b, pair), &changes, &arcs, &mut dk))
+            (
+                pair,
+                g.count_change((a, b, pair), &changes, &cones, &mut dk),
+            )
         };
         g.dk = dk;
         if cfg!(debug_assertions) {

@@ -3,6 +3,7 @@
 //! Two segments of different routes cross when they share a point other than the depot
 //! (`geometry::segments_cross`, the measure of `plan::Report`). This module holds the positions
 //! (`Geo`) and the crossing counts; its parts:
+//! - `cone`: polar cones around the depot, which tell routes that cannot cross apart;
 //! - `windows`: the change of crossings a move makes, counted over the segments it rewrites;
 //! - `guard`: makes the local search refuse any move that adds crossings, and optionally pay it
 //!   for those it removes, counting only the segments a move changes;
@@ -15,7 +16,7 @@
 use crate::geometry::{count_crossings, polar_angle};
 use crate::model::{Instance, Point};
 
-mod arc;
+mod cone;
 mod elite;
 mod guard;
 mod ruin;
@@ -23,7 +24,7 @@ mod ruin;
 mod tests;
 mod untangle;
 mod windows;
-pub(crate) use arc::Arc;
+pub(crate) use cone::Cone;
 pub(crate) use elite::{Elite, finish};
 pub(crate) use guard::Guard;
 pub(crate) use untangle::{untangle, untangle_with};
@@ -73,7 +74,7 @@ impl Geo {
             .iter()
             .map(|n| n.pos.unwrap_or(Point::new(0.0, 0.0)))
             .collect();
-        // Sites at the depot's position have no direction (see `arc`).
+        // Sites at the depot's position have no direction (see `cone`).
         let depot = pos[0];
         let angle = pos
             .iter()

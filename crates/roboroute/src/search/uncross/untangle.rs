@@ -4,7 +4,9 @@
 //! undo them: both 2-opt* reconnections (which in the plane always shorten the two routes),
 //! relocating an end of either edge to its cheapest position in the other route, and swapping
 //! an end of one edge with an end of the other. It applies the move of least cost increase per
-//! crossing removed, and repeats until no crossing is left or no move removes one.
+//! crossing removed, and repeats until no crossing is left or no move removes one. The
+//! crossings come from one sweep of the plan, then are kept up to date for the two routes each
+//! move rewrites (`Tangle`).
 //!
 //! `untangle` keeps every limit; `untangle_with` a penalty lets moves break limits at the price
 //! of `Slot::cost`, for a guarded local search under strict penalties to restore them.
