@@ -89,20 +89,19 @@ fn trial(
                 .take_while(|&&s| angle[s] == ray)
                 .take(tour.len())
                 .count();
-            let given = &order[next - on_ray..next];
-            let kept: Vec<usize> = tour
-                .iter()
-                .copied()
-                .filter(|s| !given.contains(s))
-                .collect();
-            let rest = inst.route_task(&kept);
-            // (Without the triangle inequality a shorter tour may be longer.)
-            if on_ray > 0
-                && !kept.is_empty()
-                && robot.fits(kept.len(), rest, inst.route_distance(&kept))
-            {
-                tour = kept;
-                next -= on_ray;
+            if on_ray > 0 {
+                let given = &order[next - on_ray..next];
+                let kept: Vec<usize> = tour
+                    .iter()
+                    .copied()
+                    .filter(|s| !given.contains(s))
+                    .collect();
+                let rest = inst.route_task(&kept);
+                // (Without the triangle inequality a shorter tour may be longer.)
+                if !kept.is_empty() && robot.fits(kept.len(), rest, inst.route_distance(&kept)) {
+                    tour = kept;
+                    next -= on_ray;
+                }
             }
         }
         if tour.is_empty() {

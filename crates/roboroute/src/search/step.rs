@@ -58,7 +58,7 @@ impl<'l, 'a> Step<'l, 'a> {
             buf: Vec::new(),
             per_route: data.sites() as f64 / used as f64,
             geo: None,
-            boxes: vec![(u64::MAX, [0.0; 4], Cone::EMPTY); data.slots.len()],
+            boxes: vec![(u64::MAX, [0.0; 4], Cone::Empty); data.slots.len()],
             angles: Vec::new(),
             cands: Vec::new(),
         }

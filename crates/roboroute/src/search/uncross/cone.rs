@@ -16,39 +16,28 @@ use std::f64::consts::{PI, TAU};
 /// never hides a touching segment.
 const SLACK: f64 = 1e-9;
 
-/// The smallest cone holding a set of polar angles: from `start`, counter-clockwise over `span`
-/// radians; `span` is `None` for a cone that cannot filter (half a turn or more, or a site at
-/// the depot's position), and the cone of no site is empty.
+/// The smallest cone holding a set of polar angles.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Cone {
-    start: f64,
-    span: Option<f64>,
-    empty: bool,
+pub(crate) enum Cone {
+    /// The cone of no site: it meets nothing.
+    Empty,
+    /// A cone that cannot filter (half a turn or more, or a site at the depot's position).
+    All,
+    /// From `start`, counter-clockwise over `span` radians (less than half a turn).
+    Range { start: f64, span: f64 },
 }
 
 impl Cone {
-    /// The cone of no site.
-    pub(crate) const EMPTY: Cone = Cone {
-        start: 0.0,
-        span: Some(0.0),
-        empty: true,
-    };
-
     /// The cone of `angles` (each in `[0, 2 pi)`, or NaN for a site at the depot's position);
     /// `scratch` is reused to sort them.
     pub(super) fn of(angles: impl Iterator<Item = f64>, scratch: &mut Vec<f64>) -> Cone {
         scratch.clear();
         scratch.extend(angles);
         if scratch.is_empty() {
-            return Cone::EMPTY;
+            return Cone::Empty;
         }
-        let full = Cone {
-            start: 0.0,
-            span: None,
-            empty: false,
-        };
         if scratch.iter().any(|a| a.is_nan()) {
-            return full;
+            return Cone::All;
         }
         scratch.sort_unstable_by(f64::total_cmp);
         // The cone is the turn less its largest gap between neighbouring angles.
@@ -62,26 +51,25 @@ impl Cone {
         }
         let span = TAU - gap;
         if span + 2.0 * SLACK >= PI {
-            return full;
+            return Cone::All;
         }
-        Cone {
+        Cone::Range {
             start: scratch[after] - SLACK,
-            span: Some(span + 2.0 * SLACK),
-            empty: false,
+            span: span + 2.0 * SLACK,
         }
     }
 
     /// Whether the two cones may share a direction (always, when either cannot filter).
     pub(crate) fn meets(&self, other: &Cone) -> bool {
-        if self.empty || other.empty {
-            return false;
+        match (*self, *other) {
+            (Cone::Empty, _) | (_, Cone::Empty) => false,
+            (Cone::All, _) | (_, Cone::All) => true,
+            (Cone::Range { start: s, span: a }, Cone::Range { start: t, span: b }) => {
+                // The start of either lies within the other.
+                let within = |x: f64, start: f64, span: f64| (x - start).rem_euclid(TAU) <= span;
+                within(t, s, a) || within(s, t, b)
+            }
         }
-        let (Some(a), Some(b)) = (self.span, other.span) else {
-            return true;
-        };
-        // The start of either lies within the other.
-        let within = |x: f64, start: f64, span: f64| (x - start).rem_euclid(TAU) <= span;
-        within(other.start, self.start, a) || within(self.start, other.start, b)
     }
 }
 

@@ -94,7 +94,7 @@ impl Guard {
             self.seqs = vec![Vec::new(); m];
             self.pts = vec![Vec::new(); m];
             self.boxes = vec![[0.0; 4]; m];
-            self.cones = vec![Cone::of(std::iter::empty(), &mut self.angles); m];
+            self.cones = vec![Cone::Empty; m];
             self.stamps = vec![u64::MAX; m];
             self.cross = vec![Vec::new(); m];
         }
@@ -107,15 +107,7 @@ impl Guard {
                 ls.collect(k, &mut self.seqs[k]);
                 self.boxes[k] = self.geo.bbox(&self.seqs[k]);
                 self.cones[k] = self.geo.cone(&self.seqs[k], &mut self.angles);
-                let (seq, pts) = (&self.seqs[k], &mut self.pts[k]);
-                pts.clear();
-                let ends = [0].into_iter();
-                pts.extend(
-                    ends.clone()
-                        .chain(seq.iter().copied())
-                        .chain(ends)
-                        .map(|s| self.geo.p(s)),
-                );
+                self.geo.polyline(&self.seqs[k], &mut self.pts[k]);
                 self.stamps[k] = now;
                 if !(expected && now == stamp) {
                     self.stale.push(k);
@@ -319,7 +311,7 @@ impl Ls<'_> {
             let limit = clean.then_some(1);
             let (pair, changes) = g.geo.prepare_upto((&g.seqs[a], na), (ob, nb), limit);
             let mut angles = std::mem::take(&mut g.angles);
-            let mut cones = [(Cone::EMPTY, Cone::EMPTY); 2];
+            let mut cones = [(Cone::Empty, Cone::Empty); 2];
             for (cone, c) in cones.iter_mut().zip(&changes) {
                 if let Some((old, new, ro, rn, _, _)) = c {
                     *cone = (

@@ -41,13 +41,23 @@ fn lines(pos: impl Fn(u32) -> Point, routes: &[Vec<u32>]) -> Vec<Vec<Point>> {
         .iter()
         .filter(|r| !r.is_empty())
         .map(|r| {
-            std::iter::once(0)
-                .chain(r.iter().copied())
-                .chain([0])
-                .map(&pos)
-                .collect()
+            let mut line = Vec::new();
+            polyline(&pos, r, &mut line);
+            line
         })
         .collect()
+}
+
+/// Route `r` as its points from the depot to the depot, into `out` (point `i` ends `Geo::seg`'s
+/// segment `i - 1`).
+fn polyline(pos: impl Fn(u32) -> Point, r: &[u32], out: &mut Vec<Point>) {
+    out.clear();
+    out.extend(
+        std::iter::once(0)
+            .chain(r.iter().copied())
+            .chain([0])
+            .map(pos),
+    );
 }
 
 pub(super) type Bbox = [f64; 4];
@@ -87,6 +97,11 @@ impl Geo {
             })
             .collect();
         Some(Geo { pos, angle })
+    }
+
+    /// Route `r` as its points from the depot to the depot, into `out`.
+    pub(super) fn polyline(&self, r: &[u32], out: &mut Vec<Point>) {
+        polyline(|s| self.p(s), r, out);
     }
 
     #[inline]

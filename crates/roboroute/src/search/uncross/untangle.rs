@@ -95,10 +95,9 @@ impl Tangle {
         let lines: Vec<Vec<Point>> = routes
             .iter()
             .map(|r| {
-                (0..=r.len())
-                    .map(|i| geo.seg(r, i).0)
-                    .chain([geo.pos[0]])
-                    .collect()
+                let mut line = Vec::new();
+                geo.polyline(r, &mut line);
+                line
             })
             .collect();
         let mut all = Vec::new();
@@ -150,11 +149,12 @@ impl Tangle {
         for r in [a, b] {
             self.boxes[r] = geo.bbox(&routes[r]);
         }
-        let rewritten: &[usize] = if a == b { &[a] } else { &[a, b] };
-        for (n, &r) in rewritten.iter().enumerate() {
+        // The moves of the untangling rewrite two different routes.
+        debug_assert_ne!(a, b);
+        for (r, done) in [(a, None), (b, Some(a))] {
             for k in 0..routes.len() {
                 // The crossings of `a` and `b` are counted with `a`'s.
-                if k == r || (n == 1 && k == a) || routes[r].is_empty() || routes[k].is_empty() {
+                if k == r || Some(k) == done || routes[r].is_empty() || routes[k].is_empty() {
                     continue;
                 }
                 if super::overlap(&self.boxes[r], &self.boxes[k]) {
