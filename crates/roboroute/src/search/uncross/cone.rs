@@ -8,7 +8,8 @@
 //! route's segments (between its sites, or from a site to the depot) lie inside it, and two
 //! routes in disjoint cones meet at the depot only, which is no crossing (`segments_cross`). So
 //! a window whose cone misses a route's cone crosses nothing of that route. Cones of half a turn
-//! or more, and sites at the depot's position, are not filtered.
+//! or more, and sites at the depot's position, are not filtered. `ConeIndex` keeps routes in
+//! buckets of polar angle, so that the routes a cone may meet are found without visiting all.
 
 use std::f64::consts::{PI, TAU};
 
@@ -65,8 +66,14 @@ impl Cone {
             (Cone::Empty, _) | (_, Cone::Empty) => false,
             (Cone::All, _) | (_, Cone::All) => true,
             (Cone::Range { start: s, span: a }, Cone::Range { start: t, span: b }) => {
-                // The start of either lies within the other.
-                let within = |x: f64, start: f64, span: f64| (x - start).rem_euclid(TAU) <= span;
+                // The start of either lies within the other. Starts lie in [-SLACK, 2 pi), so
+                // one turn added or taken brings a difference into [0, 2 pi) (`rem_euclid`'s
+                // division took a twentieth of the crossing-free search on Ghent1).
+                let within = |x: f64, start: f64, span: f64| {
+                    let d = x - start;
+                    let d = if d < 0.0 { d + TAU } else { d };
+                    (if d >= TAU { d - TAU } else { d }) <= span
+                };
                 within(t, s, a) || within(s, t, b)
             }
         }
@@ -99,6 +106,99 @@ impl super::Geo {
     }
 }
 
+/// Routes indexed by the directions their cones cover, in equal buckets of polar angle, so that
+/// the routes whose cones may meet a given cone are found without visiting every route: on
+/// Ghent1 (600 routes in thin sectors) a move's window meets the cones of a few.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ConeIndex {
+    /// The routes whose cones cover some direction of each bucket.
+    buckets: Vec<Vec<u32>>,
+    /// The routes whose cones cannot filter (`Cone::All`).
+    wide: Vec<u32>,
+    /// The cone each route is indexed under.
+    placed: Vec<Cone>,
+}
+
+impl ConeIndex {
+    /// An index of `routes` routes, all empty, in `buckets` buckets (at least one).
+    pub(crate) fn new(routes: usize, buckets: usize) -> Self {
+        ConeIndex {
+            buckets: vec![Vec::new(); buckets.max(1)],
+            wide: Vec::new(),
+            placed: vec![Cone::Empty; routes],
+        }
+    }
+
+    /// The buckets of a cone of less than half a turn: `(first, count)`, wrapping around. The
+    /// cone is widened by `SLACK` on both sides, so that rounding never leaves out a bucket where
+    /// `Cone::meets` finds two cones touching.
+    fn span(&self, start: f64, span: f64) -> (usize, usize) {
+        let b = self.buckets.len();
+        let w = TAU / b as f64;
+        let s = (start - SLACK).rem_euclid(TAU);
+        let first = ((s / w) as usize).min(b - 1);
+        let last = ((s + span + 2.0 * SLACK) / w) as usize;
+        (first, (last + 1).saturating_sub(first).clamp(1, b))
+    }
+
+    /// Indexes route `k` under `cone` instead of its previous cone.
+    pub(crate) fn set(&mut self, k: usize, cone: Cone) {
+        let old = std::mem::replace(&mut self.placed[k], cone);
+        if old == cone {
+            return;
+        }
+        let k = k as u32;
+        let drop = |list: &mut Vec<u32>| {
+            if let Some(p) = list.iter().position(|&e| e == k) {
+                list.swap_remove(p);
+            }
+        };
+        match old {
+            Cone::Empty => {}
+            Cone::All => drop(&mut self.wide),
+            Cone::Range { start, span } => {
+                let (first, count) = self.span(start, span);
+                let b = self.buckets.len();
+                for i in 0..count {
+                    drop(&mut self.buckets[(first + i) % b]);
+                }
+            }
+        }
+        match cone {
+            Cone::Empty => {}
+            Cone::All => self.wide.push(k),
+            Cone::Range { start, span } => {
+                let (first, count) = self.span(start, span);
+                let b = self.buckets.len();
+                for i in 0..count {
+                    self.buckets[(first + i) % b].push(k);
+                }
+            }
+        }
+    }
+
+    /// The routes whose cones may meet `cone`, in increasing order, into `out`; `false` when
+    /// `cone` cannot filter (every route may meet it) and `out` is left empty.
+    pub(crate) fn candidates(&self, cone: &Cone, out: &mut Vec<u32>) -> bool {
+        out.clear();
+        match *cone {
+            Cone::Empty => {}
+            Cone::All => return false,
+            Cone::Range { start, span } => {
+                out.extend_from_slice(&self.wide);
+                let (first, count) = self.span(start, span);
+                let b = self.buckets.len();
+                for i in 0..count {
+                    out.extend_from_slice(&self.buckets[(first + i) % b]);
+                }
+                out.sort_unstable();
+                out.dedup();
+            }
+        }
+        true
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -122,5 +222,50 @@ mod tests {
         assert!(wide.meets(&north) && north.meets(&wide));
         assert!(cone(&[f64::NAN, 0.1]).meets(&north));
         assert!(!cone(&[]).meets(&north) && !wide.meets(&cone(&[])));
+    }
+
+    #[test]
+    fn the_index_finds_every_route_whose_cone_meets_a_query() {
+        // Pseudo-random cones (some wide, some empty, some across angle 0), moved around.
+        let mut h = 7u64;
+        let mut next = || {
+            h = h
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (h >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let random_cone = |next: &mut dyn FnMut() -> f64| {
+            let k = (next() * 5.0) as usize;
+            let a = next() * TAU;
+            let angles: Vec<f64> = (0..k).map(|_| (a + next() * 2.5).rem_euclid(TAU)).collect();
+            cone(&angles)
+        };
+        for buckets in [1, 3, 64] {
+            let mut index = ConeIndex::new(40, buckets);
+            let mut cones = vec![Cone::Empty; 40];
+            let (mut out, mut visited, mut indexed) = (Vec::new(), 0, 0);
+            for round in 0..400 {
+                let k = round % 40;
+                cones[k] = random_cone(&mut next);
+                index.set(k, cones[k]);
+                let q = random_cone(&mut next);
+                let meeting: Vec<u32> = (0..40u32)
+                    .filter(|&j| q.meets(&cones[j as usize]))
+                    .collect();
+                if index.candidates(&q, &mut out) {
+                    // Every meeting route is a candidate; candidates are distinct and sorted.
+                    assert!(meeting.iter().all(|j| out.contains(j)), "{q:?}: {out:?}");
+                    assert!(out.windows(2).all(|w| w[0] < w[1]));
+                    visited += out.len();
+                    indexed += cones.iter().filter(|c| **c != Cone::Empty).count();
+                } else {
+                    assert_eq!(q, Cone::All);
+                }
+            }
+            // With 64 buckets, queries visit fewer of the indexed routes.
+            if buckets == 64 {
+                assert!(visited * 2 < indexed, "{visited} visited of {indexed}");
+            }
+        }
     }
 }

@@ -17,10 +17,12 @@
 //! counts, and are recounted only for routes changed behind the guard's back (against the
 //! routes their cones meet, or with one sweep when many changed).
 //!
-//! Only routes whose box and cone around the depot (`cone`) meet a window's are counted against it.
+//! Only routes whose box and cone around the depot (`cone`) meet a window's are counted against
+//! it, and the index of the routes by their cones (`ConeIndex`) finds those without visiting
+//! every route.
 
 use super::super::ls::Ls;
-use super::cone::Cone;
+use super::cone::{Cone, ConeIndex};
 use super::windows::Windowed;
 use super::{Bbox, Geo, overlap};
 use crate::geometry::for_each_crossing;
@@ -44,6 +46,9 @@ pub(crate) struct Guard {
     boxes: Vec<Bbox>,
     /// The cone of each route's sites (see `cone`).
     cones: Vec<Cone>,
+    /// The routes by their cones, and the scratch of its queries.
+    index: ConeIndex,
+    near: Vec<u32>,
     /// Scratch of the cones' computation.
     angles: Vec<f64>,
     stamps: Vec<u64>,
@@ -69,6 +74,8 @@ impl Guard {
             pts: Vec::new(),
             boxes: Vec::new(),
             cones: Vec::new(),
+            index: ConeIndex::default(),
+            near: Vec::new(),
             angles: Vec::new(),
             stamps: Vec::new(),
             cross: Vec::new(),
@@ -95,6 +102,7 @@ impl Guard {
             self.pts = vec![Vec::new(); m];
             self.boxes = vec![[0.0; 4]; m];
             self.cones = vec![Cone::Empty; m];
+            self.index = ConeIndex::new(m, m.clamp(16, 1024));
             self.stamps = vec![u64::MAX; m];
             self.cross = vec![Vec::new(); m];
         }
@@ -107,6 +115,7 @@ impl Guard {
                 ls.collect(k, &mut self.seqs[k]);
                 self.boxes[k] = self.geo.bbox(&self.seqs[k]);
                 self.cones[k] = self.geo.cone(&self.seqs[k], &mut self.angles);
+                self.index.set(k, self.cones[k]);
                 self.geo.polyline(&self.seqs[k], &mut self.pts[k]);
                 self.stamps[k] = now;
                 if !(expected && now == stamp) {
@@ -207,7 +216,7 @@ impl Guard {
         (a, b, pair): (usize, usize, i64),
         changes: &[Option<Windowed>; 2],
         cones: &[(Cone, Cone); 2],
-        dk: &mut Vec<(usize, usize, i64)>,
+        (dk, near): (&mut Vec<(usize, usize, i64)>, &mut Vec<u32>),
     ) -> Option<i64> {
         dk.clear();
         let mut removed = 0;
@@ -237,7 +246,14 @@ impl Guard {
             let Some((_, new, _, rn, _, bn)) = c else {
                 continue;
             };
-            for (k, (other, bx)) in self.pts.iter().zip(&self.boxes).enumerate() {
+            // The routes whose cones may meet the window's (all when it cannot filter).
+            if !self.index.candidates(an, near) {
+                near.clear();
+                near.extend(0..self.pts.len() as u32);
+            }
+            for &k in near.iter() {
+                let k = k as usize;
+                let (other, bx) = (&self.pts[k], &self.boxes[k]);
                 if k != a
                     && k != b
                     && other.len() > 2
@@ -303,6 +319,7 @@ impl Ls<'_> {
         let nb: &[u32] = if b != a { &self.bb } else { &empty };
         let na: &[u32] = &self.ba;
         let mut dk = std::mem::take(&mut g.dk);
+        let mut near = std::mem::take(&mut g.near);
         let (pair, delta) = {
             let ob: &[u32] = if b != a { &g.seqs[b] } else { &empty };
             // When neither route crosses any other, the move removes nothing: its first
@@ -323,10 +340,11 @@ impl Ls<'_> {
             g.angles = angles;
             (
                 pair,
-                g.count_change((a, b, pair), &changes, &cones, &mut dk),
+                g.count_change((a, b, pair), &changes, &cones, (&mut dk, &mut near)),
             )
         };
         g.dk = dk;
+        g.near = near;
         if cfg!(debug_assertions) {
             g.check(&self.export(), (a, na), (b, nb), delta);
         }
