@@ -67,8 +67,10 @@ impl Cone {
             (Cone::All, _) | (_, Cone::All) => true,
             (Cone::Range { start: s, span: a }, Cone::Range { start: t, span: b }) => {
                 // The start of either lies within the other. Starts lie in [-SLACK, 2 pi), so
-                // one turn added or taken brings a difference into [0, 2 pi) (`rem_euclid`'s
-                // division took a twentieth of the crossing-free search on Ghent1).
+                // one turn added or taken brings a difference into [-SLACK, 2 pi): a difference
+                // just below zero counts as meeting, which costs a count and never hides one
+                // (`rem_euclid`'s division took a twentieth of the crossing-free search on
+                // Ghent1).
                 let within = |x: f64, start: f64, span: f64| {
                     let d = x - start;
                     let d = if d < 0.0 { d + TAU } else { d };
