@@ -143,6 +143,12 @@ impl ConeIndex {
         (first, (last + 1).saturating_sub(first).clamp(1, b))
     }
 
+    /// The cone route `k` is indexed under.
+    #[inline]
+    pub(crate) fn cone(&self, k: usize) -> &Cone {
+        &self.placed[k]
+    }
+
     /// Indexes route `k` under `cone` instead of its previous cone.
     pub(crate) fn set(&mut self, k: usize, cone: Cone) {
         let old = std::mem::replace(&mut self.placed[k], cone);

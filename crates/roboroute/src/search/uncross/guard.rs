@@ -44,9 +44,8 @@ pub(crate) struct Guard {
     /// The points of each route, depot to depot (what the counts read).
     pts: Vec<Vec<Point>>,
     boxes: Vec<Bbox>,
-    /// The cone of each route's sites (see `cone`).
-    cones: Vec<Cone>,
-    /// The routes by their cones, and the scratch of its queries.
+    /// The cone of each route's sites (see `cone`), and the routes by their cones; the scratch
+    /// of its queries.
     index: ConeIndex,
     near: Vec<u32>,
     /// Scratch of the cones' computation.
@@ -73,7 +72,6 @@ impl Guard {
             seqs: Vec::new(),
             pts: Vec::new(),
             boxes: Vec::new(),
-            cones: Vec::new(),
             index: ConeIndex::default(),
             near: Vec::new(),
             angles: Vec::new(),
@@ -101,7 +99,6 @@ impl Guard {
             self.seqs = vec![Vec::new(); m];
             self.pts = vec![Vec::new(); m];
             self.boxes = vec![[0.0; 4]; m];
-            self.cones = vec![Cone::Empty; m];
             self.index = ConeIndex::new(m, m.clamp(16, 1024));
             self.stamps = vec![u64::MAX; m];
             self.cross = vec![Vec::new(); m];
@@ -114,8 +111,8 @@ impl Guard {
             if self.stamps[k] != now {
                 ls.collect(k, &mut self.seqs[k]);
                 self.boxes[k] = self.geo.bbox(&self.seqs[k]);
-                self.cones[k] = self.geo.cone(&self.seqs[k], &mut self.angles);
-                self.index.set(k, self.cones[k]);
+                let cone = self.geo.cone(&self.seqs[k], &mut self.angles);
+                self.index.set(k, cone);
                 self.geo.polyline(&self.seqs[k], &mut self.pts[k]);
                 self.stamps[k] = now;
                 if !(expected && now == stamp) {
@@ -163,7 +160,7 @@ impl Guard {
             if j != k {
                 let meet = !seq.is_empty()
                     && overlap(&self.boxes[k], &self.boxes[j])
-                    && self.cones[k].meets(&self.cones[j]);
+                    && self.index.cone(k).meets(self.index.cone(j));
                 let n = if meet {
                     self.geo
                         .points_count(&seq, all, &self.pts[j], &self.boxes[j], usize::MAX)
@@ -227,7 +224,7 @@ impl Guard {
             for &(k, _) in &self.cross[r] {
                 let k = k as usize;
                 let (other, bx) = (&self.pts[k], &self.boxes[k]);
-                if k != a && k != b && overlap(bo, bx) && ao.meets(&self.cones[k]) {
+                if k != a && k != b && overlap(bo, bx) && ao.meets(self.index.cone(k)) {
                     let n = self.geo.points_count(old, *ro, other, bx, usize::MAX) as i64;
                     if n > 0 {
                         dk.push((r, k, -n));
@@ -258,7 +255,7 @@ impl Guard {
                     && k != b
                     && other.len() > 2
                     && overlap(bn, bx)
-                    && an.meets(&self.cones[k])
+                    && an.meets(self.index.cone(k))
                 {
                     let limit = (budget - added + 1) as usize;
                     let n = self.geo.points_count(new, *rn, other, bx, limit) as i64;
