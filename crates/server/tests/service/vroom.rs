@@ -1,8 +1,6 @@
 //! `POST /vroom`: VROOM problems in, VROOM solutions out.
 
-mod common;
-
-use common::call_json;
+use crate::common::call_json;
 use roboroute_server::{Limits, router};
 use serde_json::{Value, json};
 

@@ -1,6 +1,5 @@
 //! Helpers of the service's integration tests: one-shot requests to a router, and the example
 //! missions.
-#![allow(dead_code)]
 
 use axum::body::Body;
 use axum::http::{Request, StatusCode};

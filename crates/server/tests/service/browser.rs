@@ -3,8 +3,8 @@
 //! energies shown with the plan the service gives for the same request.
 //!
 //! Needs Debian's `chromium`; ignored by a plain `cargo test`, run by `.ci/browser-test`
-//! (`cargo test -p roboroute-server --test browser -- --ignored`). Chromium is given only the
-//! loopback address of the service, with its background networking switched off.
+//! (`cargo test -p roboroute-server --test service browser -- --ignored`). Chromium is given
+//! only the loopback address of the service, with its background networking switched off.
 
 use serde_json::{Value, json};
 use std::process::{Command, Stdio};

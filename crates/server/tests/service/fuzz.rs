@@ -2,9 +2,7 @@
 //! VROOM problems with random mutations. Whatever the body, the answer is never a 500 and never a
 //! crash: a plan (200) or a JSON error with a 4xx status and a message.
 
-mod common;
-
-use common::{call, example};
+use crate::common::{call, example};
 use proptest::prelude::*;
 use roboroute_server::{Limits, router};
 use serde_json::{Value, json};
