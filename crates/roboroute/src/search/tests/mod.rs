@@ -1,9 +1,9 @@
 //! Tests of the search: plans keep every limit and serve every site once (property tests on
 //! random small instances with random limits and fleets), the local search's predicted cost
 //! changes equal the recomputed ones (the `debug_assert` in `Ls::commit`, active in tests),
-//! determinism under an iteration limit, and golden costs on CVRPLIB instances.
+//! and determinism under an iteration limit. Golden costs on CVRPLIB instances are in `golden`,
+//! the starting plan's tests in `start`.
 
-use super::start::{polar_tour, slot_robots};
 use super::*;
 use crate::model::{Convention, Distances, Fleet, Id, Node, Point, Robot};
 use proptest::prelude::*;
@@ -338,148 +338,7 @@ fn a_fixed_fleet_too_small_leaves_sites_unassigned() {
     );
 }
 
-/// `shared/data/cvrplib`, found by walking up from the crate.
-fn cvrplib() -> Option<std::path::PathBuf> {
-    let mut d = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    loop {
-        let c = d.join("shared/data/cvrplib");
-        if c.is_dir() {
-            return Some(c);
-        }
-        if !d.pop() {
-            return None;
-        }
-    }
-}
+mod golden;
+mod start;
 
-pub(super) fn golden(name: &str, robots: Option<usize>, iterations: u64) -> f64 {
-    let lib = cvrplib().expect("shared/data/cvrplib beside the repository");
-    let set = name.split('-').next().unwrap();
-    let o = crate::formats::Overrides {
-        robots,
-        ..Default::default()
-    };
-    let inst = crate::formats::load(
-        &lib.join(set).join("Instances").join(format!("{name}.vrp")),
-        &o,
-    )
-    .unwrap();
-    let plan = run(
-        &inst,
-        &params(1, iterations, Crossings::Allow, Objective::Energy),
-        None,
-        &mut |_| {},
-    );
-    assert_valid(&inst, &plan);
-    assert!(plan.unassigned.is_empty());
-    plan.routes
-        .iter()
-        .map(|r| inst.route_distance(&r.sites))
-        .sum()
-}
-
-#[test]
-fn golden_e_n22_k4_with_four_robots_reaches_375() {
-    assert_eq!(golden("E-n22-k4", Some(4), 200), 375.0);
-}
-
-#[test]
-fn golden_a_n32_k5_reaches_784() {
-    assert_eq!(golden("A-n32-k5", None, 300), 784.0);
-}
-
-#[test]
-fn golden_e_n30_k3_unlimited_reaches_503() {
-    assert_eq!(golden("E-n30-k3", None, 300), 503.0);
-}
-
-#[test]
-fn the_polar_seed_crosses_only_at_equal_angles_and_untangles() {
-    let mut rng = rng::Rng::new(9);
-    let pts: Vec<(f64, f64, f64)> = (0..3000)
-        .map(|_| {
-            (
-                rng.below(1000) as f64,
-                rng.below(1000) as f64,
-                1.0 + rng.below(9) as f64,
-            )
-        })
-        .collect();
-    let inst = instance(
-        &pts,
-        vec![Robot::new(Id::Num(1), 60.0, 0.0)],
-        true,
-        Convention::Rounded,
-    );
-    let data = data::Data::new(&inst, 1000, 0);
-    let tour = polar_tour(&inst);
-    let mut routes = split::split(&data, &data.initial_penalty().times(1e6), &tour, 1000);
-    // Sites at equal angles around the depot make a few crossings (routes cut between sites on
-    // one ray); untangling removes some of them, keeping every limit.
-    let before = uncross::count(&inst, &routes);
-    assert!(
-        before < 20,
-        "a sector split crosses only at equal angles: {before}"
-    );
-    let geo = uncross::Geo::new(&inst).unwrap();
-    let left = uncross::untangle(&geo, &data, &mut routes, &mut || false);
-    assert_eq!(uncross::count(&inst, &routes), left);
-    assert!(
-        left < before,
-        "untangling removes crossings: {before} -> {left}"
-    );
-    assert!(routes.iter().enumerate().all(|(k, r)| {
-        data.slots[k]
-            .excess(
-                route_dist(&data, r),
-                r.iter().map(|&s| data.task[s as usize]).sum(),
-                r.len(),
-            )
-            .none()
-    }));
-}
-
-fn route_dist(data: &data::Data, r: &[u32]) -> i64 {
-    let mut prev = 0usize;
-    let mut d = 0;
-    for &s in r {
-        d += data.d(prev, s as usize);
-        prev = s as usize;
-    }
-    if r.is_empty() { 0 } else { d + data.d(prev, 0) }
-}
-
-#[test]
-fn a_fleet_far_larger_than_the_sites_keeps_one_slot_per_site_and_kind() {
-    // 12 sites; 300 robots of capacity 10, then 300 of capacity 30, then one of capacity 20.
-    let pts: Vec<(f64, f64, f64)> = (0..12)
-        .map(|i| ((i * 37 % 97) as f64, (i * 53 % 89) as f64, 4.0))
-        .collect();
-    let mut robots: Vec<Robot> = (0..601)
-        .map(|k| {
-            let cap = if k < 300 { 10.0 } else { 30.0 };
-            Robot::new(Id::Num(k as u64 + 1), cap, 0.0)
-        })
-        .collect();
-    robots[600].capacity = 20.0;
-    let inst = instance(&pts, robots, false, Convention::Exact);
-    let probe = data::Data::new(&inst, 1, 0);
-    let kept = slot_robots(&inst, &probe, &polar_tour(&inst));
-    let expected: Vec<usize> = (0..12).chain(300..312).chain([600]).collect();
-    assert_eq!(
-        kept, expected,
-        "the first robots of each kind, in fleet order"
-    );
-    for cr in [Crossings::Allow, Crossings::Avoid] {
-        let plan = run(
-            &inst,
-            &params(2, 200, cr, Objective::Energy),
-            None,
-            &mut |_| {},
-        );
-        assert_valid(&inst, &plan);
-        assert!(plan.unassigned.is_empty());
-        // Robots of capacity 30 carry 7 sites each: two of them serve all 12.
-        assert!(plan.routes.len() <= 3, "{plan:?}");
-    }
-}
+pub(in crate::search) use golden::golden;
