@@ -11,13 +11,21 @@ pub fn cvrplib() -> Option<PathBuf> {
         .find(|p| p.is_dir())
 }
 
-#[test]
-fn every_cvrplib_instance_loads() {
-    let Some(dir) = cvrplib() else {
+/// `shared/data/cvrplib`, or `None` after a line on standard error that the test is skipped.
+pub fn cvrplib_or_skip() -> Option<PathBuf> {
+    let dir = cvrplib();
+    if dir.is_none() {
         eprintln!(
             "skipped: no shared/data/cvrplib above {}",
             env!("CARGO_MANIFEST_DIR")
         );
+    }
+    dir
+}
+
+#[test]
+fn every_cvrplib_instance_loads() {
+    let Some(dir) = cvrplib_or_skip() else {
         return;
     };
     let mut n = 0;

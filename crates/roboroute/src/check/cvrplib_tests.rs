@@ -6,7 +6,7 @@
 use super::*;
 use crate::formats::{Overrides, load, sol};
 
-use crate::testdata::cvrplib;
+use crate::testdata::cvrplib_or_skip;
 
 fn check_one(dir: &std::path::Path, set: &str, name: &str) -> CheckReport {
     let inst = load(
@@ -24,11 +24,7 @@ fn check_one(dir: &std::path::Path, set: &str, name: &str) -> CheckReport {
 
 #[test]
 fn every_best_known_solution_checks_and_the_three_defective_ones_are_caught() {
-    let Some(dir) = cvrplib() else {
-        eprintln!(
-            "skipped: no shared/data/cvrplib above {}",
-            env!("CARGO_MANIFEST_DIR")
-        );
+    let Some(dir) = cvrplib_or_skip() else {
         return;
     };
     let defective = ["B-n50-k8", "B-n57-k7", "E-n30-k3"];
@@ -68,11 +64,7 @@ fn every_best_known_solution_checks_and_the_three_defective_ones_are_caught() {
 
 #[test]
 fn the_defects_are_described() {
-    let Some(dir) = cvrplib() else {
-        eprintln!(
-            "skipped: no shared/data/cvrplib above {}",
-            env!("CARGO_MANIFEST_DIR")
-        );
+    let Some(dir) = cvrplib_or_skip() else {
         return;
     };
     let r = check_one(&dir, "B", "B-n50-k8");

@@ -149,17 +149,7 @@ pub struct Mission {
 
 /// Parses a mission; errors name the field's path and the line.
 pub fn parse(text: &str, file: &str) -> Result<Mission> {
-    let de = &mut serde_json::Deserializer::from_str(text);
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let inner = e.into_inner();
-        let at = if path == "." {
-            String::new()
-        } else {
-            format!("{path}: ")
-        };
-        Error::at(file, inner.line(), format!("{at}{inner}"))
-    })
+    super::from_json(text, file)
 }
 
 fn finite(file: &str, what: String, v: f64) -> Result<f64> {

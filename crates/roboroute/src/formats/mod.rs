@@ -75,6 +75,21 @@ impl Overrides {
     }
 }
 
+/// Reads JSON `text` of `file` as a `T`; errors give the line and the field's path.
+fn from_json<T: serde::de::DeserializeOwned>(text: &str, file: &str) -> Result<T> {
+    let de = &mut serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        let at = if path == "." {
+            String::new()
+        } else {
+            format!("{path}: ")
+        };
+        Error::at(file, inner.line(), format!("{at}{inner}"))
+    })
+}
+
 /// Reads the instance at `path`: a JSON mission when the text starts with `{`, else a `.vrp`.
 pub fn load(path: &std::path::Path, o: &Overrides) -> Result<Instance> {
     let file = path.display().to_string();

@@ -7,7 +7,7 @@
 //! plan written by another tool with extra fields can still be checked.
 
 use crate::check::{Numbering, PlanClaims, RouteClaims, SubmittedPlan, SubmittedRoute};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::formats::mission::IdSpec;
 use crate::graph::Network;
 use crate::model::{Id, Instance};
@@ -216,17 +216,7 @@ struct PlanIn {
 
 /// Reads a JSON plan for the checker; errors name the field's path and the line.
 pub fn read(text: &str, file: &str) -> Result<SubmittedPlan> {
-    let de = &mut serde_json::Deserializer::from_str(text);
-    let plan: PlanIn = serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let inner = e.into_inner();
-        let at = if path == "." {
-            String::new()
-        } else {
-            format!("{path}: ")
-        };
-        Error::at(file, inner.line(), format!("{at}{inner}"))
-    })?;
+    let plan: PlanIn = super::from_json(text, file)?;
     let mut out = SubmittedPlan::new(file, Numbering::Ids);
     out.claims = PlanClaims {
         feasible: plan.feasible,
