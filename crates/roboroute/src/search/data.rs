@@ -4,15 +4,26 @@
 //!
 //! Distances are integers in the hot loop: rounded (TSPLIB) distances as they are, exact or
 //! fractional ones scaled to fixed point by a power of ten. A dense matrix is built when the
-//! instance is small enough (`DENSE_MAX` nodes); larger Euclidean instances compute distances on
-//! the fly, which keeps memory linear. The plan returned is re-measured in `f64` by the caller.
+//! instance is small enough (`DENSE_MAX` nodes, `DENSE32_MAX` when its entries fit in 32 bits);
+//! larger Euclidean instances compute distances on the fly, which keeps memory linear. The plan
+//! returned is re-measured in `f64` by the caller.
 
 use crate::model::{Convention, Distances, Instance, Point};
 
-/// Largest number of nodes for which a dense fixed-point matrix is built from coordinates:
-/// beyond, computing a distance from coordinates in cache is faster than a matrix read that
-/// misses the cache (measured on X-n1001-k43).
-pub(crate) const DENSE_MAX: usize = 600;
+/// Largest number of nodes for which a dense fixed-point matrix of 64-bit entries is built from
+/// coordinates: beyond, computing a distance from coordinates in cache is faster than a matrix
+/// read that misses the cache.
+const DENSE_MAX: usize = 600;
+
+/// The same for a matrix of 32-bit entries (4.8 MB at 1100 nodes). Measured with `solve NAME.vrp
+/// --iterations 3000 --seed 3 --crossings allow` (the same plans, CPU time): 20-27% faster than
+/// coordinates on X-n701-k44 and X-n801-k40, 10% on X-n916-k207 and X-n1001-k43; 10% slower on
+/// Leuven1 (3000 nodes, 36 MB). On X-n599-k92 the 32-bit matrix is 11% faster than 64 bits.
+const DENSE32_MAX: usize = 1100;
+
+/// Beyond this many nodes, instances with positions find each site's nearest sites on a grid
+/// over the positions instead of scanning all pairs.
+const GRID_NEAR_MIN: usize = 600;
 
 /// Relative slack on the energy bound: half the model's tolerance, so that what the search
 /// calls feasible also passes `Robot::fits` on the exact measures.
@@ -24,6 +35,12 @@ pub(crate) enum Dist {
     Dense {
         n: usize,
         d: Vec<i64>,
+    },
+    /// A dense matrix whose entries fit in 32 bits: half the memory, so that twice the nodes
+    /// stay in cache.
+    Dense32 {
+        n: usize,
+        d: Vec<i32>,
     },
     Coords {
         pos: Vec<Point>,
@@ -38,6 +55,7 @@ impl Dist {
     pub(crate) fn get(&self, i: usize, j: usize) -> i64 {
         match self {
             Dist::Dense { n, d } => d[i * n + j],
+            Dist::Dense32 { n, d } => d[i * n + j] as i64,
             Dist::Coords {
                 pos,
                 scale,
@@ -216,20 +234,19 @@ impl Data {
                     scale,
                     rounded,
                 };
-                let d = if nodes <= DENSE_MAX {
-                    densify(&c, nodes)
-                } else {
-                    c
-                };
+                let at = |k: usize| c.get(k / nodes, k % nodes);
+                let d = (nodes <= DENSE32_MAX)
+                    .then(|| dense32(nodes, at))
+                    .flatten()
+                    .or_else(|| (nodes <= DENSE_MAX).then(|| dense64(nodes, at)))
+                    .unwrap_or(c);
                 (d, scale, true)
             }
             Distances::Matrix { n, d } => {
                 let max = d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
                 let scale = scale_for(max.max(1.0), d.iter().all(|v| v.fract() == 0.0));
-                let m = Dist::Dense {
-                    n: *n,
-                    d: d.iter().map(|v| (v * scale).round() as i64).collect(),
-                };
+                let at = |k: usize| (d[k] * scale).round() as i64;
+                let m = dense32(*n, at).unwrap_or_else(|| dense64(*n, at));
                 (m, scale, inst.dist.is_symmetric())
             }
         };
@@ -316,14 +333,23 @@ impl Data {
     }
 }
 
-fn densify(c: &Dist, nodes: usize) -> Dist {
-    let mut d = vec![0i64; nodes * nodes];
-    for i in 0..nodes {
-        for j in 0..nodes {
-            d[i * nodes + j] = c.get(i, j);
-        }
+/// The dense matrix of `n` nodes whose entry `k` (row-major) is `at(k)`, with 32-bit entries;
+/// `None` when one does not fit (checked first, so that no wider copy is ever held).
+fn dense32(n: usize, at: impl Fn(usize) -> i64) -> Option<Dist> {
+    (0..n * n)
+        .all(|k| i32::try_from(at(k)).is_ok())
+        .then(|| Dist::Dense32 {
+            n,
+            d: (0..n * n).map(|k| at(k) as i32).collect(),
+        })
+}
+
+/// The same with 64-bit entries.
+fn dense64(n: usize, at: impl Fn(usize) -> i64) -> Dist {
+    Dist::Dense {
+        n,
+        d: (0..n * n).map(at).collect(),
     }
-    Dist::Dense { n: nodes, d }
 }
 
 /// The `k` nearest sites of every site (by the shorter direction), from a grid over the
@@ -334,7 +360,7 @@ fn neighbours(dist: &Dist, inst: &Instance, nodes: usize, k: usize) -> Vec<Vec<u
     if k == 0 {
         return near;
     }
-    if nodes > DENSE_MAX && inst.has_positions() {
+    if nodes > GRID_NEAR_MIN && inst.has_positions() {
         return super::grid::neighbours(inst, k);
     }
     let mut cand: Vec<(i64, u32)> = Vec::with_capacity(nodes);
@@ -351,4 +377,53 @@ fn neighbours(dist: &Dist, inst: &Instance, nodes: usize, k: usize) -> Vec<Vec<u
         *out = cand.iter().map(|c| c.1).collect();
     }
     near
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Convention, Id, Robot};
+
+    /// Which kind of distances `Data` keeps for `n` sites on a grid of `spread` units, and
+    /// whether they equal the distances from coordinates.
+    fn kind(n: usize, spread: f64, conv: Convention) -> &'static str {
+        let pts: Vec<(f64, f64, f64)> = (0..n)
+            .map(|i| {
+                let (a, b) = ((i * 7919 % 1009) as f64, (i * 104729 % 1013) as f64);
+                (a * spread / 1009.0, b * spread / 1013.0, 1.0)
+            })
+            .collect();
+        let robot = Robot::new(Id::Num(1), 1e9, 0.0);
+        let inst = crate::search::tests::instance(&pts, vec![robot], true, conv);
+        let data = Data::new(&inst, 1, 0);
+        let Distances::Euclidean { pos, .. } = &inst.dist else {
+            unreachable!()
+        };
+        let coords = Dist::Coords {
+            pos: pos.clone(),
+            scale: data.scale,
+            rounded: conv == Convention::Rounded,
+        };
+        for i in 0..data.nodes {
+            for j in (0..data.nodes).step_by(7) {
+                assert_eq!(data.d(i, j), coords.get(i, j), "{i} {j}");
+            }
+        }
+        match data.dist {
+            Dist::Dense { .. } => "dense64",
+            Dist::Dense32 { .. } => "dense32",
+            Dist::Coords { .. } => "coords",
+        }
+    }
+
+    #[test]
+    fn matrices_are_as_narrow_as_their_entries_allow_and_equal_the_coordinates() {
+        assert_eq!(kind(50, 1000.0, Convention::Rounded), "dense32");
+        assert_eq!(kind(900, 1000.0, Convention::Rounded), "dense32");
+        assert_eq!(kind(1200, 1000.0, Convention::Rounded), "coords");
+        assert_eq!(kind(50, 1000.0, Convention::Exact), "dense32");
+        // Entries beyond 32 bits: 64-bit entries up to `DENSE_MAX` nodes, coordinates beyond.
+        assert_eq!(kind(50, 3e9, Convention::Rounded), "dense64");
+        assert_eq!(kind(900, 3e9, Convention::Rounded), "coords");
+    }
 }
