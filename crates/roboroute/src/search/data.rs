@@ -426,4 +426,29 @@ mod tests {
         assert_eq!(kind(50, 3e9, Convention::Rounded), "dense64");
         assert_eq!(kind(900, 3e9, Convention::Rounded), "coords");
     }
+
+    #[test]
+    fn asymmetric_matrices_keep_each_direction_in_32_and_64_bits() {
+        let pts: Vec<(f64, f64, f64)> = (0..9).map(|i| (i as f64, 0.0, 1.0)).collect();
+        let robot = Robot::new(Id::Num(1), 1e9, 0.0);
+        let mut inst = crate::search::tests::instance(&pts, vec![robot], true, Convention::Exact);
+        let n = inst.nodes.len();
+        for (big, want) in [(1.0, "dense32"), (1e10, "dense64")] {
+            let d: Vec<f64> = (0..n * n)
+                .map(|k| (k / n * 31 + k % n * 7) as f64 * big)
+                .collect();
+            inst.dist = Distances::Matrix { n, d: d.clone() };
+            let data = Data::new(&inst, 1, 0);
+            for k in 0..n * n {
+                let want = (d[k] * data.scale).round() as i64;
+                assert_eq!(data.d(k / n, k % n), want, "entry {k}");
+            }
+            let got = match data.dist {
+                Dist::Dense { .. } => "dense64",
+                Dist::Dense32 { .. } => "dense32",
+                Dist::Coords { .. } => "coords",
+            };
+            assert_eq!(got, want);
+        }
+    }
 }
