@@ -1,0 +1,73 @@
+//! Tests of the search's distances: dense matrices as narrow as their entries allow, equal to
+//! the distances from coordinates or from the instance's matrix in each direction.
+
+use super::*;
+use crate::model::{Convention, Id, Robot};
+
+/// Which kind of distances `Data` keeps for `n` sites on a grid of `spread` units, and
+/// whether they equal the distances from coordinates.
+fn kind(n: usize, spread: f64, conv: Convention) -> &'static str {
+    let pts: Vec<(f64, f64, f64)> = (0..n)
+        .map(|i| {
+            let (a, b) = ((i * 7919 % 1009) as f64, (i * 104729 % 1013) as f64);
+            (a * spread / 1009.0, b * spread / 1013.0, 1.0)
+        })
+        .collect();
+    let robot = Robot::new(Id::Num(1), 1e9, 0.0);
+    let inst = crate::search::tests::instance(&pts, vec![robot], true, conv);
+    let data = Data::new(&inst, 1, 0);
+    let Distances::Euclidean { pos, .. } = &inst.dist else {
+        unreachable!()
+    };
+    let coords = Dist::Coords {
+        pos: pos.clone(),
+        scale: data.scale,
+        rounded: conv == Convention::Rounded,
+    };
+    for i in 0..data.nodes {
+        for j in (0..data.nodes).step_by(7) {
+            assert_eq!(data.d(i, j), coords.get(i, j), "{i} {j}");
+        }
+    }
+    match data.dist {
+        Dist::Dense { .. } => "dense64",
+        Dist::Dense32 { .. } => "dense32",
+        Dist::Coords { .. } => "coords",
+    }
+}
+
+#[test]
+fn matrices_are_as_narrow_as_their_entries_allow_and_equal_the_coordinates() {
+    assert_eq!(kind(50, 1000.0, Convention::Rounded), "dense32");
+    assert_eq!(kind(900, 1000.0, Convention::Rounded), "dense32");
+    assert_eq!(kind(1200, 1000.0, Convention::Rounded), "coords");
+    assert_eq!(kind(50, 1000.0, Convention::Exact), "dense32");
+    // Entries beyond 32 bits: 64-bit entries up to `DENSE_MAX` nodes, coordinates beyond.
+    assert_eq!(kind(50, 3e9, Convention::Rounded), "dense64");
+    assert_eq!(kind(900, 3e9, Convention::Rounded), "coords");
+}
+
+#[test]
+fn asymmetric_matrices_keep_each_direction_in_32_and_64_bits() {
+    let pts: Vec<(f64, f64, f64)> = (0..9).map(|i| (i as f64, 0.0, 1.0)).collect();
+    let robot = Robot::new(Id::Num(1), 1e9, 0.0);
+    let mut inst = crate::search::tests::instance(&pts, vec![robot], true, Convention::Exact);
+    let n = inst.nodes.len();
+    for (big, want) in [(1.0, "dense32"), (1e10, "dense64")] {
+        let d: Vec<f64> = (0..n * n)
+            .map(|k| (k / n * 31 + k % n * 7) as f64 * big)
+            .collect();
+        inst.dist = Distances::Matrix { n, d: d.clone() };
+        let data = Data::new(&inst, 1, 0);
+        for k in 0..n * n {
+            let want = (d[k] * data.scale).round() as i64;
+            assert_eq!(data.d(k / n, k % n), want, "entry {k}");
+        }
+        let got = match data.dist {
+            Dist::Dense { .. } => "dense64",
+            Dist::Dense32 { .. } => "dense32",
+            Dist::Coords { .. } => "coords",
+        };
+        assert_eq!(got, want);
+    }
+}
