@@ -59,8 +59,8 @@ fn asymmetric_matrices_keep_each_direction_in_32_and_64_bits() {
             .collect();
         inst.dist = Distances::Matrix { n, d: d.clone() };
         let data = Data::new(&inst, 1, 0);
-        for k in 0..n * n {
-            let want = (d[k] * data.scale).round() as i64;
+        for (k, v) in d.iter().enumerate() {
+            let want = (v * data.scale).round() as i64;
             assert_eq!(data.d(k / n, k % n), want, "entry {k}");
         }
         let got = match data.dist {
