@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 /// `shared/data/cvrplib`, if present.
-pub fn cvrplib() -> Option<PathBuf> {
+fn cvrplib() -> Option<PathBuf> {
     let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     here.ancestors()
         .map(|a| a.join("shared/data/cvrplib"))

@@ -29,7 +29,12 @@ fn kind(n: usize, spread: f64, conv: Convention) -> &'static str {
             assert_eq!(data.d(i, j), coords.get(i, j), "{i} {j}");
         }
     }
-    match data.dist {
+    name(&data.dist)
+}
+
+/// The name of the kind of `dist`.
+fn name(dist: &Dist) -> &'static str {
+    match dist {
         Dist::Dense { .. } => "dense64",
         Dist::Dense32 { .. } => "dense32",
         Dist::Coords { .. } => "coords",
@@ -63,11 +68,6 @@ fn asymmetric_matrices_keep_each_direction_in_32_and_64_bits() {
             let want = (v * data.scale).round() as i64;
             assert_eq!(data.d(k / n, k % n), want, "entry {k}");
         }
-        let got = match data.dist {
-            Dist::Dense { .. } => "dense64",
-            Dist::Dense32 { .. } => "dense32",
-            Dist::Coords { .. } => "coords",
-        };
-        assert_eq!(got, want);
+        assert_eq!(name(&data.dist), want);
     }
 }
