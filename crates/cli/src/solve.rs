@@ -4,6 +4,7 @@ use crate::args::InstanceArgs;
 use crate::progress::Progress;
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
+use roboroute::exact::Proof;
 use roboroute::formats::{self, plan_json, sol, summary, svg};
 use roboroute::plan::Report;
 use roboroute::solve::{self as planner, Crossings, Method, Objective, Options};
@@ -20,6 +21,8 @@ pub enum MethodArg {
     Savings,
     /// The improvement search (the best plans).
     Best,
+    /// A proven optimal plan (at most 16 sites, identical robots).
+    Exact,
 }
 
 impl MethodArg {
@@ -29,6 +32,7 @@ impl MethodArg {
             MethodArg::Sweep => Method::Sweep,
             MethodArg::Savings => Method::Savings,
             MethodArg::Best => Method::Best,
+            MethodArg::Exact => Method::Exact,
         }
     }
 
@@ -38,6 +42,7 @@ impl MethodArg {
             MethodArg::Sweep => "sweep",
             MethodArg::Savings => "savings",
             MethodArg::Best => "best",
+            MethodArg::Exact => "exact",
         }
     }
 }
@@ -136,6 +141,19 @@ fn write(path: &Path, text: &str) -> Result<()> {
     std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
 }
 
+/// What the exact method proved, in words.
+pub fn proof_text(p: Proof) -> &'static str {
+    match p {
+        Proof::Optimal => "proven optimal",
+        Proof::NoPlan => {
+            "no plan serves every site within the fleet (crossing free under --crossings avoid); the plan shown is the search's"
+        }
+        Proof::Stopped => {
+            "stopped before the proof (time limit); the best plan found, not proven optimal"
+        }
+    }
+}
+
 pub fn run(a: &SolveArgs) -> Result<i32> {
     let inst = formats::load(&a.instance, &a.inst.overrides())?;
     let mut opts = a.search.options()?;
@@ -143,8 +161,17 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
         opts.initial = Some(formats::to_plan(&inst, &formats::read_plan(p)?)?);
     }
     let mut progress = Progress::new(a.quiet);
-    let plan = planner::solve_observed(&inst, &opts, &mut |s| progress.update(s))?;
+    let mut proof = None;
+    let plan = planner::solve_observed(&inst, &opts, &mut |s| {
+        proof = proof.or(s.proof);
+        progress.update(s)
+    })?;
     progress.finish();
+    if let Some(p) = proof
+        && !a.quiet
+    {
+        eprintln!("exact: {}", proof_text(p));
+    }
     let report = Report::new(&inst, &plan);
     let method = a.search.method.name();
     let to_stdout = a.json.as_deref() == Some("-");

@@ -24,6 +24,7 @@ pub mod check;
 pub mod conflicts;
 pub mod construct;
 pub mod error;
+pub mod exact;
 pub mod formats;
 pub mod generate;
 pub mod geometry;

@@ -27,6 +27,9 @@ pub enum Method {
     Savings,
     /// The improvement search (`search`), started from the best construction.
     Best,
+    /// A proven optimal plan for at most `exact::MAX_SITES` sites and identical robots
+    /// (`exact`); the observer's last status tells what was proved.
+    Exact,
 }
 
 /// What to plan and how.
@@ -94,6 +97,7 @@ pub fn solve_observed(
             Method::Paper => construct::paper(&sub),
             Method::Sweep => construct::sweep(&sub),
             Method::Savings => construct::savings(&sub),
+            Method::Exact => exact(&sub, opts, observer)?,
             Method::Best => {
                 // On a network the search's crossings (of straight chords between stops) say
                 // little of the paths: it plans for distance and the conflict phase follows.
@@ -150,6 +154,47 @@ pub fn solve_observed(
     plan.unassigned.extend(dropped);
     plan.unassigned.sort_by_key(|(s, _)| *s);
     Ok(plan)
+}
+
+/// The exact method's plan; the observer hears once, at the end, what was proved.
+fn exact(
+    inst: &Instance,
+    opts: &Options,
+    observer: &mut dyn FnMut(&Status),
+) -> crate::Result<Plan> {
+    if opts.objective != Objective::Energy {
+        return Err(crate::Error::Invalid(
+            "the exact method minimises energy only (use --method best for the makespan)".into(),
+        ));
+    }
+    let started = std::time::Instant::now();
+    let settings = crate::exact::Settings {
+        crossings: opts.crossings,
+        time_limit: opts.time_limit,
+        seed: opts.seed,
+        stop: opts.stop.clone(),
+    };
+    let out = crate::exact::solve(inst, &settings)?;
+    let report = crate::plan::Report::new(inst, &out.plan);
+    observer(&Status {
+        elapsed: started.elapsed(),
+        iterations: out.steps,
+        fraction: 1.0,
+        best: report.unassigned.is_empty().then_some(
+            if inst
+                .fleet
+                .listed()
+                .iter()
+                .all(|r| r.travel_energy_rate == 0.0)
+            {
+                report.total_distance
+            } else {
+                report.total_energy
+            },
+        ),
+        proof: Some(out.proof),
+    });
+    Ok(out.plan)
 }
 
 /// The search's plan, unless a construction does better on what matters first: fewer

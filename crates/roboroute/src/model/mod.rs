@@ -9,7 +9,7 @@ mod distance;
 mod fleet;
 
 pub use distance::{Convention, Distances};
-pub use fleet::{Fleet, LimitBroken, MAX_ROBOTS, Robot};
+pub use fleet::{Fleet, LimitBroken, MAX_ROBOTS, Robot, TOLERANCE};
 
 use std::fmt;
 

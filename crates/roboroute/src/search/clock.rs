@@ -109,6 +109,7 @@ impl<'o> Clock<'o> {
                 iterations: self.iteration,
                 fraction: self.fraction(),
                 best: self.best,
+                proof: None,
             };
             (self.observer)(&s);
         }

@@ -91,6 +91,8 @@ pub struct Status {
     /// Cost of the best feasible plan so far (total energy; total distance when no robot spends
     /// travel energy).
     pub best: Option<f64>,
+    /// What the exact method proved about its plan (`None` from the search, which proves nothing).
+    pub proof: Option<crate::exact::Proof>,
 }
 
 /// Share of a time limit that the genetic search gets under `Crossings::Avoid`: half up to 300

@@ -1,0 +1,193 @@
+//! `--method exact`: proven optimal plans of small instances (at most `MAX_SITES` sites), with or
+//! without crossings between robots' routes.
+//!
+//! The plan minimises total distance, which for identical robots is total energy less the
+//! constant task energy (seed paper, Section 3). Three steps:
+//! 1. Held-Karp tables (`tours`) give the shortest tour of every subset of sites, and so the
+//!    subsets that one robot can serve (energy with reserve, `max_sites`, `max_distance`).
+//! 2. A dynamic program over subsets gives the cheapest plan of every subset of sites, crossings
+//!    ignored. It is the optimum under `Crossings::Allow`, and a lower bound under `Avoid`.
+//! 3. A depth-first branch and bound over plans: the route of the lowest unplanned site, every
+//!    subset and, under `Avoid`, every tour of it (not only the shortest: a longer tour may be the
+//!    one that crosses nothing), pruned by that bound against the best plan so far. It starts
+//!    from the improvement search's plan (`search::run`, a fixed number of iterations), so the
+//!    bound bites from the first step.
+//!
+//! The proof is exact up to a relative tolerance of `1e-9` on lengths. Under `Avoid`, crossings
+//! are those of `plan::Report`: segments of different routes that share a point other than the
+//! depot (`geometry::segments_cross`).
+//!
+//! ```
+//! use roboroute::{exact, formats, solve::Crossings};
+//! let text = r#"{"depot": {"id": 0, "x": 0, "y": 0},
+//!   "sites": [{"id": 1, "x": 4, "y": 1, "task_energy": 4}, {"id": 2, "x": -4, "y": 1, "task_energy": 4},
+//!             {"id": 3, "x": 4, "y": -1, "task_energy": 4}, {"id": 4, "x": -4, "y": -1, "task_energy": 4}],
+//!   "robots": [{"capacity": 8, "count": 2}]}"#;
+//! let inst = formats::load_text(text, "m.json", None, &Default::default()).unwrap();
+//! let out = exact::solve(&inst, &exact::Settings::new(Crossings::Avoid)).unwrap();
+//! assert_eq!(out.proof, exact::Proof::Optimal);
+//! // One robot east, one west: each route is a thin triangle of length 2 * sqrt(17) + 2.
+//! let report = roboroute::plan::Report::new(&inst, &out.plan);
+//! assert!((report.total_distance - (4.0 * 17f64.sqrt() + 4.0)).abs() < 1e-9);
+//! ```
+
+mod branch;
+#[cfg(test)]
+mod tests;
+mod tours;
+
+use crate::model::{Instance, Point};
+use crate::plan::Plan;
+use crate::search::{self, Crossings, Objective};
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+use std::time::{Duration, Instant};
+
+/// Most sites the exact method takes: its tables hold `2^n * n` path lengths (8 MB at 16 sites)
+/// and its dynamic program visits `3^n / 2` pairs of subsets (21 million at 16 sites).
+pub const MAX_SITES: usize = 16;
+
+/// The time limit when none is given: the proof of a hard instance may take far longer.
+pub const DEFAULT_TIME_LIMIT: Duration = Duration::from_secs(60);
+
+/// Iterations of the improvement search that gives the starting plan.
+const START_ITERATIONS: u64 = 500;
+
+/// Most tours of one subset the branch and bound lists at once; beyond it the proof is given up.
+const MAX_TOURS: usize = 1 << 18;
+
+/// What the exact method should plan.
+#[derive(Clone, Debug)]
+pub struct Settings {
+    pub crossings: Crossings,
+    /// `None`: `DEFAULT_TIME_LIMIT`.
+    pub time_limit: Option<Duration>,
+    /// Seed of the search that gives the starting plan (the proof does not depend on it).
+    pub seed: u64,
+    /// Set to `true` to stop early, with the best plan so far.
+    pub stop: Option<Arc<AtomicBool>>,
+}
+
+impl Settings {
+    /// Default settings: seed 1, `DEFAULT_TIME_LIMIT`.
+    pub fn new(crossings: Crossings) -> Self {
+        Settings {
+            crossings,
+            time_limit: None,
+            seed: 1,
+            stop: None,
+        }
+    }
+}
+
+/// What the exact method proved about its plan.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Proof {
+    /// No plan that serves every site (crossing free under `Avoid`) is shorter.
+    Optimal,
+    /// No plan serves every site within the fleet (under `Avoid`: with no crossing); the plan is
+    /// the improvement search's.
+    NoPlan,
+    /// Stopped (time limit, stop flag, or a subset with too many tours) before the proof: the
+    /// best plan found.
+    Stopped,
+}
+
+/// The plan and what was proved about it.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    pub plan: Plan,
+    pub proof: Proof,
+    /// Nodes of the branch and bound visited.
+    pub steps: u64,
+}
+
+/// A proven optimal plan of `inst` (identical robots, at most `MAX_SITES` sites).
+pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
+    let n = inst.n_sites();
+    let invalid = |m: String| Err(crate::Error::Invalid(m));
+    if n > MAX_SITES {
+        return invalid(format!(
+            "the exact method proves plans of at most {MAX_SITES} sites; {} has {n} (use --method best)",
+            inst.name
+        ));
+    }
+    if !inst.fleet.is_uniform() {
+        return invalid(format!(
+            "the exact method needs identical robots; {}'s robots differ (use --method best)",
+            inst.name
+        ));
+    }
+    let avoid = settings.crossings == Crossings::Avoid && inst.has_positions();
+    if avoid && inst.network.is_some() {
+        return invalid(format!(
+            "on a network the exact method ignores the paths' crossings; plan {} with --crossings allow, or with --method best",
+            inst.name
+        ));
+    }
+    let Some(robot) = inst.fleet.listed().first().cloned() else {
+        return invalid(format!("{} has no robot", inst.name));
+    };
+    if n == 0 {
+        return Ok(Outcome {
+            plan: Plan::default(),
+            proof: Proof::Optimal,
+            steps: 0,
+        });
+    }
+    let started = Instant::now();
+    let deadline = started + settings.time_limit.unwrap_or(DEFAULT_TIME_LIMIT);
+    let params = search::Params {
+        seed: settings.seed,
+        time_limit: settings.time_limit.map(|t| t / 4),
+        iterations: Some(START_ITERATIONS),
+        crossings: settings.crossings,
+        objective: Objective::Energy,
+        stop: settings.stop.clone(),
+    };
+    let start = search::run(inst, &params, None, &mut |_| {});
+
+    let max_len = robot.max_sites.unwrap_or(n).min(n);
+    let tables = tours::Tables::new(n, max_len, |a, b| inst.d(a, b));
+    let pos = |i: usize| inst.nodes[i].pos.unwrap_or(Point::new(0.0, 0.0));
+    let mut bb = branch::Branch::new(
+        &tables,
+        branch::Limits {
+            robot: &robot,
+            task: (1..=n).map(|i| inst.task(i)).collect(),
+            routes: inst.fleet.size(),
+        },
+        avoid.then(|| (pos(0), (1..=n).map(pos).collect())),
+        inst.dist.is_symmetric(),
+    );
+    bb.deadline = Some(deadline);
+    bb.stop = settings.stop.clone();
+    if start.unassigned.is_empty() {
+        let routes: Vec<Vec<usize>> = start
+            .routes
+            .iter()
+            .map(|r| r.sites.iter().map(|s| s - 1).collect())
+            .collect();
+        bb.offer(routes);
+    }
+    let complete = bb.run();
+    let proof = match (complete, &bb.best) {
+        (true, Some(_)) => Proof::Optimal,
+        (true, None) => Proof::NoPlan,
+        (false, _) => Proof::Stopped,
+    };
+    let plan = match bb.best.take() {
+        Some((_, routes)) => Plan::from_routes(
+            routes
+                .into_iter()
+                .map(|r| r.into_iter().map(|s| s + 1).collect())
+                .collect(),
+        ),
+        None => start,
+    };
+    Ok(Outcome {
+        plan,
+        proof,
+        steps: bb.steps,
+    })
+}

@@ -1,0 +1,277 @@
+//! The exact method against enumeration of every plan (up to 6 sites), against the improvement
+//! search (which can never beat a proven optimum), and at its limits.
+
+use super::*;
+use crate::formats::{Overrides, load_text, plan_json};
+use crate::geometry::count_crossings;
+use crate::plan::Report;
+use proptest::prelude::*;
+
+/// A mission of sites `(x, y, task)` around the depot at (50, 50), `robots` identical robots
+/// (`None`: unlimited) of `capacity`, travel-energy rate `alpha` and at most `max_sites` sites.
+fn mission(
+    sites: &[(i32, i32, u32)],
+    capacity: u32,
+    alpha: f64,
+    max_sites: Option<usize>,
+    robots: Option<usize>,
+) -> Instance {
+    let s: Vec<String> = sites
+        .iter()
+        .enumerate()
+        .map(|(k, (x, y, e))| {
+            format!(
+                r#"{{"id": {}, "x": {x}, "y": {y}, "task_energy": {e}}}"#,
+                k + 1
+            )
+        })
+        .collect();
+    let limit = max_sites.map_or(String::new(), |m| format!(r#", "max_sites": {m}"#));
+    let count = robots.map_or(String::new(), |m| format!(r#", "count": {m}"#));
+    let text = format!(
+        r#"{{"depot": {{"id": 0, "x": 50, "y": 50}}, "sites": [{}],
+          "robots": [{{"capacity": {capacity}, "travel_energy_rate": {alpha}{limit}{count}}}]}}"#,
+        s.join(", ")
+    );
+    let mut inst = load_text(&text, "random.json", None, &Overrides::default()).unwrap();
+    if robots.is_none() {
+        inst.fleet = crate::model::Fleet::unlimited(inst.fleet.listed()[0].clone());
+    }
+    inst
+}
+
+/// Every plan of `inst` that serves every site: each partition of the sites into routes, each
+/// order of each route. Calls `f` with the routes (node indices).
+fn every_plan(inst: &Instance, f: &mut impl FnMut(&[Vec<usize>])) {
+    fn orders(
+        blocks: &[Vec<usize>],
+        k: usize,
+        out: &mut Vec<Vec<usize>>,
+        f: &mut impl FnMut(&[Vec<usize>]),
+    ) {
+        if k == blocks.len() {
+            return f(out);
+        }
+        let mut perm = blocks[k].clone();
+        permute(&mut perm, 0, &mut |p| {
+            out.push(p.to_vec());
+            orders(blocks, k + 1, out, f);
+            out.pop();
+        });
+    }
+    fn permute(v: &mut Vec<usize>, i: usize, f: &mut impl FnMut(&[usize])) {
+        if i == v.len() {
+            return f(v);
+        }
+        for j in i..v.len() {
+            v.swap(i, j);
+            permute(v, i + 1, f);
+            v.swap(i, j);
+        }
+    }
+    fn partitions(
+        n: usize,
+        s: usize,
+        blocks: &mut Vec<Vec<usize>>,
+        f: &mut impl FnMut(&[Vec<usize>]),
+    ) {
+        if s > n {
+            return orders(blocks, 0, &mut Vec::new(), f);
+        }
+        for b in 0..=blocks.len() {
+            if b == blocks.len() {
+                blocks.push(vec![s]);
+            } else {
+                blocks[b].push(s);
+            }
+            partitions(n, s + 1, blocks, f);
+            if blocks[b].len() == 1 {
+                blocks.pop();
+            } else {
+                blocks[b].pop();
+            }
+        }
+    }
+    partitions(inst.n_sites(), 1, &mut Vec::new(), f);
+}
+
+/// The shortest plan by enumeration: `(length, crossings)` of the best plan, with crossings
+/// refused under `avoid`; `None` when no plan keeps the limits.
+fn enumerated(inst: &Instance, avoid: bool) -> Option<f64> {
+    let robot = inst.fleet.listed()[0].clone();
+    let pos = |i: usize| inst.nodes[i].pos.unwrap();
+    let mut best: Option<f64> = None;
+    every_plan(inst, &mut |routes| {
+        if inst.fleet.size().is_some_and(|m| routes.len() > m) {
+            return;
+        }
+        let mut total = 0.0;
+        for r in routes {
+            let d = inst.route_distance(r);
+            if !robot.fits(r.len(), inst.route_task(r), d) {
+                return;
+            }
+            total += d;
+        }
+        if avoid {
+            let lines: Vec<Vec<_>> = routes
+                .iter()
+                .map(|r| {
+                    std::iter::once(0)
+                        .chain(r.iter().copied())
+                        .chain([0])
+                        .map(pos)
+                        .collect()
+                })
+                .collect();
+            if count_crossings(pos(0), &lines) > 0 {
+                return;
+            }
+        }
+        if best.is_none_or(|b| total < b) {
+            best = Some(total);
+        }
+    });
+    best
+}
+
+fn length(inst: &Instance, plan: &Plan) -> f64 {
+    Report::new(inst, plan).total_distance
+}
+
+/// The plan passes the checker (written and read back as the CLI would).
+fn checked(inst: &Instance, plan: &Plan) -> bool {
+    let report = Report::new(inst, plan);
+    let sub = plan_json::read(&plan_json::write(inst, &report, "exact"), "p.json").unwrap();
+    crate::check::check(inst, &sub).is_valid()
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-7 * a.abs().max(1.0)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(40))]
+    #[test]
+    fn exact_equals_enumeration_of_every_plan(
+        sites in prop::collection::vec((0i32..100, 0i32..100, 1u32..30), 1..7),
+        capacity in 30u32..120,
+        alpha in 0u32..3,
+        max_sites in prop::option::of(1usize..4),
+        robots in prop::option::of(1usize..5),
+    ) {
+        let inst = mission(&sites, capacity, alpha as f64 / 4.0, max_sites, robots);
+        prop_assume!(inst.excluded.is_empty());
+        for crossings in [Crossings::Allow, Crossings::Avoid] {
+            let avoid = crossings == Crossings::Avoid;
+            let out = solve(&inst, &Settings::new(crossings)).unwrap();
+            match enumerated(&inst, avoid) {
+                Some(best) => {
+                    prop_assert_eq!(out.proof, Proof::Optimal);
+                    prop_assert!(close(length(&inst, &out.plan), best),
+                        "{crossings:?}: {} against {best}", length(&inst, &out.plan));
+                    prop_assert!(checked(&inst, &out.plan));
+                    let r = Report::new(&inst, &out.plan);
+                    prop_assert!(r.unassigned.is_empty());
+                    if avoid {
+                        prop_assert_eq!(r.crossings, Some(0));
+                    }
+                }
+                None => prop_assert_eq!(out.proof, Proof::NoPlan),
+            }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(12))]
+    #[test]
+    fn the_search_never_beats_a_proven_optimum(
+        sites in prop::collection::vec((0i32..100, 0i32..100, 1u32..30), 8..12),
+        capacity in 40u32..100,
+    ) {
+        let inst = mission(&sites, capacity, 0.0, None, None);
+        for crossings in [Crossings::Allow, Crossings::Avoid] {
+            let out = solve(&inst, &Settings::new(crossings)).unwrap();
+            prop_assert_eq!(out.proof, Proof::Optimal);
+            prop_assert!(checked(&inst, &out.plan));
+            let params = search::Params {
+                seed: 7,
+                time_limit: None,
+                iterations: Some(300),
+                crossings,
+                objective: Objective::Energy,
+                stop: None,
+            };
+            let searched = search::run(&inst, &params, None, &mut |_| {});
+            let r = Report::new(&inst, &searched);
+            if crossings == Crossings::Allow || r.crossings == Some(0) {
+                prop_assert!(r.total_distance >= length(&inst, &out.plan) - 1e-7);
+            }
+        }
+    }
+}
+
+/// Two pairs of sites east and west of the depot, and a fifth that fits only with the east pair:
+/// the allowed optimum crosses, the crossing-free one is longer, and both are proved.
+#[test]
+fn the_crossing_free_optimum_can_cost_more() {
+    // East: (60, 55) and (60, 45); west: (40, 55) and (40, 45); a site far north-east.
+    let sites = [
+        (60, 55, 1),
+        (60, 45, 1),
+        (40, 55, 1),
+        (40, 45, 1),
+        (58, 90, 1),
+    ];
+    let inst = mission(&sites, 3, 0.0, Some(3), Some(2));
+    let allow = solve(&inst, &Settings::new(Crossings::Allow)).unwrap();
+    let avoid = solve(&inst, &Settings::new(Crossings::Avoid)).unwrap();
+    assert_eq!((allow.proof, avoid.proof), (Proof::Optimal, Proof::Optimal));
+    assert!(close(
+        length(&inst, &allow.plan),
+        enumerated(&inst, false).unwrap()
+    ));
+    assert!(close(
+        length(&inst, &avoid.plan),
+        enumerated(&inst, true).unwrap()
+    ));
+    assert!(length(&inst, &avoid.plan) >= length(&inst, &allow.plan));
+    assert_eq!(Report::new(&inst, &avoid.plan).crossings, Some(0));
+}
+
+#[test]
+fn too_few_robots_is_no_plan_and_the_search_reports_the_rest() {
+    let sites = [(60, 50, 5), (40, 50, 5), (50, 60, 5)];
+    let inst = mission(&sites, 10, 0.0, None, Some(1));
+    let out = solve(&inst, &Settings::new(Crossings::Allow)).unwrap();
+    assert_eq!(out.proof, Proof::NoPlan);
+    assert_eq!(out.plan.unassigned.len(), 1);
+}
+
+#[test]
+fn a_stop_before_the_start_gives_the_search_plan_unproved() {
+    let sites: Vec<_> = (0..12)
+        .map(|k| (10 + 7 * k, 20 + (k * 37) % 60, 3))
+        .collect();
+    let inst = mission(&sites, 10, 0.0, None, None);
+    let mut settings = Settings::new(Crossings::Avoid);
+    settings.stop = Some(Arc::new(AtomicBool::new(true)));
+    let out = solve(&inst, &settings).unwrap();
+    assert_eq!(out.proof, Proof::Stopped);
+    assert!(checked(&inst, &out.plan));
+}
+
+#[test]
+fn refuses_what_it_cannot_prove() {
+    let sites: Vec<_> = (0..MAX_SITES as i32 + 1).map(|k| (k * 5, 10, 1)).collect();
+    let big = mission(&sites, 10, 0.0, None, None);
+    let e = solve(&big, &Settings::new(Crossings::Allow)).unwrap_err();
+    assert!(e.to_string().contains("at most 16 sites"), "{e}");
+    let text = r#"{"depot": {"id": 0, "x": 0, "y": 0},
+      "sites": [{"id": 1, "x": 1, "y": 1, "task_energy": 1}],
+      "robots": [{"capacity": 5}, {"capacity": 6}]}"#;
+    let mixed = load_text(text, "m.json", None, &Overrides::default()).unwrap();
+    let e = solve(&mixed, &Settings::new(Crossings::Allow)).unwrap_err();
+    assert!(e.to_string().contains("identical robots"), "{e}");
+}
