@@ -285,3 +285,62 @@ fn demo_writes_a_picture_per_scenario_and_the_paper_figures() {
         .count();
     assert!(svgs >= 8, "{svgs} pictures");
 }
+
+/// A mission of `n` sites on a spiral around the depot, three robots of capacity 40.
+fn spiral_mission(n: usize) -> PathBuf {
+    let sites: Vec<String> = (0..n)
+        .map(|k| {
+            let (a, r) = (k as f64 * 2.4, 10.0 + 3.0 * k as f64);
+            format!(
+                r#"{{"id": {}, "x": {:.1}, "y": {:.1}, "task_energy": {}}}"#,
+                k + 1,
+                r * a.cos(),
+                r * a.sin(),
+                5 + k % 4
+            )
+        })
+        .collect();
+    let text = format!(
+        r#"{{"depot": {{"id": 0, "x": 0, "y": 0}}, "sites": [{}], "robots": [{{"capacity": 40, "count": 3}}]}}"#,
+        sites.join(", ")
+    );
+    let path = tmp(&format!("spiral-{n}.json"));
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn exact_method_proves_small_missions_and_refuses_large_ones() {
+    let small = spiral_mission(10);
+    let mut lengths = Vec::new();
+    for crossings in ["allow", "avoid"] {
+        let out = rr(&[
+            "solve",
+            small.to_str().unwrap(),
+            "--method",
+            "exact",
+            "--crossings",
+            crossings,
+            "--json",
+            "-",
+        ]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{err}");
+        assert!(err.contains("exact: proven optimal"), "{err}");
+        let p = json(&out);
+        assert_eq!(p["method"], "exact");
+        assert!(p["unassigned"].as_array().unwrap().is_empty());
+        if crossings == "avoid" {
+            assert_eq!(p["crossings"], 0);
+        }
+        lengths.push(p["total_distance"].as_f64().unwrap());
+    }
+    assert!(lengths[1] >= lengths[0] - 1e-9, "{lengths:?}");
+    // The improvement search cannot beat the proof.
+    let out = rr(&["solve", small.to_str().unwrap(), "--json", "-", "--quiet"]);
+    assert!(json(&out)["total_distance"].as_f64().unwrap() >= lengths[1] - 1e-9);
+    let large = spiral_mission(17);
+    let out = rr(&["solve", large.to_str().unwrap(), "--method", "exact"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("at most 16 sites"));
+}
