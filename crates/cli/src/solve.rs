@@ -21,7 +21,7 @@ pub enum MethodArg {
     Savings,
     /// The improvement search (the best plans).
     Best,
-    /// A proven optimal plan (at most 16 sites, identical robots).
+    /// A proven optimal plan (at most 18 sites, 22 with short routes; identical robots).
     Exact,
 }
 

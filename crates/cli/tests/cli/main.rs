@@ -339,8 +339,8 @@ fn exact_method_proves_small_missions_and_refuses_large_ones() {
     // The improvement search cannot beat the proof.
     let out = rr(&["solve", small.to_str().unwrap(), "--json", "-", "--quiet"]);
     assert!(json(&out)["total_distance"].as_f64().unwrap() >= lengths[1] - 1e-9);
-    let large = spiral_mission(17);
+    let large = spiral_mission(23);
     let out = rr(&["solve", large.to_str().unwrap(), "--method", "exact"]);
     assert_eq!(out.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("at most 16 sites"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("at most 22 sites"));
 }

@@ -28,11 +28,10 @@ pub(super) struct Limits<'a> {
 pub(super) struct Branch<'a> {
     t: &'a Tables,
     lim: Limits<'a>,
-    /// Per subset of sites: its task energy.
-    task: Vec<f64>,
-    /// Per subset: its shortest tour when one robot can serve it, else infinite.
+    /// Per admissible subset (by its number in the tables): its shortest tour when one robot
+    /// can serve it, else infinite.
     cost: Vec<f64>,
-    /// Per subset: its cheapest plan, crossings and fleet size ignored.
+    /// Per subset of sites (by its mask): its cheapest plan, crossings and fleet size ignored.
     lower: Vec<f64>,
     /// Under `Avoid`: the depot's position and each site's.
     geo: Option<(Point, Vec<Point>)>,
@@ -42,44 +41,53 @@ pub(super) struct Branch<'a> {
     /// The best plan so far: its length and routes (site indices).
     pub best: Option<(f64, Vec<Vec<usize>>)>,
     pub steps: u64,
-    pub deadline: Option<Instant>,
-    pub stop: Option<Arc<AtomicBool>>,
+    deadline: Option<Instant>,
+    stop: Option<Arc<AtomicBool>>,
     /// Stopped before the proof.
     out: bool,
 }
 
 impl<'a> Branch<'a> {
+    /// The bound of every subset, unless `deadline` or `stop` comes first (then `run` stops at
+    /// once).
     pub fn new(
         t: &'a Tables,
         lim: Limits<'a>,
         geo: Option<(Point, Vec<Point>)>,
         symmetric: bool,
+        deadline: Option<Instant>,
+        stop: Option<Arc<AtomicBool>>,
     ) -> Self {
-        let size = t.tsp.len();
-        let mut task = vec![0.0; size];
-        let mut cost = vec![f64::INFINITY; size];
+        let mut cost = vec![f64::INFINITY; t.count()];
+        let size = 1usize << t.sites();
         for mask in 1..size {
-            task[mask] = task[mask & (mask - 1)] + lim.task[mask.trailing_zeros() as usize];
-            let len = t.tsp[mask];
-            if len.is_finite() && lim.robot.fits(mask.count_ones() as usize, task[mask], len) {
-                cost[mask] = len;
+            if let Some(k) = t.index(mask) {
+                let (sites, task) = (mask.count_ones() as usize, task_of(&lim.task, mask));
+                if lim.robot.fits(sites, task, t.tsp(mask)) {
+                    cost[k] = t.tsp(mask);
+                }
             }
         }
         let mut lower = vec![f64::INFINITY; size];
         lower[0] = 0.0;
+        let mut out = false;
         for mask in 1..size {
+            if mask % 4096 == 0 && expired(deadline, &stop) {
+                out = true;
+                break;
+            }
             let low = mask & mask.wrapping_neg();
             let mut best = f64::INFINITY;
-            for_subsets(mask ^ low, |sub| {
-                let s = sub | low;
-                best = best.min(cost[s] + lower[mask ^ s]);
+            t.for_each_subset(low, mask ^ low, &mut |s| {
+                if let Some(k) = t.index(s) {
+                    best = best.min(cost[k] + lower[mask ^ s]);
+                }
             });
             lower[mask] = best;
         }
         Branch {
             t,
             lim,
-            task,
             cost,
             lower,
             geo,
@@ -88,16 +96,16 @@ impl<'a> Branch<'a> {
             lines: Vec::new(),
             best: None,
             steps: 0,
-            deadline: None,
-            stop: None,
-            out: false,
+            deadline,
+            stop,
+            out,
         }
     }
 
     /// Takes `routes` (site indices in visiting order) as the best plan so far if it serves every
     /// site once, keeps every limit, crosses nothing under `Avoid` and is shorter than the best.
     pub fn offer(&mut self, routes: Vec<Vec<usize>>) {
-        let all = self.t.tsp.len() - 1;
+        let all = (1usize << self.t.sites()) - 1;
         let mut seen = 0usize;
         let mut total = 0.0;
         let mut lines: Vec<Vec<Point>> = Vec::new();
@@ -108,7 +116,11 @@ impl<'a> Branch<'a> {
             }
             seen |= mask;
             let len = self.length(r);
-            if !self.lim.robot.fits(r.len(), self.task[mask], len) {
+            if !self
+                .lim
+                .robot
+                .fits(r.len(), task_of(&self.lim.task, mask), len)
+            {
                 return;
             }
             if self.geo.is_some() {
@@ -128,8 +140,7 @@ impl<'a> Branch<'a> {
 
     /// Searches every plan that could beat the best; `false` when stopped before the end.
     pub fn run(&mut self) -> bool {
-        let all = self.t.tsp.len() - 1;
-        self.dfs(all, 0.0);
+        self.dfs((1usize << self.t.sites()) - 1, 0.0);
         !self.out
     }
 
@@ -141,19 +152,11 @@ impl<'a> Branch<'a> {
         }
     }
 
-    fn expired(&self) -> bool {
-        self.deadline.is_some_and(|d| Instant::now() >= d)
-            || self
-                .stop
-                .as_ref()
-                .is_some_and(|s| s.load(Ordering::Relaxed))
-    }
-
     /// Fewest routes that can serve `rest`: by task energy and by `max_sites`.
     fn need(&self, rest: usize) -> usize {
         let robot = self.lim.robot;
         let by_task = if robot.usable() > 0.0 {
-            (self.task[rest] / robot.usable() - TOLERANCE)
+            (task_of(&self.lim.task, rest) / robot.usable() - TOLERANCE)
                 .ceil()
                 .max(0.0) as usize
         } else {
@@ -166,7 +169,7 @@ impl<'a> Branch<'a> {
 
     fn dfs(&mut self, rest: usize, len: f64) {
         self.steps += 1;
-        if self.steps % 256 == 1 && self.expired() {
+        if self.steps % 256 == 1 && expired(self.deadline, &self.stop) {
             self.out = true;
         }
         if self.out {
@@ -186,11 +189,12 @@ impl<'a> Branch<'a> {
         let low = rest & rest.wrapping_neg();
         let mut options: Vec<(f64, usize)> = Vec::new();
         let bound = self.bound();
-        for_subsets(rest ^ low, |sub| {
-            let s = sub | low;
-            let lb = len + self.cost[s] + self.lower[rest ^ s];
-            if lb < bound {
-                options.push((lb, s));
+        self.t.for_each_subset(low, rest ^ low, &mut |s| {
+            if let Some(k) = self.t.index(s) {
+                let lb = len + self.cost[k] + self.lower[rest ^ s];
+                if lb < bound {
+                    options.push((lb, s));
+                }
             }
         });
         options.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -203,10 +207,11 @@ impl<'a> Branch<'a> {
             let after = rest ^ s;
             if self.geo.is_none() {
                 self.chosen.push(self.t.shortest_tour(s));
-                self.dfs(after, len + self.cost[s]);
+                self.dfs(after, len + self.t.tsp(s));
                 self.chosen.pop();
             } else {
                 let budget = self.bound() - len - self.lower[after];
+                let task = task_of(&self.lim.task, s);
                 if !self
                     .t
                     .tours(s, budget, self.symmetric, super::MAX_TOURS, &mut tours)
@@ -218,7 +223,7 @@ impl<'a> Branch<'a> {
                     if self.out || len + tour_len + self.lower[after] >= self.bound() {
                         break;
                     }
-                    if !self.lim.robot.fits(tour.len(), self.task[s], tour_len) {
+                    if !self.lim.robot.fits(tour.len(), task, tour_len) {
                         continue;
                     }
                     let line = self.line(&tour);
@@ -269,14 +274,19 @@ impl<'a> Branch<'a> {
     }
 }
 
-/// Calls `f` with every subset of `mask`, itself and the empty set included.
-fn for_subsets(mask: usize, mut f: impl FnMut(usize)) {
-    let mut sub = mask;
-    loop {
-        f(sub);
-        if sub == 0 {
-            break;
-        }
-        sub = (sub - 1) & mask;
+/// Whether the deadline has passed or the stop flag is up.
+fn expired(deadline: Option<Instant>, stop: &Option<Arc<AtomicBool>>) -> bool {
+    deadline.is_some_and(|d| Instant::now() >= d)
+        || stop.as_ref().is_some_and(|s| s.load(Ordering::Relaxed))
+}
+
+/// Task energy of the sites of `mask`.
+fn task_of(task: &[f64], mask: usize) -> f64 {
+    let mut m = mask;
+    let mut sum = 0.0;
+    while m != 0 {
+        sum += task[m.trailing_zeros() as usize];
+        m &= m - 1;
     }
+    sum
 }

@@ -43,9 +43,13 @@ use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
-/// Most sites the exact method takes: its tables hold `2^n * n` path lengths (8 MB at 16 sites)
-/// and its dynamic program visits `3^n / 2` pairs of subsets (21 million at 16 sites).
-pub const MAX_SITES: usize = 16;
+/// Most sites the exact method takes: its bound is kept for all `2^n` subsets (32 MB at 22 sites).
+pub const MAX_SITES: usize = 22;
+
+/// Most path lengths its tables hold: `n` for each subset that one robot might serve by its size
+/// and task energy (two tables of 8 bytes each: 128 MB). Up to 18 sites every subset fits; beyond
+/// that the robots' capacity must keep routes short.
+pub const MAX_ENTRIES: usize = 1 << 23;
 
 /// The time limit when none is given: the proof of a hard instance may take far longer.
 pub const DEFAULT_TIME_LIMIT: Duration = Duration::from_secs(60);
@@ -135,6 +139,17 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
             steps: 0,
         });
     }
+    let task: Vec<f64> = (1..=n).map(|i| inst.task(i)).collect();
+    let admissible = |mask: usize| {
+        let sum: f64 = (0..n).filter(|j| mask >> j & 1 == 1).map(|j| task[j]).sum();
+        robot.fits(mask.count_ones() as usize, sum, 0.0)
+    };
+    let Some(tables) = tours::Tables::new(n, |a, b| inst.d(a, b), admissible, MAX_ENTRIES) else {
+        return invalid(format!(
+            "{}: too many sets of sites fit on one route for the exact method's tables (more than {MAX_ENTRIES} path lengths; use --method best)",
+            inst.name
+        ));
+    };
     let started = Instant::now();
     let deadline = started + settings.time_limit.unwrap_or(DEFAULT_TIME_LIMIT);
     let params = search::Params {
@@ -147,21 +162,19 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
     };
     let start = search::run(inst, &params, None, &mut |_| {});
 
-    let max_len = robot.max_sites.unwrap_or(n).min(n);
-    let tables = tours::Tables::new(n, max_len, |a, b| inst.d(a, b));
     let pos = |i: usize| inst.nodes[i].pos.unwrap_or(Point::new(0.0, 0.0));
     let mut bb = branch::Branch::new(
         &tables,
         branch::Limits {
             robot: &robot,
-            task: (1..=n).map(|i| inst.task(i)).collect(),
+            task,
             routes: inst.fleet.size(),
         },
         avoid.then(|| (pos(0), (1..=n).map(pos).collect())),
         inst.dist.is_symmetric(),
+        Some(deadline),
+        settings.stop.clone(),
     );
-    bb.deadline = Some(deadline);
-    bb.stop = settings.stop.clone();
     if start.unassigned.is_empty() {
         let routes: Vec<Vec<usize>> = start
             .routes

@@ -267,11 +267,43 @@ fn refuses_what_it_cannot_prove() {
     let sites: Vec<_> = (0..MAX_SITES as i32 + 1).map(|k| (k * 5, 10, 1)).collect();
     let big = mission(&sites, 10, 0.0, None, None);
     let e = solve(&big, &Settings::new(Crossings::Allow)).unwrap_err();
-    assert!(e.to_string().contains("at most 16 sites"), "{e}");
+    assert!(e.to_string().contains("at most 22 sites"), "{e}");
+    // 22 sites that all fit on one route: 2^22 subsets of 22 path lengths each.
+    let roomy = mission(&sites[..22], 100, 0.0, None, None);
+    let e = solve(&roomy, &Settings::new(Crossings::Allow)).unwrap_err();
+    assert!(e.to_string().contains("too many sets of sites"), "{e}");
     let text = r#"{"depot": {"id": 0, "x": 0, "y": 0},
       "sites": [{"id": 1, "x": 1, "y": 1, "task_energy": 1}],
       "robots": [{"capacity": 5}, {"capacity": 6}]}"#;
     let mixed = load_text(text, "m.json", None, &Overrides::default()).unwrap();
     let e = solve(&mixed, &Settings::new(Crossings::Allow)).unwrap_err();
     assert!(e.to_string().contains("identical robots"), "{e}");
+}
+
+/// The exact method's proof on CVRPLIB instance `name` (unlimited fleet); `None` without the
+/// data.
+fn proved(name: &str, crossings: Crossings) -> Option<f64> {
+    let lib = crate::testdata::cvrplib_or_skip()?;
+    let set = name.split('-').next().unwrap();
+    let path = lib.join(set).join("Instances").join(format!("{name}.vrp"));
+    let inst = crate::formats::load(&path, &Overrides::default()).unwrap();
+    let out = solve(&inst, &Settings::new(crossings)).unwrap();
+    assert_eq!(out.proof, Proof::Optimal, "{name}");
+    assert!(checked(&inst, &out.plan));
+    Some(length(&inst, &out.plan))
+}
+
+#[test]
+fn proves_cvrplib_optima_and_the_crossing_free_price() {
+    // E-n13-k4 (explicit distances, no coordinates) is known optimal at 247.
+    if let Some(len) = proved("E-n13-k4", Crossings::Allow) {
+        assert_eq!(len, 247.0);
+    }
+    // P-n16-k8: the best-known 450 has a crossing; crossing free costs 3.6% more.
+    if let (Some(allow), Some(avoid)) = (
+        proved("P-n16-k8", Crossings::Allow),
+        proved("P-n16-k8", Crossings::Avoid),
+    ) {
+        assert_eq!((allow, avoid), (450.0, 466.0));
+    }
 }

@@ -7,25 +7,39 @@
 //!
 //! Distances may be asymmetric: every path is read in its direction of travel.
 
-/// Distances and shortest paths over subsets of `n` sites (site `i` is node `i + 1`).
+/// No index: the subset is not admissible.
+const NONE: u32 = u32::MAX;
+
+/// Distances and shortest paths over the admissible subsets of `n` sites (site `i` is node
+/// `i + 1`). Admissible subsets are those that one robot might serve by their size and task
+/// energy alone; every subset of an admissible one is admissible, so the tables close under
+/// removing a site. They are numbered in increasing order of their masks.
 pub(super) struct Tables {
     n: usize,
     /// `d[a * (n + 1) + b]`: distance from node `a` to node `b` (node 0 is the depot).
     d: Vec<f64>,
-    /// `fwd[mask * n + j]`: shortest path from the depot through every site of `mask`, ending
-    /// at site `j` of `mask` (infinite when `j` is not in `mask`).
+    /// `index[mask]`: the admissible subset's number, or `NONE`.
+    index: Vec<u32>,
+    /// `fwd[k * n + j]`: shortest path from the depot through every site of subset `k`, ending
+    /// at its site `j` (infinite when `j` is not in it).
     fwd: Vec<f64>,
-    /// `back[mask * n + j]`: shortest path from site `j` of `mask` through the rest of `mask`
-    /// to the depot.
+    /// `back[k * n + j]`: shortest path from site `j` of subset `k` through the rest of it to
+    /// the depot.
     back: Vec<f64>,
-    /// `tsp[mask]`: the shortest tour of `mask` (0 for the empty set).
-    pub tsp: Vec<f64>,
+    /// `len[k]`: the shortest tour of subset `k`.
+    len: Vec<f64>,
 }
 
 impl Tables {
-    /// The tables of `n` sites whose distances are `d(a, b)` between nodes (0 the depot). Only
-    /// subsets of at most `max_len` sites get paths; larger ones keep infinite lengths.
-    pub fn new(n: usize, max_len: usize, d: impl Fn(usize, usize) -> f64) -> Tables {
+    /// The tables of `n` sites whose distances are `d(a, b)` between nodes (0 the depot), over
+    /// the subsets for which `admissible` holds (it must hold for every subset of a subset it
+    /// holds for). `None` when they would hold more than `max_entries` path lengths.
+    pub fn new(
+        n: usize,
+        d: impl Fn(usize, usize) -> f64,
+        admissible: impl Fn(usize) -> bool,
+        max_entries: usize,
+    ) -> Option<Tables> {
         let m = n + 1;
         let mut dist = vec![0.0; m * m];
         for a in 0..m {
@@ -34,42 +48,102 @@ impl Tables {
             }
         }
         let size = 1usize << n;
-        let mut fwd = vec![f64::INFINITY; size * n];
-        let mut back = vec![f64::INFINITY; size * n];
-        let mut tsp = vec![f64::INFINITY; size];
-        tsp[0] = 0.0;
+        let mut index = vec![NONE; size];
+        let mut count = 0usize;
+        for mask in 1..size {
+            // Closed under removal: the subset without its lowest site comes first.
+            let parent = mask & (mask - 1);
+            if (parent == 0 || index[parent] != NONE) && admissible(mask) {
+                if (count + 1) * n > max_entries {
+                    return None;
+                }
+                index[mask] = count as u32;
+                count += 1;
+            }
+        }
+        let mut fwd = vec![f64::INFINITY; count * n];
+        let mut back = vec![f64::INFINITY; count * n];
+        let mut len = vec![f64::INFINITY; count];
         let dd = |a: usize, b: usize| dist[a * m + b];
         // Increasing masks: every subset comes before its supersets.
         for mask in 1..size {
-            if mask.count_ones() as usize > max_len {
+            let k = index[mask];
+            if k == NONE {
                 continue;
             }
+            let k = k as usize;
             let mut shortest = f64::INFINITY;
             for j in ones(mask) {
                 let prev = mask & !(1 << j);
                 let (f, b) = if prev == 0 {
                     (dd(0, j + 1), dd(j + 1, 0))
                 } else {
+                    let p = index[prev] as usize;
                     let mut f = f64::INFINITY;
                     let mut b = f64::INFINITY;
                     for i in ones(prev) {
-                        f = f.min(fwd[prev * n + i] + dd(i + 1, j + 1));
-                        b = b.min(dd(j + 1, i + 1) + back[prev * n + i]);
+                        f = f.min(fwd[p * n + i] + dd(i + 1, j + 1));
+                        b = b.min(dd(j + 1, i + 1) + back[p * n + i]);
                     }
                     (f, b)
                 };
-                fwd[mask * n + j] = f;
-                back[mask * n + j] = b;
+                fwd[k * n + j] = f;
+                back[k * n + j] = b;
                 shortest = shortest.min(f + dd(j + 1, 0));
             }
-            tsp[mask] = shortest;
+            len[k] = shortest;
         }
-        Tables {
+        Some(Tables {
             n,
             d: dist,
+            index,
             fwd,
             back,
-            tsp,
+            len,
+        })
+    }
+
+    /// Number of sites.
+    pub fn sites(&self) -> usize {
+        self.n
+    }
+
+    /// The number of subset `mask`, when it is admissible.
+    #[inline]
+    pub fn index(&self, mask: usize) -> Option<usize> {
+        let k = self.index[mask];
+        (k != NONE).then_some(k as usize)
+    }
+
+    /// Number of admissible subsets.
+    pub fn count(&self) -> usize {
+        self.len.len()
+    }
+
+    /// The shortest tour of subset `mask` (0 for the empty set, infinite when not admissible).
+    #[inline]
+    pub fn tsp(&self, mask: usize) -> f64 {
+        match mask {
+            0 => 0.0,
+            _ => self.index(mask).map_or(f64::INFINITY, |k| self.len[k]),
+        }
+    }
+
+    /// Calls `f` with every admissible subset made of `low` and sites of `within` (`low` an
+    /// admissible subset disjoint from `within`), `low` itself first. Grows subsets a site at a
+    /// time in increasing order, so each comes once and no inadmissible one is walked past.
+    pub fn for_each_subset(&self, low: usize, within: usize, f: &mut impl FnMut(usize)) {
+        if self.index(low).is_none() {
+            return;
+        }
+        f(low);
+        let mut rest = within;
+        while rest != 0 {
+            let bit = rest & rest.wrapping_neg();
+            rest ^= bit;
+            if self.index(low | bit).is_some() {
+                self.for_each_subset(low | bit, rest, f);
+            }
         }
     }
 
@@ -79,24 +153,25 @@ impl Tables {
         self.d[a * (self.n + 1) + b]
     }
 
-    /// A shortest tour of `mask` (sites `0..n`, in visiting order), read back from `fwd`.
+    /// A shortest tour of the admissible subset `mask` (sites `0..n`, in visiting order), read
+    /// back from `fwd`.
     pub fn shortest_tour(&self, mask: usize) -> Vec<usize> {
         let n = self.n;
         let mut tour = Vec::with_capacity(mask.count_ones() as usize);
         let mut rest = mask;
         // The last site: the one whose path plus the way home is the tour's length.
         let mut next = 0; // node after the current site (the depot at first)
-        let mut target = self.tsp[mask];
-        while rest != 0 {
+        let mut target = self.tsp(mask);
+        while let Some(k) = self.index(rest) {
             let j = ones(rest)
                 .min_by(|&a, &b| {
-                    let la = self.fwd[rest * n + a] + self.dist(a + 1, next);
-                    let lb = self.fwd[rest * n + b] + self.dist(b + 1, next);
+                    let la = self.fwd[k * n + a] + self.dist(a + 1, next);
+                    let lb = self.fwd[k * n + b] + self.dist(b + 1, next);
                     (la - target).abs().total_cmp(&(lb - target).abs())
                 })
                 .expect("rest is not empty");
             tour.push(j);
-            target = self.fwd[rest * n + j];
+            target = self.fwd[k * n + j];
             rest &= !(1 << j);
             next = j + 1;
         }
@@ -104,7 +179,7 @@ impl Tables {
         tour
     }
 
-    /// Every tour of `mask` no longer than `budget`, with its length, into `out` (cleared
+    /// Every tour of the admissible subset `mask` no longer than `budget`, with its length, into `out` (cleared
     /// first). With `symmetric` distances a tour and its reverse are the same route and only
     /// the one whose first site is the smaller is given. Stops and returns `false` once `out`
     /// would pass `cap` tours.
@@ -143,10 +218,13 @@ impl Tables {
             }
             return true;
         }
+        let k = self
+            .index(rest)
+            .expect("subsets of admissible subsets are admissible");
         for v in ones(rest) {
             let to = len + self.dist(at, v + 1);
             // The cheapest way on through `rest` from `v` is exact: prune only what cannot fit.
-            if to + self.back[rest * self.n + v] > budget {
+            if to + self.back[k * self.n + v] > budget {
                 continue;
             }
             path.push(v);
@@ -204,19 +282,19 @@ mod tests {
 
     #[test]
     fn shortest_tours_follow_one_way_costs() {
-        let t = Tables::new(3, 3, line);
+        let t = Tables::new(3, line, |_| true, usize::MAX).unwrap();
         // Out along the line, back at double cost: 4 + 8.
-        assert_eq!(t.tsp[0b111], 12.0);
+        assert_eq!(t.tsp(0b111), 12.0);
         assert_eq!(length(&t, &t.shortest_tour(0b111)), 12.0);
         // Against the grain first: 2 + 2 (back at double cost) + 3 + 8.
         assert_eq!(length(&t, &[1, 0, 2]), 15.0);
-        assert_eq!(t.tsp[0b101], 12.0);
-        assert_eq!(length(&t, &t.shortest_tour(0b110)), t.tsp[0b110]);
+        assert_eq!(t.tsp(0b101), 12.0);
+        assert_eq!(length(&t, &t.shortest_tour(0b110)), t.tsp(0b110));
     }
 
     #[test]
     fn tours_within_a_budget_are_all_the_permutations_that_fit() {
-        let t = Tables::new(3, 3, line);
+        let t = Tables::new(3, line, |_| true, usize::MAX).unwrap();
         let mut out = Vec::new();
         assert!(t.tours(0b111, f64::INFINITY, false, usize::MAX, &mut out));
         assert_eq!(out.len(), 6);
@@ -229,6 +307,23 @@ mod tests {
         assert_eq!(out.len(), fit);
         assert!(out.iter().all(|(l, _)| *l <= budget));
         assert!(!t.tours(0b111, f64::INFINITY, false, 2, &mut out));
+        // Too many path lengths for the tables: none.
+        assert!(Tables::new(3, line, |_| true, 20).is_none());
+    }
+
+    #[test]
+    fn subsets_grow_only_through_admissible_ones() {
+        // Admissible: at most two sites, and never sites 0 and 2 together.
+        let ok = |m: usize| m.count_ones() <= 2 && m & 0b101 != 0b101;
+        let t = Tables::new(3, line, ok, usize::MAX).unwrap();
+        assert_eq!(t.count(), 5);
+        let mut seen = Vec::new();
+        t.for_each_subset(0b001, 0b110, &mut |s| seen.push(s));
+        assert_eq!(seen, vec![0b001, 0b011]);
+        seen.clear();
+        t.for_each_subset(0b010, 0b101, &mut |s| seen.push(s));
+        assert_eq!(seen, vec![0b010, 0b011, 0b110]);
+        assert!(t.index(0b111).is_none() && t.tsp(0b101).is_infinite());
     }
 
     #[test]
@@ -238,12 +333,12 @@ mod tests {
             let (p, q): ((f64, f64), (f64, f64)) = (pts[a], pts[b]);
             ((p.0 - q.0).powi(2) + (p.1 - q.1).powi(2)).sqrt()
         };
-        let t = Tables::new(3, 2, d);
+        let t = Tables::new(3, d, |m: usize| m.count_ones() <= 2, usize::MAX).unwrap();
         let mut out = Vec::new();
         t.tours(0b011, f64::INFINITY, true, usize::MAX, &mut out);
         assert_eq!(out.len(), 1);
         // Subsets above `max_len` sites have no tour.
-        assert!(t.tsp[0b111].is_infinite());
-        assert!((t.tsp[0b101] - (1.0 + 2f64.sqrt() + 1.0)).abs() < 1e-12);
+        assert!(t.tsp(0b111).is_infinite());
+        assert!((t.tsp(0b101) - (1.0 + 2f64.sqrt() + 1.0)).abs() < 1e-12);
     }
 }
