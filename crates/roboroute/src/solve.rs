@@ -173,6 +173,8 @@ fn exact(
         time_limit: opts.time_limit,
         seed: opts.seed,
         stop: opts.stop.clone(),
+        fence: Vec::new(),
+        initial: opts.initial.clone(),
     };
     let out = crate::exact::solve(inst, &settings)?;
     let report = crate::plan::Report::new(inst, &out.plan);

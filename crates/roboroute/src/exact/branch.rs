@@ -102,13 +102,18 @@ impl<'a> Branch<'a> {
         }
     }
 
+    /// Polylines that no route may cross, besides the routes chosen (under `Avoid` only).
+    pub fn fence(&mut self, lines: Vec<Vec<Point>>) {
+        self.lines = lines;
+    }
+
     /// Takes `routes` (site indices in visiting order) as the best plan so far if it serves every
     /// site once, keeps every limit, crosses nothing under `Avoid` and is shorter than the best.
     pub fn offer(&mut self, routes: Vec<Vec<usize>>) {
         let all = (1usize << self.t.sites()) - 1;
         let mut seen = 0usize;
         let mut total = 0.0;
-        let mut lines: Vec<Vec<Point>> = Vec::new();
+        let mut lines = self.lines.clone();
         for r in &routes {
             let mask = r.iter().fold(0usize, |m, &s| m | 1 << s);
             if r.is_empty() || mask & seen != 0 || mask.count_ones() as usize != r.len() {

@@ -70,6 +70,12 @@ pub struct Settings {
     pub seed: u64,
     /// Set to `true` to stop early, with the best plan so far.
     pub stop: Option<Arc<AtomicBool>>,
+    /// Polylines (from the depot to the depot) that no route may cross under `Avoid`: the other
+    /// routes of a larger plan, when the exact method re-plans a part of it.
+    pub fence: Vec<Vec<Point>>,
+    /// A plan to start from besides the search's (it counts only if it serves every site, keeps
+    /// every limit, and under `Avoid` crosses neither itself nor the fence).
+    pub initial: Option<Plan>,
 }
 
 impl Settings {
@@ -80,6 +86,8 @@ impl Settings {
             time_limit: None,
             seed: 1,
             stop: None,
+            fence: Vec::new(),
+            initial: None,
         }
     }
 }
@@ -175,13 +183,13 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
         Some(deadline),
         settings.stop.clone(),
     );
-    if start.unassigned.is_empty() {
-        let routes: Vec<Vec<usize>> = start
-            .routes
-            .iter()
-            .map(|r| r.sites.iter().map(|s| s - 1).collect())
-            .collect();
-        bb.offer(routes);
+    if avoid {
+        bb.fence(settings.fence.clone());
+    }
+    for p in settings.initial.iter().chain([&start]) {
+        if let Some(routes) = site_lists(p, n) {
+            bb.offer(routes);
+        }
     }
     let complete = bb.run();
     let proof = match (complete, &bb.best) {
@@ -203,4 +211,21 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
         proof,
         steps: bb.steps,
     })
+}
+
+/// The routes of `plan` as site indices (node less one), or `None` when it leaves sites
+/// unassigned or names a node that is not one of the `n` sites.
+fn site_lists(plan: &Plan, n: usize) -> Option<Vec<Vec<usize>>> {
+    if !plan.unassigned.is_empty() {
+        return None;
+    }
+    plan.routes
+        .iter()
+        .map(|r| {
+            r.sites
+                .iter()
+                .map(|&s| (1..=n).contains(&s).then(|| s - 1))
+                .collect()
+        })
+        .collect()
 }

@@ -307,3 +307,24 @@ fn proves_cvrplib_optima_and_the_crossing_free_price() {
         assert_eq!((allow, avoid), (450.0, 466.0));
     }
 }
+
+#[test]
+fn a_fence_keeps_routes_off_other_robots_and_a_bad_initial_plan_is_ignored() {
+    let inst = mission(&[(60, 55, 1), (60, 45, 1)], 10, 0.0, None, None);
+    let joint = 2.0 * 125f64.sqrt() + 10.0;
+    let out = solve(&inst, &Settings::new(Crossings::Avoid)).unwrap();
+    assert!(close(length(&inst, &out.plan), joint));
+    // Another robot's route runs east from the depot between the two sites.
+    let p = |x, y| Point::new(x, y);
+    let mut fenced = Settings::new(Crossings::Avoid);
+    fenced.fence = vec![vec![p(50.0, 50.0), p(70.0, 50.0), p(50.0, 50.0)]];
+    fenced.initial = Some(Plan::from_routes(vec![vec![1, 99], vec![0, 2]]));
+    let out = solve(&inst, &fenced).unwrap();
+    assert_eq!(out.proof, Proof::Optimal);
+    assert!(close(length(&inst, &out.plan), 4.0 * 125f64.sqrt()));
+    assert_eq!(out.plan.routes.len(), 2);
+    // The fence does not bind when crossings are allowed.
+    fenced.crossings = Crossings::Allow;
+    let out = solve(&inst, &fenced).unwrap();
+    assert!(close(length(&inst, &out.plan), joint));
+}
