@@ -115,6 +115,9 @@ impl<'a> Branch<'a> {
         let mut total = 0.0;
         let mut lines = self.lines.clone();
         for r in &routes {
+            if r.iter().any(|&s| s >= self.t.sites()) {
+                return;
+            }
             let mask = r.iter().fold(0usize, |m, &s| m | 1 << s);
             if r.is_empty() || mask & seen != 0 || mask.count_ones() as usize != r.len() {
                 return;
