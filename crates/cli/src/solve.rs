@@ -142,7 +142,7 @@ fn write(path: &Path, text: &str) -> Result<()> {
 }
 
 /// What the exact method proved, in words.
-pub fn proof_text(p: Proof) -> &'static str {
+fn proof_text(p: Proof) -> &'static str {
     match p {
         Proof::Optimal => "proven optimal",
         Proof::NoPlan => {
@@ -176,7 +176,7 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
     let method = a.search.method.name();
     let to_stdout = a.json.as_deref() == Some("-");
     if let Some(j) = &a.json {
-        let text = plan_json::write(&inst, &report, method);
+        let text = plan_json::write_proved(&inst, &report, method, proof);
         if to_stdout {
             println!("{text}");
         } else {

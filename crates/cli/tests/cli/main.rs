@@ -329,6 +329,7 @@ fn exact_method_proves_small_missions_and_refuses_large_ones() {
         assert!(err.contains("exact: proven optimal"), "{err}");
         let p = json(&out);
         assert_eq!(p["method"], "exact");
+        assert_eq!(p["proof"], "optimal");
         assert!(p["unassigned"].as_array().unwrap().is_empty());
         if crossings == "avoid" {
             assert_eq!(p["crossings"], 0);

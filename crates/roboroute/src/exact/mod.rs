@@ -105,6 +105,17 @@ pub enum Proof {
     Stopped,
 }
 
+impl Proof {
+    /// The name the JSON plan gives it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Proof::Optimal => "optimal",
+            Proof::NoPlan => "no-plan",
+            Proof::Stopped => "stopped",
+        }
+    }
+}
+
 /// The plan and what was proved about it.
 #[derive(Clone, Debug)]
 pub struct Outcome {

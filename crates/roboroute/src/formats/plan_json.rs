@@ -59,6 +59,8 @@ struct UnassignedOut {
 struct PlanOut<'a> {
     instance: &'a str,
     method: &'a str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    proof: Option<&'static str>,
     feasible: bool,
     total_distance: f64,
     total_energy: f64,
@@ -143,9 +145,21 @@ fn route_out(inst: &Instance, r: &RouteReport) -> RouteOut {
 
 /// The JSON plan of `report` on `inst`, made by `method`, pretty-printed.
 pub fn write(inst: &Instance, report: &Report, method: &str) -> String {
+    write_proved(inst, report, method, None)
+}
+
+/// `write`, with what the exact method proved about the plan (`"proof"`: `optimal`, `no-plan`
+/// or `stopped`).
+pub fn write_proved(
+    inst: &Instance,
+    report: &Report,
+    method: &str,
+    proof: Option<crate::exact::Proof>,
+) -> String {
     let out = PlanOut {
         instance: &inst.name,
         method,
+        proof: proof.map(|p| p.name()),
         feasible: report.feasible,
         total_distance: report.total_distance,
         total_energy: report.total_energy,
