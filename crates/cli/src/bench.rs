@@ -110,6 +110,7 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
     ));
     let mut rows = Vec::new();
     let mut broken = 0;
+    let mut skipped = 0;
     for path in &instances {
         if let Some(b) = &bar {
             b.set_message(
@@ -118,8 +119,22 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
                     .unwrap_or_default(),
             );
         }
-        let r = bench::run_one(path, &opts, &mut |_| {})
-            .with_context(|| format!("while planning {}", path.display()))?;
+        let r = match bench::run_one(path, &opts, &mut |_| {}) {
+            Ok(r) => r,
+            // The method cannot plan this instance (too many sites for `exact`, no
+            // coordinates for a sweep): say so and go on with the others.
+            Err(roboroute::Error::Invalid(why)) => {
+                skipped += 1;
+                say(format!("{}: skipped: {why}", path.display()));
+                if let Some(b) = &bar {
+                    b.inc(1);
+                }
+                continue;
+            }
+            Err(e) => {
+                return Err(e).with_context(|| format!("while planning {}", path.display()));
+            }
+        };
         let ok = r.violations == 0 && r.unassigned == 0;
         broken += usize::from(!ok);
         say(format!(
@@ -144,10 +159,15 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
     }
     let mean = bench::mean_gap(&rows);
     println!(
-        "mean gap {} over {} instances; {} plans valid",
+        "mean gap {} over {} instances; {} plans valid{}",
         mean.map_or("-".into(), |g| format!("{g:.3}%")),
         rows.len(),
-        rows.len() - broken
+        rows.len() - broken,
+        if skipped > 0 {
+            format!("; {skipped} skipped (the method cannot plan them)")
+        } else {
+            String::new()
+        }
     );
     if let Some(p) = &a.csv {
         std::fs::write(p, bench::to_csv(&rows))
