@@ -33,7 +33,7 @@ pub mod vroom;
 
 use roboroute::model::Instance;
 use roboroute::plan::Plan;
-use roboroute::solve::Options;
+use roboroute::solve::{Options, Status};
 use std::sync::Arc;
 use std::time::Duration;
 
@@ -86,9 +86,12 @@ impl Default for Limits {
     }
 }
 
-/// The planner behind the service: `roboroute::solve::solve` unless a caller (a test, an
-/// embedding program) puts another in.
-pub type Solver = Arc<dyn Fn(&Instance, &Options) -> roboroute::Result<Plan> + Send + Sync>;
+/// The planner behind the service: `roboroute::solve::solve_observed` unless a caller (a test,
+/// an embedding program) puts another in. The observer hears how the search goes, and from the
+/// exact method what it proved.
+pub type Solver = Arc<
+    dyn Fn(&Instance, &Options, &mut dyn FnMut(&Status)) -> roboroute::Result<Plan> + Send + Sync,
+>;
 
 /// What the handlers share.
 pub struct Service {
@@ -100,7 +103,7 @@ pub struct Service {
 impl Service {
     /// A service with `limits` and the library's planner.
     pub fn new(limits: Limits) -> Service {
-        Service::with_solver(limits, Arc::new(roboroute::solve::solve))
+        Service::with_solver(limits, Arc::new(roboroute::solve::solve_observed))
     }
 
     /// A service with `limits` and `solver`; without a map folder, the maps embedded in the

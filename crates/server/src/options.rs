@@ -17,6 +17,7 @@ pub enum MethodName {
     Sweep,
     Savings,
     Best,
+    Exact,
 }
 
 impl MethodName {
@@ -27,6 +28,7 @@ impl MethodName {
             MethodName::Sweep => "sweep",
             MethodName::Savings => "savings",
             MethodName::Best => "best",
+            MethodName::Exact => "exact",
         }
     }
 
@@ -36,6 +38,7 @@ impl MethodName {
             MethodName::Sweep => Method::Sweep,
             MethodName::Savings => Method::Savings,
             MethodName::Best => Method::Best,
+            MethodName::Exact => Method::Exact,
         }
     }
 }

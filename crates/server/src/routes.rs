@@ -155,9 +155,16 @@ async fn plan(State(s): Shared, RawQuery(q): RawQuery, body: Body) -> Result<Res
         .run(move |stop| {
             let inst = load(&req.mission.0, &service)?;
             opts.stop = Some(stop);
-            let plan = (service.solver)(&inst, &opts).map_err(ApiError::from_library)?;
+            let mut proof = None;
+            let plan = (service.solver)(&inst, &opts, &mut |st| proof = proof.or(st.proof))
+                .map_err(ApiError::from_library)?;
             let report = Report::new(&inst, &plan);
-            Ok::<_, ApiError>(plan_json::write(&inst, &report, method.name()))
+            Ok::<_, ApiError>(plan_json::write_proved(
+                &inst,
+                &report,
+                method.name(),
+                proof,
+            ))
         })
         .await??;
     Ok(json_response(out))

@@ -52,7 +52,8 @@ pub async fn handle(
             let loaded = started.elapsed().as_millis() as u64;
             opts.stop = Some(stop);
             let t = Instant::now();
-            let plan = (service.solver)(&c.inst, &opts).map_err(ApiError::from_library)?;
+            let plan =
+                (service.solver)(&c.inst, &opts, &mut |_| {}).map_err(ApiError::from_library)?;
             let solving = t.elapsed().as_millis() as u64;
             Ok::<_, ApiError>(output::write(&c, &plan, (loaded, solving)).to_string())
         })

@@ -128,6 +128,26 @@ async fn an_impossible_request_is_422() {
     assert_eq!(v["total_distance"], 9.0);
 }
 
+/// The exact method proves small missions (the plan says so) and refuses large ones (422).
+#[tokio::test]
+async fn the_exact_method_says_what_it_proved() {
+    let vrp = "NAME: m\nTYPE: CVRP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: FULL_MATRIX\nCAPACITY: 10\nEDGE_WEIGHT_SECTION\n0 2 3\n2 0 4\n3 4 0\nDEMAND_SECTION\n1 0\n2 3\n3 4\nDEPOT_SECTION\n1\n-1\nEOF\n";
+    let (status, v) = call_json(&app(), "POST", "/plan?method=exact", vrp).await;
+    assert_eq!(status, 200, "{v}");
+    assert_eq!(
+        (v["method"].as_str(), v["proof"].as_str()),
+        (Some("exact"), Some("optimal"))
+    );
+    assert_eq!(v["total_distance"], 9.0);
+    let big = example("inspection-plane.json");
+    let (status, v) = call_json(&app(), "POST", "/plan?method=exact", big).await;
+    assert_eq!(status, 422, "{v}");
+    assert!(
+        v["error"].as_str().unwrap().contains("at most 22 sites"),
+        "{v}"
+    );
+}
+
 /// `GET /maps/NAME` gives the service's map of that file name, its obstacles as runs that cover
 /// exactly the map's obstacle cells; any other name is 404.
 #[tokio::test]

@@ -10,7 +10,7 @@ use std::time::Duration;
 
 /// A solver that holds its slot until released, recording the options it was given.
 fn holding_solver(release: Arc<AtomicBool>, seen: Arc<Mutex<Vec<Options>>>) -> Solver {
-    Arc::new(move |inst, opts| {
+    Arc::new(move |inst, opts, _| {
         seen.lock().unwrap().push(opts.clone());
         let stop = opts.stop.clone().unwrap();
         while !release.load(Ordering::SeqCst) && !stop.load(Ordering::SeqCst) {
