@@ -157,6 +157,7 @@ function showPlan(plan) {
   $("feasible").textContent = String(plan.feasible);
   $("route-count").textContent = String(plan.routes.length);
   $("total-distance").textContent = fmt(plan.total_distance);
+  $("proof").textContent = plan.proof || "none (not the exact method)";
   $("total-energy").textContent = fmt(plan.total_energy);
   $("crossings").textContent = plan.crossings === null ? "n/a" : String(plan.crossings);
   $("unassigned").textContent = plan.unassigned.length
