@@ -289,16 +289,7 @@ mod tests {
 
     /// A random mission: sites on a grid, robots that differ in every limit.
     fn mission(sites: &[(i32, i32, u32)], robots: &[RobotSpec]) -> String {
-        let s: Vec<String> = sites
-            .iter()
-            .enumerate()
-            .map(|(k, (x, y, e))| {
-                format!(
-                    r#"{{"id": {}, "x": {x}, "y": {y}, "task_energy": {e}}}"#,
-                    k + 1
-                )
-            })
-            .collect();
+        let s = crate::testdata::sites_json(sites);
         let r: Vec<String> = robots
             .iter()
             .map(|(cap, alpha, ms, md, reserve)| {
@@ -318,7 +309,7 @@ mod tests {
             .collect();
         format!(
             r#"{{"depot": {{"id": 0, "x": 50, "y": 50}}, "sites": [{}], "robots": [{}]}}"#,
-            s.join(", "),
+            s,
             r.join(", ")
         )
     }

@@ -1,5 +1,6 @@
 //! Test support: where the CVRPLIB data lives (`shared/data/cvrplib`, in the first ancestor of
-//! the crate directory that has it; CI lays `shared/` beside the repository).
+//! the crate directory that has it; CI lays `shared/` beside the repository), and the sites of
+//! random JSON missions.
 
 use std::path::PathBuf;
 
@@ -21,6 +22,22 @@ pub fn cvrplib_or_skip() -> Option<PathBuf> {
         );
     }
     dir
+}
+
+/// The JSON list of sites `(x, y, task energy)`, with ids 1, 2, ... (the body of a mission's
+/// `"sites"`).
+pub fn sites_json(sites: &[(i32, i32, u32)]) -> String {
+    let s: Vec<String> = sites
+        .iter()
+        .enumerate()
+        .map(|(k, (x, y, e))| {
+            format!(
+                r#"{{"id": {}, "x": {x}, "y": {y}, "task_energy": {e}}}"#,
+                k + 1
+            )
+        })
+        .collect();
+    s.join(", ")
 }
 
 #[test]

@@ -16,22 +16,13 @@ fn mission(
     max_sites: Option<usize>,
     robots: Option<usize>,
 ) -> Instance {
-    let s: Vec<String> = sites
-        .iter()
-        .enumerate()
-        .map(|(k, (x, y, e))| {
-            format!(
-                r#"{{"id": {}, "x": {x}, "y": {y}, "task_energy": {e}}}"#,
-                k + 1
-            )
-        })
-        .collect();
+    let s = crate::testdata::sites_json(sites);
     let limit = max_sites.map_or(String::new(), |m| format!(r#", "max_sites": {m}"#));
     let count = robots.map_or(String::new(), |m| format!(r#", "count": {m}"#));
     let text = format!(
         r#"{{"depot": {{"id": 0, "x": 50, "y": 50}}, "sites": [{}],
           "robots": [{{"capacity": {capacity}, "travel_energy_rate": {alpha}{limit}{count}}}]}}"#,
-        s.join(", ")
+        s
     );
     let mut inst = load_text(&text, "random.json", None, &Overrides::default()).unwrap();
     if robots.is_none() {
