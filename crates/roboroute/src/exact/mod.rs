@@ -3,15 +3,19 @@
 //!
 //! The plan minimises total distance, which for identical robots is total energy less the
 //! constant task energy (seed paper, Section 3). Three steps:
-//! 1. Held-Karp tables (`tours`) give the shortest tour of every subset of sites, and so the
-//!    subsets that one robot can serve (energy with reserve, `max_sites`, `max_distance`).
+//! 1. Held-Karp tables (`tours`) give the shortest tour of every subset of sites that one robot
+//!    might serve by its size and task energy, and so the subsets that one robot can serve
+//!    (energy with reserve, `max_sites`, `max_distance`).
 //! 2. A dynamic program over subsets gives the cheapest plan of every subset of sites, crossings
 //!    ignored. It is the optimum under `Crossings::Allow`, and a lower bound under `Avoid`.
 //! 3. A depth-first branch and bound over plans: the route of the lowest unplanned site, every
 //!    subset and, under `Avoid`, every tour of it (not only the shortest: a longer tour may be the
 //!    one that crosses nothing), pruned by that bound against the best plan so far. It starts
-//!    from the improvement search's plan (`search::run`, a fixed number of iterations), so the
-//!    bound bites from the first step.
+//!    from the improvement search's plan (`search::run`, a fixed number of iterations) and the
+//!    caller's (`Settings::initial`), so the bound bites from the first step.
+//!
+//! A `fence` of other robots' routes lets a part of a larger plan be re-planned exactly: no
+//! route may cross it.
 //!
 //! The proof is exact up to a relative tolerance of `1e-9` on lengths. Under `Avoid`, crossings
 //! are those of `plan::Report`: segments of different routes that share a point other than the
