@@ -149,7 +149,7 @@ fn proof_text(p: Proof) -> &'static str {
             "no plan serves every site within the fleet (crossing free under --crossings avoid); the plan shown is the search's"
         }
         Proof::Stopped => {
-            "stopped before the proof (time limit); the best plan found, not proven optimal"
+            "stopped before the proof (time limit, or a route with too many tours to try); the best plan found, not proven optimal"
         }
     }
 }
