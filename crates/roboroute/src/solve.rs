@@ -90,6 +90,7 @@ pub fn solve_observed(
         (0..inst.nodes.len()).filter(|&i| !gone[i]).collect()
     };
     let sub = inst.without(&dropped);
+    let initial = opts.initial.as_ref().map(|p| restrict(p, &keep));
     let mut plan = if sub.n_sites() == 0 {
         Plan::default()
     } else {
@@ -97,7 +98,7 @@ pub fn solve_observed(
             Method::Paper => construct::paper(&sub),
             Method::Sweep => construct::sweep(&sub),
             Method::Savings => construct::savings(&sub),
-            Method::Exact => exact(&sub, opts, observer)?,
+            Method::Exact => exact(&sub, opts, initial, observer)?,
             Method::Best => {
                 // On a network the search's crossings (of straight chords between stops) say
                 // little of the paths: it plans for distance and the conflict phase follows.
@@ -122,7 +123,6 @@ pub fn solve_observed(
                     objective: opts.objective,
                     stop: opts.stop.clone(),
                 };
-                let initial = opts.initial.as_ref().map(|p| restrict(p, &keep));
                 let searched = search::run(&sub, &params, initial.as_ref(), observer);
                 let best = safety_net(&sub, opts, searched);
                 if paths {
@@ -156,10 +156,12 @@ pub fn solve_observed(
     Ok(plan)
 }
 
-/// The exact method's plan; the observer hears once, at the end, what was proved.
+/// The exact method's plan, from `initial` (the caller's plan on the screened instance) among
+/// others; the observer hears once, at the end, what was proved.
 fn exact(
     inst: &Instance,
     opts: &Options,
+    initial: Option<Plan>,
     observer: &mut dyn FnMut(&Status),
 ) -> crate::Result<Plan> {
     if opts.objective != Objective::Energy {
@@ -174,7 +176,7 @@ fn exact(
         seed: opts.seed,
         stop: opts.stop.clone(),
         fence: Vec::new(),
-        initial: opts.initial.clone(),
+        initial,
     };
     let out = crate::exact::solve(inst, &settings)?;
     let report = crate::plan::Report::new(inst, &out.plan);

@@ -7,6 +7,7 @@
 //! where a route may take any of its subset's tours (`Tables::tours`) that crosses none of the
 //! routes already chosen and keeps the robot's limits.
 
+use super::task_of;
 use super::tours::Tables;
 use crate::geometry::segments_cross;
 use crate::model::{Point, Robot, TOLERANCE};
@@ -78,10 +79,8 @@ impl<'a> Branch<'a> {
             }
             let low = mask & mask.wrapping_neg();
             let mut best = f64::INFINITY;
-            t.for_each_subset(low, mask ^ low, &mut |s| {
-                if let Some(k) = t.index(s) {
-                    best = best.min(cost[k] + lower[mask ^ s]);
-                }
+            t.for_each_subset(low, mask ^ low, &mut |s, k| {
+                best = best.min(cost[k] + lower[mask ^ s]);
             });
             lower[mask] = best;
         }
@@ -197,12 +196,10 @@ impl<'a> Branch<'a> {
         let low = rest & rest.wrapping_neg();
         let mut options: Vec<(f64, usize)> = Vec::new();
         let bound = self.bound();
-        self.t.for_each_subset(low, rest ^ low, &mut |s| {
-            if let Some(k) = self.t.index(s) {
-                let lb = len + self.cost[k] + self.lower[rest ^ s];
-                if lb < bound {
-                    options.push((lb, s));
-                }
+        self.t.for_each_subset(low, rest ^ low, &mut |s, k| {
+            let lb = len + self.cost[k] + self.lower[rest ^ s];
+            if lb < bound {
+                options.push((lb, s));
             }
         });
         options.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -286,15 +283,4 @@ impl<'a> Branch<'a> {
 fn expired(deadline: Option<Instant>, stop: &Option<Arc<AtomicBool>>) -> bool {
     deadline.is_some_and(|d| Instant::now() >= d)
         || stop.as_ref().is_some_and(|s| s.load(Ordering::Relaxed))
-}
-
-/// Task energy of the sites of `mask`.
-fn task_of(task: &[f64], mask: usize) -> f64 {
-    let mut m = mask;
-    let mut sum = 0.0;
-    while m != 0 {
-        sum += task[m.trailing_zeros() as usize];
-        m &= m - 1;
-    }
-    sum
 }

@@ -163,10 +163,8 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
         });
     }
     let task: Vec<f64> = (1..=n).map(|i| inst.task(i)).collect();
-    let admissible = |mask: usize| {
-        let sum: f64 = (0..n).filter(|j| mask >> j & 1 == 1).map(|j| task[j]).sum();
-        robot.fits(mask.count_ones() as usize, sum, 0.0)
-    };
+    let admissible =
+        |mask: usize| robot.fits(mask.count_ones() as usize, task_of(&task, mask), 0.0);
     let Some(tables) = tours::Tables::new(n, |a, b| inst.d(a, b), admissible, MAX_ENTRIES) else {
         return invalid(format!(
             "{}: too many sets of sites fit on one route for the exact method's tables (more than {MAX_ENTRIES} path lengths; use --method best)",
@@ -243,4 +241,15 @@ fn site_lists(plan: &Plan, n: usize) -> Option<Vec<Vec<usize>>> {
                 .collect()
         })
         .collect()
+}
+
+/// Task energy of the sites of `mask` (site `j` is bit `j`).
+fn task_of(task: &[f64], mask: usize) -> f64 {
+    let mut m = mask;
+    let mut sum = 0.0;
+    while m != 0 {
+        sum += task[m.trailing_zeros() as usize];
+        m &= m - 1;
+    }
+    sum
 }

@@ -86,8 +86,8 @@ fn every_plan(inst: &Instance, f: &mut impl FnMut(&[Vec<usize>])) {
     partitions(inst.n_sites(), 1, &mut Vec::new(), f);
 }
 
-/// The shortest plan by enumeration: `(length, crossings)` of the best plan, with crossings
-/// refused under `avoid`; `None` when no plan keeps the limits.
+/// The length of the shortest plan by enumeration, with crossings refused under `avoid`;
+/// `None` when no plan keeps the limits.
 fn enumerated(inst: &Instance, avoid: bool) -> Option<f64> {
     let robot = inst.fleet.listed()[0].clone();
     let pos = |i: usize| inst.nodes[i].pos.unwrap();
@@ -152,7 +152,6 @@ proptest! {
         robots in prop::option::of(1usize..5),
     ) {
         let inst = mission(&sites, capacity, alpha as f64 / 4.0, max_sites, robots);
-        prop_assume!(inst.excluded.is_empty());
         for crossings in [Crossings::Allow, Crossings::Avoid] {
             let avoid = crossings == Crossings::Avoid;
             let out = solve(&inst, &Settings::new(crossings)).unwrap();
@@ -203,19 +202,18 @@ proptest! {
     }
 }
 
-/// Two pairs of sites east and west of the depot, and a fifth that fits only with the east pair:
-/// the allowed optimum crosses, the crossing-free one is longer, and both are proved.
+/// Five sites, two robots of three: the best plan crosses, the best crossing-free one is 14%
+/// longer (248.17 against 283.52), and both are proved and agree with enumeration.
 #[test]
 fn the_crossing_free_optimum_can_cost_more() {
-    // East: (60, 55) and (60, 45); west: (40, 55) and (40, 45); a site far north-east.
     let sites = [
-        (60, 55, 1),
-        (60, 45, 1),
-        (40, 55, 1),
-        (40, 45, 1),
-        (58, 90, 1),
+        (91, 53, 1),
+        (98, 50, 1),
+        (53, 46, 1),
+        (10, 56, 1),
+        (81, 1, 1),
     ];
-    let inst = mission(&sites, 3, 0.0, Some(3), Some(2));
+    let inst = mission(&sites, 3, 0.0, None, Some(2));
     let allow = solve(&inst, &Settings::new(Crossings::Allow)).unwrap();
     let avoid = solve(&inst, &Settings::new(Crossings::Avoid)).unwrap();
     assert_eq!((allow.proof, avoid.proof), (Proof::Optimal, Proof::Optimal));
@@ -227,7 +225,8 @@ fn the_crossing_free_optimum_can_cost_more() {
         length(&inst, &avoid.plan),
         enumerated(&inst, true).unwrap()
     ));
-    assert!(length(&inst, &avoid.plan) >= length(&inst, &allow.plan));
+    assert!(length(&inst, &avoid.plan) > length(&inst, &allow.plan) + 1e-9);
+    assert!(Report::new(&inst, &allow.plan).crossings.unwrap() > 0);
     assert_eq!(Report::new(&inst, &avoid.plan).crossings, Some(0));
 }
 

@@ -1,7 +1,7 @@
-//! Held-Karp tables (Held and Karp 1962) over every subset of at most `MAX_SITES` sites: the
-//! shortest path from the depot through a subset to each of its sites, the shortest path from each
-//! site of a subset through the rest back to the depot, and from them the shortest tour of every
-//! subset. The tables also enumerate every tour of a subset within a length budget, pruned by the
+//! Held-Karp tables (Held and Karp 1962) over the admissible subsets of the sites (those one
+//! robot might serve by their size and task energy): the shortest path from the depot through a
+//! subset to each of its sites, the shortest path from each site of a subset through the rest
+//! back to the depot, and from them the shortest tour of every subset. The tables also enumerate every tour of a subset within a length budget, pruned by the
 //! exact length of the cheapest completion, so the enumeration only walks into prefixes that lead
 //! to at least one tour within the budget.
 //!
@@ -130,19 +130,23 @@ impl Tables {
     }
 
     /// Calls `f` with every admissible subset made of `low` and sites of `within` (`low` an
-    /// admissible subset disjoint from `within`), `low` itself first. Grows subsets a site at a
-    /// time in increasing order, so each comes once and no inadmissible one is walked past.
-    pub fn for_each_subset(&self, low: usize, within: usize, f: &mut impl FnMut(usize)) {
-        if self.index(low).is_none() {
-            return;
+    /// admissible subset disjoint from `within`), `low` itself first, and with its number. Grows
+    /// subsets a site at a time in increasing order, so each comes once and no inadmissible one
+    /// is walked past.
+    pub fn for_each_subset(&self, low: usize, within: usize, f: &mut impl FnMut(usize, usize)) {
+        if let Some(k) = self.index(low) {
+            self.grow(low, k, within, f);
         }
-        f(low);
+    }
+
+    fn grow(&self, set: usize, k: usize, within: usize, f: &mut impl FnMut(usize, usize)) {
+        f(set, k);
         let mut rest = within;
         while rest != 0 {
             let bit = rest & rest.wrapping_neg();
             rest ^= bit;
-            if self.index(low | bit).is_some() {
-                self.for_each_subset(low | bit, rest, f);
+            if let Some(kb) = self.index(set | bit) {
+                self.grow(set | bit, kb, rest, f);
             }
         }
     }
@@ -179,8 +183,8 @@ impl Tables {
         tour
     }
 
-    /// Every tour of the admissible subset `mask` no longer than `budget`, with its length, into `out` (cleared
-    /// first). With `symmetric` distances a tour and its reverse are the same route and only
+    /// Every tour of the admissible subset `mask` no longer than `budget`, with its length, into
+    /// `out` (cleared first). With `symmetric` distances a tour and its reverse are the same route and only
     /// the one whose first site is the smaller is given. Stops and returns `false` once `out`
     /// would pass `cap` tours.
     pub fn tours(
@@ -318,11 +322,12 @@ mod tests {
         let t = Tables::new(3, line, ok, usize::MAX).unwrap();
         assert_eq!(t.count(), 5);
         let mut seen = Vec::new();
-        t.for_each_subset(0b001, 0b110, &mut |s| seen.push(s));
-        assert_eq!(seen, vec![0b001, 0b011]);
+        t.for_each_subset(0b001, 0b110, &mut |s, k| seen.push((s, k)));
+        // Numbered by increasing mask: 001, 010, 011, 100, 110.
+        assert_eq!(seen, vec![(0b001, 0), (0b011, 2)]);
         seen.clear();
-        t.for_each_subset(0b010, 0b101, &mut |s| seen.push(s));
-        assert_eq!(seen, vec![0b010, 0b011, 0b110]);
+        t.for_each_subset(0b010, 0b101, &mut |s, k| seen.push((s, k)));
+        assert_eq!(seen, vec![(0b010, 1), (0b011, 2), (0b110, 4)]);
         assert!(t.index(0b111).is_none() && t.tsp(0b101).is_infinite());
     }
 
