@@ -75,6 +75,7 @@ pub struct SearchArgs {
     pub time_limit: Option<f64>,
     /// Stop the search after N iterations: offspring of the genetic search below 100 sites,
     /// ruin-and-recreate steps from 100 sites (same seed and N: same plan on every machine).
+    /// With `--method exact`: iterations of the search that gives its starting plan (500).
     #[arg(long, value_name = "N")]
     pub iterations: Option<u64>,
     /// Seed of the search's random choices.

@@ -80,6 +80,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .map(|i| line(&routes[i]))
                 .collect();
             st.initial = Some(initial);
+            // The pair's own routes are the search's: a fresh search would only repeat it.
+            st.start_iterations = 0;
             tried += 1;
             match exact::solve(&sub, &st) {
                 Ok(out) => {

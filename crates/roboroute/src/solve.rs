@@ -40,7 +40,8 @@ pub struct Options {
     pub seed: u64,
     /// Stop the search after this long (with the best plan so far).
     pub time_limit: Option<Duration>,
-    /// Stop the search after this many iterations.
+    /// Stop the search after this many iterations (`Method::Exact`: the iterations of the
+    /// search that gives its starting plan).
     pub iterations: Option<u64>,
     pub crossings: Crossings,
     pub objective: Objective,
@@ -174,6 +175,7 @@ fn exact(
         crossings: opts.crossings,
         time_limit: opts.time_limit,
         seed: opts.seed,
+        start_iterations: opts.iterations.unwrap_or(crate::exact::START_ITERATIONS),
         stop: opts.stop.clone(),
         fence: Vec::new(),
         initial,

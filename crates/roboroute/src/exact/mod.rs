@@ -58,8 +58,8 @@ pub const MAX_ENTRIES: usize = 1 << 23;
 /// The time limit when none is given: the proof of a hard instance may take far longer.
 pub const DEFAULT_TIME_LIMIT: Duration = Duration::from_secs(60);
 
-/// Iterations of the improvement search that gives the starting plan.
-const START_ITERATIONS: u64 = 500;
+/// Iterations of the improvement search that gives the starting plan, when none are given.
+pub const START_ITERATIONS: u64 = 500;
 
 /// Most tours of one subset the branch and bound lists at once; beyond it the proof is given up.
 const MAX_TOURS: usize = 1 << 18;
@@ -72,6 +72,9 @@ pub struct Settings {
     pub time_limit: Option<Duration>,
     /// Seed of the search that gives the starting plan (the proof does not depend on it).
     pub seed: u64,
+    /// Iterations of that search after its starting population: 0 keeps that population's best
+    /// (and `initial`), which suits a caller whose `initial` plan is already good.
+    pub start_iterations: u64,
     /// Set to `true` to stop early, with the best plan so far.
     pub stop: Option<Arc<AtomicBool>>,
     /// Polylines (from the depot to the depot) that no route may cross under `Avoid`: the other
@@ -83,12 +86,13 @@ pub struct Settings {
 }
 
 impl Settings {
-    /// Default settings: seed 1, `DEFAULT_TIME_LIMIT`.
+    /// Default settings: seed 1, `DEFAULT_TIME_LIMIT`, `START_ITERATIONS`.
     pub fn new(crossings: Crossings) -> Self {
         Settings {
             crossings,
             time_limit: None,
             seed: 1,
+            start_iterations: START_ITERATIONS,
             stop: None,
             fence: Vec::new(),
             initial: None,
@@ -176,7 +180,7 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
     let params = search::Params {
         seed: settings.seed,
         time_limit: settings.time_limit.map(|t| t / 4),
-        iterations: Some(START_ITERATIONS),
+        iterations: Some(settings.start_iterations),
         crossings: settings.crossings,
         objective: Objective::Energy,
         stop: settings.stop.clone(),

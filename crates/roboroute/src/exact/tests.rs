@@ -150,11 +150,18 @@ proptest! {
         alpha in 0u32..3,
         max_sites in prop::option::of(1usize..4),
         robots in prop::option::of(1usize..5),
+        searched in any::<bool>(),
     ) {
         let inst = mission(&sites, capacity, alpha as f64 / 4.0, max_sites, robots);
         for crossings in [Crossings::Allow, Crossings::Avoid] {
             let avoid = crossings == Crossings::Avoid;
-            let out = solve(&inst, &Settings::new(crossings)).unwrap();
+            // The proof must not lean on the starting search: half the cases skip its
+            // iterations.
+            let mut settings = Settings::new(crossings);
+            if !searched {
+                settings.start_iterations = 0;
+            }
+            let out = solve(&inst, &settings).unwrap();
             match enumerated(&inst, avoid) {
                 Some(best) => {
                     prop_assert_eq!(out.proof, Proof::Optimal);
