@@ -1,9 +1,10 @@
 //! Held-Karp tables (Held and Karp 1962) over the admissible subsets of the sites (those one
 //! robot might serve by their size and task energy): the shortest path from the depot through a
 //! subset to each of its sites, the shortest path from each site of a subset through the rest
-//! back to the depot, and from them the shortest tour of every subset. The tables also enumerate every tour of a subset within a length budget, pruned by the
-//! exact length of the cheapest completion, so the enumeration only walks into prefixes that lead
-//! to at least one tour within the budget.
+//! back to the depot, and from them the shortest tour of every subset. The tables also enumerate
+//! every tour of a subset within a length budget, pruned by the exact length of the cheapest
+//! completion, so the enumeration only walks into prefixes that lead to at least one tour within
+//! the budget.
 //!
 //! Distances may be asymmetric: every path is read in its direction of travel.
 
@@ -184,9 +185,9 @@ impl Tables {
     }
 
     /// Every tour of the admissible subset `mask` no longer than `budget`, with its length, into
-    /// `out` (cleared first). With `symmetric` distances a tour and its reverse are the same route and only
-    /// the one whose first site is the smaller is given. Stops and returns `false` once `out`
-    /// would pass `cap` tours.
+    /// `out` (cleared first). With `symmetric` distances a tour and its reverse are the same
+    /// route and only the one whose first site is the smaller is given. Stops and returns `false`
+    /// once `out` would pass `cap` tours.
     pub fn tours(
         &self,
         mask: usize,
