@@ -33,6 +33,8 @@ mod cvrplib_tests;
 mod network_tests;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod written_tests;
 
 pub use submitted::{Numbering, PlanClaims, RouteClaims, SubmittedPlan, SubmittedRoute};
 pub use violation::{Figure, Limit, Violation};

@@ -1,17 +1,16 @@
-//! Small fixtures, one or more per kind of violation, and round trips through the plan writers
-//! (network plans: `network_tests`).
+//! Small fixtures, one or more per kind of violation (a plan's stated figures and the plan
+//! writers' round trips: `written_tests`; network plans: `network_tests`).
 
 use super::*;
 use crate::formats::{Overrides, load_text, plan_json, sol};
 use crate::model::{Distances, Fleet, Node};
-use crate::plan::{Plan, Report};
 
 /// Four sites on a square around the depot, demand 1 each, capacity 3.
-const VRP: &str = "NAME : sq\nDIMENSION : 5\nEDGE_WEIGHT_TYPE : EUC_2D\nCAPACITY : 3\nNODE_COORD_SECTION\n\
+pub(super) const VRP: &str = "NAME : sq\nDIMENSION : 5\nEDGE_WEIGHT_TYPE : EUC_2D\nCAPACITY : 3\nNODE_COORD_SECTION\n\
     1 0 0\n2 10 0\n3 10 10\n4 -10 10\n5 -10 0\nDEMAND_SECTION\n1 0\n2 1\n3 1\n4 1\n5 1\nDEPOT_SECTION\n1\n-1\nEOF\n";
 
 /// Two robots of different capacity and limits, three sites.
-const MISSION: &str = r#"{"name": "m", "depot": {"id": "D", "x": 0, "y": 0},
+pub(super) const MISSION: &str = r#"{"name": "m", "depot": {"id": "D", "x": 0, "y": 0},
   "sites": [{"id": "a", "x": 3, "y": 4, "task_energy": 5},
             {"id": "b", "x": -3, "y": 4, "task_energy": 5},
             {"id": "c", "x": 0, "y": -5, "task_energy": 5}],
@@ -23,16 +22,12 @@ pub(super) fn load(text: &str, file: &str) -> Instance {
     load_text(text, file, None, &Overrides::default()).unwrap()
 }
 
-fn sol_check(inst: &Instance, text: &str) -> CheckReport {
+pub(super) fn sol_check(inst: &Instance, text: &str) -> CheckReport {
     check(inst, &sol::read(text, "p.sol").unwrap())
 }
 
 pub(super) fn json_check(inst: &Instance, text: &str) -> CheckReport {
     check(inst, &plan_json::read(text, "p.json").unwrap())
-}
-
-fn report_of(inst: &Instance, plan: &Plan) -> Report {
-    Report::new(inst, plan)
 }
 
 pub(super) fn texts(r: &CheckReport) -> Vec<String> {
@@ -257,66 +252,6 @@ fn unassigned_sites_make_a_plan_incomplete_not_wrong() {
 }
 
 #[test]
-fn stated_figures_are_recomputed() {
-    let inst = load(MISSION, "m.json");
-    let plan = r#"{"feasible": true, "total_distance": 30, "total_energy": 45.5, "max_route_distance": 10,
-        "crossings": 1, "robots_used": 2,
-        "routes": [{"robot": "r2", "sites": ["a"], "distance": 10, "task_energy": 5, "travel_energy": 10, "energy": 15, "capacity": 100},
-                   {"robot": "r1", "sites": ["b", "c"], "distance": 20.0000001, "energy": 1, "capacity": 99}]}"#;
-    let r = json_check(&inst, plan);
-    let t = texts(&r);
-    // b-c is sqrt(90), so r1 drives 5 + 9.4868 + 5 and spends 10 + that; nothing crosses.
-    let d2 = 10.0 + 90f64.sqrt();
-    assert!(
-        t.contains(&format!(
-            "routes[1].energy: the plan says 1, recomputed {}",
-            10.0 + d2
-        )),
-        "{t:?}"
-    );
-    assert!(
-        t.contains(&format!(
-            "routes[1].distance: the plan says 20.0000001, recomputed {d2}"
-        )),
-        "{t:?}"
-    );
-    assert!(
-        t.contains(&"routes[1].capacity: the plan says 99, recomputed 40".to_string()),
-        "{t:?}"
-    );
-    assert!(
-        t.contains(&format!(
-            "total_distance: the plan says 30, recomputed {}",
-            10.0 + d2
-        )),
-        "{t:?}"
-    );
-    assert!(
-        t.contains(&format!(
-            "max_route_distance: the plan says 10, recomputed {d2}"
-        )),
-        "{t:?}"
-    );
-    assert!(
-        t.contains(&"crossings: the plan says 1, recomputed 0".to_string()),
-        "{t:?}"
-    );
-    assert!(
-        t.iter()
-            .any(|x| x.starts_with("total_energy: the plan says 45.5")),
-        "{t:?}"
-    );
-    assert_eq!(t.len(), 7, "{t:?}");
-    assert!(r.feasible);
-    // Within the relative tolerance of 1e-6 a figure agrees.
-    let close = format!(
-        r#"{{"total_distance": {}, "routes": [{{"robot": "r2", "sites": ["a"]}}, {{"robot": "r1", "sites": ["b", "c"]}}]}}"#,
-        (10.0 + d2) * (1.0 + 1e-7)
-    );
-    assert!(json_check(&inst, &close).is_valid());
-}
-
-#[test]
 fn crossings_are_counted_and_null_without_coordinates() {
     let inst = load(VRP, "sq.vrp");
     // 1 -> 3 and 2 -> 4 are the square's diagonals from (10,0) to (-10,10)... they cross.
@@ -376,32 +311,6 @@ fn no_path_between_stops() {
         vec!["line 1 (Route #1): no path from site 1 to site 2"]
     );
     assert!(sol_check(&inst, "Route #1: 2 1\n").is_valid());
-}
-
-#[test]
-fn written_plans_check_valid() {
-    let inst = load(VRP, "sq.vrp");
-    let report = Report::new(&inst, &Plan::from_routes(vec![vec![1, 2], vec![4, 3]]));
-    let s = sol_check(&inst, &sol::write(&inst, &report));
-    assert!(s.is_complete(), "{:?}", texts(&s));
-    let j = json_check(&inst, &plan_json::write(&inst, &report, "test"));
-    assert!(j.is_complete(), "{:?}", texts(&j));
-    assert_eq!(
-        (s.total_distance, j.crossings),
-        (report.total_distance, report.crossings)
-    );
-    let inst = load(MISSION, "m.json");
-    let mut plan = Plan::from_routes(vec![vec![3], vec![2]]);
-    plan.unassigned.push((1, crate::model::Reason::FleetFull));
-    let j = json_check(
-        &inst,
-        &plan_json::write(&inst, &report_of(&inst, &plan), "test"),
-    );
-    assert!(j.is_valid() && !j.is_complete(), "{:?}", texts(&j));
-    assert_eq!(
-        j.unassigned,
-        vec![(Id::Name("a".into()), "every robot is full".into())]
-    );
 }
 
 proptest::proptest! {
