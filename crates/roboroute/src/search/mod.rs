@@ -180,9 +180,7 @@ pub fn run(
     let makespan = params.objective == Objective::Makespan;
     let pen = data.initial_penalty();
     let mut seeds = Vec::new();
-    if let Some(p) = initial {
-        seeds.push(from_plan(&data, p));
-    }
+    let given = initial.map(|p| from_plan(&data, p));
     // The sweep seed with prohibitive penalties: feasible whenever the slots allow it. Its routes
     // lie in disjoint sectors, so crossings come only from sites at equal angles, which the
     // untangling removes.
@@ -199,6 +197,13 @@ pub fn run(
         keep.elite = Some(elite);
     }
     use hgs::Sink;
+    // The caller's plan is kept as given, so that the search never returns a worse one: its
+    // local search under the first penalties may leave the limits, and a short budget may end
+    // before the search finds its way back.
+    if let Some(routes) = given {
+        keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
+        seeds.insert(0, routes);
+    }
     keep.offer(&Indiv::new(&data, &pen, sweep, makespan));
     // Clarke-Wright savings: a better start than random tours on large instances.
     if n <= SAVINGS_MAX {
@@ -292,6 +297,7 @@ pub fn run(
     let chosen = chosen
         .or_else(|| keep.best.clone())
         .or_else(|| keep.any.clone());
+    clock.follow(&keep);
     clock.report(true);
     to_plan(inst, &data, chosen)
 }

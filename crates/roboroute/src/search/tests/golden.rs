@@ -54,3 +54,54 @@ fn golden_e_n30_k3_unlimited_reaches_503() {
         assert_eq!(cost, 503.0);
     }
 }
+
+/// From the best-known plan of X-n101-k25 (27591, the iterated local search's size) a short
+/// run returns a plan no worse: the caller's plan is kept as given. Before, the local search
+/// under the first penalties left the capacity and the run returned the sweep's 35551.
+#[test]
+fn from_the_best_known_plan_a_short_run_returns_no_worse() {
+    let Some(lib) = crate::testdata::cvrplib_or_skip() else {
+        return;
+    };
+    let x = lib.join("X");
+    let inst = crate::formats::load(
+        &x.join("Instances/X-n101-k25.vrp"),
+        &crate::formats::Overrides::default(),
+    )
+    .unwrap();
+    let sol = crate::formats::read_plan(&x.join("Solutions/X-n101-k25.sol")).unwrap();
+    let initial = crate::formats::to_plan(&inst, &sol).unwrap();
+    let distance = |p: &crate::plan::Plan| -> f64 {
+        p.routes.iter().map(|r| inst.route_distance(&r.sites)).sum()
+    };
+    assert_eq!(distance(&initial), 27591.0);
+    for iterations in [0, 1, 200] {
+        let p = params(1, iterations, Crossings::Allow, Objective::Energy);
+        let plan = run(&inst, &p, Some(&initial), &mut |_| {});
+        assert_valid(&inst, &plan);
+        assert_eq!(distance(&plan), 27591.0, "{iterations} iterations");
+    }
+}
+
+/// Without a plan to start from, a short run ends below the savings plan it starts from: the
+/// start's local search is repaired back within the capacity. Before, every start broke the
+/// capacity and 1000 steps returned the sweep's 35551 against 28986 for savings.
+#[test]
+fn a_short_run_of_the_iterated_local_search_beats_savings() {
+    let Some(lib) = crate::testdata::cvrplib_or_skip() else {
+        return;
+    };
+    let inst = crate::formats::load(
+        &lib.join("X/Instances/X-n101-k25.vrp"),
+        &crate::formats::Overrides::default(),
+    )
+    .unwrap();
+    let savings = crate::construct::savings(&inst);
+    let distance = |p: &crate::plan::Plan| -> f64 {
+        p.routes.iter().map(|r| inst.route_distance(&r.sites)).sum()
+    };
+    let p = params(1, 0, Crossings::Allow, Objective::Energy);
+    let plan = run(&inst, &p, None, &mut |_| {});
+    assert_valid(&inst, &plan);
+    assert!(distance(&plan) < distance(&savings), "{}", distance(&plan));
+}
