@@ -121,7 +121,8 @@ pub struct SolveArgs {
     pub inst: InstanceArgs,
     #[command(flatten)]
     pub search: SearchArgs,
-    /// Start the search from this plan (JSON plan or `.sol`).
+    /// Start the search from this plan (JSON plan or `.sol`); the plan returned is no worse
+    /// (with `--crossings avoid`: when this plan crosses nothing).
     #[arg(long, value_name = "PLAN")]
     pub initial: Option<PathBuf>,
     /// Write the JSON plan to FILE (`-`: standard output; the summary then goes to standard error).
