@@ -50,9 +50,10 @@ pub(crate) fn run(
     let mut rng = Rng::new(seed);
     let mut ls = Ls::new(data, false);
     let pen = data.initial_penalty();
-    // The repairs below draw from their own stream, so that the annealing's is the same as
-    // without them.
+    // The repairs below run on a local search and a random stream of their own, so that the
+    // annealing is the same as without them.
     let mut side = Rng::new(seed ^ 0x5e_ed5);
+    let mut fixer: Option<Ls> = None;
     let mut start: Option<(f64, Vec<Vec<u32>>)> = None;
     for s in seeds {
         if clock.out_of_time() {
@@ -61,23 +62,28 @@ pub(crate) fn run(
         ls.load(s);
         ls.run(&mut rng, pen, &mut || clock.reported_out());
         let total = ls.total();
-        let routes = ls.export();
-        // Under the first penalties the local search may end beyond the limits: on X-n101-k25
-        // every start did, and with an iteration limit of 1000 steps or fewer the annealing
-        // found no feasible plan and the run returned the sweep (35551 against 28986 for
-        // savings). A repair under ten and a hundred times the penalties, as the genetic
-        // search's, gives a feasible plan to keep; the annealing still starts from the
-        // unrepaired one, as its measurements did.
-        for factor in [10.0, 100.0] {
-            if ls.feasible() || clock.out_of_time() {
-                break;
+        if ls.feasible() {
+            offer(data, &mut ls, sink, clock);
+        } else {
+            // Under the first penalties the local search may end beyond the limits: on
+            // X-n101-k25 every start did, and with an iteration limit of 1000 steps or fewer
+            // the annealing found no feasible plan and the run returned the sweep (35551
+            // against 28986 for savings). A repair under ten and a hundred times the
+            // penalties, as the genetic search's, gives a feasible plan to keep; the annealing
+            // still starts from the unrepaired one, as its measurements did.
+            let f = fixer.get_or_insert_with(|| Ls::new(data, false));
+            f.load(&ls.export());
+            for factor in [10.0, 100.0] {
+                if f.feasible() || clock.out_of_time() {
+                    break;
+                }
+                f.run(&mut side, pen.times(factor), &mut || clock.reported_out());
             }
-            ls.run(&mut side, pen.times(factor), &mut || clock.reported_out());
+            f.set_penalty(pen);
+            offer(data, f, sink, clock);
         }
-        ls.set_penalty(pen);
-        offer(data, &mut ls, sink, clock);
         if start.as_ref().is_none_or(|b| total < b.0) {
-            start = Some((total, routes));
+            start = Some((total, ls.export()));
         }
     }
     let Some((_, cur)) = start else { return };
