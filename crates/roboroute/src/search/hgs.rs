@@ -166,7 +166,7 @@ impl Run<'_, '_, '_> {
         self.pop.add(indiv);
         if !feasible && self.rng.below(2) == 0 && !self.clock.out_of_time() {
             let clock = &mut *self.clock;
-            self.ls.run(&mut self.rng, self.pen.times(10.0), &mut || {
+            self.ls.repair(&mut self.rng, self.pen, &[10.0], &mut || {
                 clock.reported_out()
             });
             let fixed = Indiv::new(self.data, &self.pen, self.ls.export(), self.makespan);

@@ -62,28 +62,22 @@ pub(crate) fn run(
         ls.load(s);
         ls.run(&mut rng, pen, &mut || clock.reported_out());
         let total = ls.total();
+        let routes = ls.export();
         if ls.feasible() {
             offer(data, &mut ls, sink, clock);
         } else {
             // Under the first penalties the local search may end beyond the limits: on
             // X-n101-k25 every start did, and with an iteration limit of 1000 steps or fewer
             // the annealing found no feasible plan and the run returned the sweep (35551
-            // against 28986 for savings). A repair under ten and a hundred times the
-            // penalties, as the genetic search's, gives a feasible plan to keep; the annealing
-            // still starts from the unrepaired one, as its measurements did.
+            // against 28986 for savings). A repaired copy gives a feasible plan to keep; the
+            // annealing still starts from the unrepaired one, as its measurements did.
             let f = fixer.get_or_insert_with(|| Ls::new(data, false));
-            f.load(&ls.export());
-            for factor in [10.0, 100.0] {
-                if f.feasible() || clock.out_of_time() {
-                    break;
-                }
-                f.run(&mut side, pen.times(factor), &mut || clock.reported_out());
-            }
-            f.set_penalty(pen);
+            f.load(&routes);
+            f.repair(&mut side, pen, &[10.0, 100.0], &mut || clock.reported_out());
             offer(data, f, sink, clock);
         }
         if start.as_ref().is_none_or(|b| total < b.0) {
-            start = Some((total, ls.export()));
+            start = Some((total, routes));
         }
     }
     let Some((_, cur)) = start else { return };

@@ -13,6 +13,25 @@ impl Ls<'_> {
         self.run_from(rng, pen, true, stop);
     }
 
+    /// Repairs routes beyond their limits, as HGS-CVRP does: local searches under `pen` times
+    /// each of `factors` in turn, until the routes are feasible or `stop` says so. The
+    /// penalties are `pen` afterwards.
+    pub(crate) fn repair(
+        &mut self,
+        rng: &mut Rng,
+        pen: Penalty,
+        factors: &[f64],
+        stop: &mut dyn FnMut() -> bool,
+    ) {
+        for &f in factors {
+            if self.feasible() || stop() {
+                break;
+            }
+            self.run(rng, pen.times(f), stop);
+        }
+        self.set_penalty(pen);
+    }
+
     /// The local search; with `full` false, even its first loop tests only pairs in routes
     /// changed since the site was last tested (after a ruin and recreate of a local optimum).
     pub(crate) fn run_from(

@@ -2,22 +2,37 @@
 //! (read from `shared/data/cvrplib` beside the repository; skipped with a message without it).
 
 use super::{assert_valid, params};
+use crate::model::Instance;
+use crate::plan::Plan;
 use crate::search::{Crossings, Objective, run};
+use std::path::PathBuf;
 
-/// The distance of the plan `run` gives for CVRPLIB instance `name` (seed 1, `iterations`,
-/// `robots` fixing the fleet); `None` without the data.
-pub(in crate::search) fn golden(name: &str, robots: Option<usize>, iterations: u64) -> Option<f64> {
+/// CVRPLIB instance `name` (`robots` fixing the fleet) and the path of its best-known plan;
+/// `None` without the data.
+fn cvrplib(name: &str, robots: Option<usize>) -> Option<(Instance, PathBuf)> {
     let lib = crate::testdata::cvrplib_or_skip()?;
-    let set = name.split('-').next().unwrap();
+    let set = lib.join(name.split('-').next().unwrap());
     let o = crate::formats::Overrides {
         robots,
         ..Default::default()
     };
-    let inst = crate::formats::load(
-        &lib.join(set).join("Instances").join(format!("{name}.vrp")),
-        &o,
-    )
-    .unwrap();
+    let inst =
+        crate::formats::load(&set.join("Instances").join(format!("{name}.vrp")), &o).unwrap();
+    Some((inst, set.join("Solutions").join(format!("{name}.sol"))))
+}
+
+/// Total distance of `plan`'s routes.
+fn distance(inst: &Instance, plan: &Plan) -> f64 {
+    plan.routes
+        .iter()
+        .map(|r| inst.route_distance(&r.sites))
+        .sum()
+}
+
+/// The distance of the plan `run` gives for CVRPLIB instance `name` (seed 1, `iterations`,
+/// `robots` fixing the fleet); `None` without the data.
+pub(in crate::search) fn golden(name: &str, robots: Option<usize>, iterations: u64) -> Option<f64> {
+    let (inst, _) = cvrplib(name, robots)?;
     let plan = run(
         &inst,
         &params(1, iterations, Crossings::Allow, Objective::Energy),
@@ -26,12 +41,7 @@ pub(in crate::search) fn golden(name: &str, robots: Option<usize>, iterations: u
     );
     assert_valid(&inst, &plan);
     assert!(plan.unassigned.is_empty());
-    Some(
-        plan.routes
-            .iter()
-            .map(|r| inst.route_distance(&r.sites))
-            .sum(),
-    )
+    Some(distance(&inst, &plan))
 }
 
 #[test]
@@ -60,26 +70,17 @@ fn golden_e_n30_k3_unlimited_reaches_503() {
 /// under the first penalties left the capacity and the run returned the sweep's 35551.
 #[test]
 fn from_the_best_known_plan_a_short_run_returns_no_worse() {
-    let Some(lib) = crate::testdata::cvrplib_or_skip() else {
+    let Some((inst, sol)) = cvrplib("X-n101-k25", None) else {
         return;
     };
-    let x = lib.join("X");
-    let inst = crate::formats::load(
-        &x.join("Instances/X-n101-k25.vrp"),
-        &crate::formats::Overrides::default(),
-    )
-    .unwrap();
-    let sol = crate::formats::read_plan(&x.join("Solutions/X-n101-k25.sol")).unwrap();
+    let sol = crate::formats::read_plan(&sol).unwrap();
     let initial = crate::formats::to_plan(&inst, &sol).unwrap();
-    let distance = |p: &crate::plan::Plan| -> f64 {
-        p.routes.iter().map(|r| inst.route_distance(&r.sites)).sum()
-    };
-    assert_eq!(distance(&initial), 27591.0);
+    assert_eq!(distance(&inst, &initial), 27591.0);
     for iterations in [0, 1, 200] {
         let p = params(1, iterations, Crossings::Allow, Objective::Energy);
         let plan = run(&inst, &p, Some(&initial), &mut |_| {});
         assert_valid(&inst, &plan);
-        assert_eq!(distance(&plan), 27591.0, "{iterations} iterations");
+        assert_eq!(distance(&inst, &plan), 27591.0, "{iterations} iterations");
     }
 }
 
@@ -88,20 +89,16 @@ fn from_the_best_known_plan_a_short_run_returns_no_worse() {
 /// capacity and 1000 steps returned the sweep's 35551 against 28986 for savings.
 #[test]
 fn a_short_run_of_the_iterated_local_search_beats_savings() {
-    let Some(lib) = crate::testdata::cvrplib_or_skip() else {
+    let Some((inst, _)) = cvrplib("X-n101-k25", None) else {
         return;
     };
-    let inst = crate::formats::load(
-        &lib.join("X/Instances/X-n101-k25.vrp"),
-        &crate::formats::Overrides::default(),
-    )
-    .unwrap();
     let savings = crate::construct::savings(&inst);
-    let distance = |p: &crate::plan::Plan| -> f64 {
-        p.routes.iter().map(|r| inst.route_distance(&r.sites)).sum()
-    };
     let p = params(1, 0, Crossings::Allow, Objective::Energy);
     let plan = run(&inst, &p, None, &mut |_| {});
     assert_valid(&inst, &plan);
-    assert!(distance(&plan) < distance(&savings), "{}", distance(&plan));
+    assert!(
+        distance(&inst, &plan) < distance(&inst, &savings),
+        "{}",
+        distance(&inst, &plan)
+    );
 }
