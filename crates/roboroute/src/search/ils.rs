@@ -112,6 +112,17 @@ pub(crate) fn run_crossfree(
 /// Ruin and recreate steps from the step's current solution until the clock says stop, the
 /// temperature falling over what is left of the budget; under the crossing guard, steps that
 /// leave crossings between routes are undone.
+///
+/// The route ceiling: the annealing of an unlimited fleet (with crossings allowed) opens no
+/// route beyond the number of routes of its best feasible plan so far: once it has one, the number of routes
+/// only falls. Without the ceiling the search spends its steps on plans with more routes than
+/// the best-known ones, which are then hard to close: on the eight X instances whose 2.4 n s
+/// plans had more routes than the best-known plan (X-n351-k40 .. X-n936-k151), `bench
+/// --time-limit 60 --crossings allow` gives 0.328% with the ceiling against 0.764% without it
+/// (X-n936-k151: 133401 with 161 routes against 136416 with 167). A ceiling one route above the
+/// best's gave 134431 there, and the crossing-free search does better without one (`bench
+/// --time-limit 30` on the ten X instances: 5.34% above the best-known costs with it against
+/// 5.21%; X-n801-k40 9.9% with 40 routes against 6.6% with 42).
 fn anneal(
     step: &mut Step,
     clock: &mut Clock,
@@ -126,6 +137,10 @@ fn anneal(
     let mut feasible = 0u64;
     let mut steps = 0u64;
     let every = penalty_every(data.sites());
+    // The route ceiling (see the function's documentation), from the best feasible plan
+    // accepted so far.
+    let ceiling = data.unlimited && step.geo.is_none();
+    let mut best = f64::INFINITY;
     while !clock.done() {
         clock.iteration += 1;
         steps += 1;
@@ -142,6 +157,10 @@ fn anneal(
         // Under the guard (crossing-free search), a step that leaves crossings is undone.
         if total < bound && step.ls.guard_crossings().is_none_or(|n| n == 0) {
             step.accept(total);
+            if ceiling && total < best && step.ls.feasible() {
+                best = total;
+                step.ls.open_limit = step.ls.used();
+            }
             offer(data, step.ls, sink, clock);
         } else {
             step.reject();

@@ -143,6 +143,7 @@ impl<'l, 'a> Step<'l, 'a> {
     fn best_position(&mut self, s: u32, rng: &mut Rng) -> (usize, u32) {
         let mut cands = std::mem::take(&mut self.cands);
         cands.clear();
+        let empty = self.ls.first_empty();
         {
             let ls = &*self.ls;
             let d = ls.d;
@@ -163,7 +164,7 @@ impl<'l, 'a> Step<'l, 'a> {
                 consider(&mut cands, nd.prev, v);
                 consider(&mut cands, v, nd.next);
             }
-            if let Some(e) = (0..ls.routes.len()).find(|&k| ls.routes[k].sites == 0) {
+            if let Some(e) = empty {
                 consider(&mut cands, ls.routes[e].start, ls.routes[e].end);
             }
             if cands.is_empty() {

@@ -1,12 +1,32 @@
 //! The cost side of the local search: the change of penalised cost of a move on one or two
 //! routes, evaluated in O(1) from the routes' new (distance, task energy, sites), with the
 //! makespan term (the three longest routes kept), and the pruning tests that skip moves that
-//! surely do not improve (HGS-CVRP's, Vidal 2022, Section 4).
+//! surely do not improve (HGS-CVRP's, Vidal 2022, Section 4); and the recomputation of every
+//! route's cached data that debug builds run after each move.
 
 use super::super::individual::MAKESPAN_WEIGHT;
 use super::Ls;
 
 impl Ls<'_> {
+    /// Checks every route's cached data against a recomputation (debug builds, tests).
+    pub(crate) fn check(&self) {
+        for (k, r) in self.routes.iter().enumerate() {
+            let seq = self.route_sites(k);
+            assert_eq!(seq.len(), r.sites, "route {k} length");
+            let mut prev = 0usize;
+            let mut dist = 0;
+            for &s in &seq {
+                assert_eq!(self.nodes[s as usize].route as usize, k, "site {s} route");
+                dist += self.d.d(prev, s as usize);
+                prev = s as usize;
+            }
+            if !seq.is_empty() {
+                dist += self.d.d(prev, 0);
+            }
+            assert_eq!(dist, r.dist, "route {k} distance");
+        }
+    }
+
     pub(super) fn update_top(&mut self) {
         if !self.makespan {
             return;

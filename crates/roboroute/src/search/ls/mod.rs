@@ -47,6 +47,10 @@ pub(crate) struct Ls<'a> {
     pub moves: u64,
     pub(crate) improved: bool,
     empty_hint: usize,
+    /// Routes with at least one site, and the most that moves and insertions may open up to
+    /// (`usize::MAX`: no ceiling; see `ils`, which sets it for an unlimited fleet).
+    used: usize,
+    pub(crate) open_limit: usize,
     pub ba: Vec<u32>,
     pub bb: Vec<u32>,
     pub bc: Vec<u32>,
@@ -104,6 +108,8 @@ impl<'a> Ls<'a> {
             moves: 1,
             improved: false,
             empty_hint: 0,
+            used: 0,
+            open_limit: usize::MAX,
             ba: Vec::with_capacity(n),
             bb: Vec::with_capacity(n),
             bc: Vec::with_capacity(n),
@@ -282,6 +288,7 @@ impl<'a> Ls<'a> {
         let slot = &self.d.slots[k];
         let pcost = slot.cost(&self.pen, dist, task, seq.len());
         let r = &mut self.routes[k];
+        self.used = self.used + usize::from(!seq.is_empty()) - usize::from(r.sites > 0);
         r.sites = seq.len();
         r.dist = dist;
         r.task = task;
@@ -292,8 +299,17 @@ impl<'a> Ls<'a> {
         self.recent.touch(k);
     }
 
-    /// The first empty route, if any.
+    /// Number of routes with at least one site.
+    pub(crate) fn used(&self) -> usize {
+        self.used
+    }
+
+    /// The first empty route, if any and if the routes used are below `open_limit` (so that
+    /// no move or insertion opens a route beyond the ceiling).
     pub(crate) fn first_empty(&mut self) -> Option<usize> {
+        if self.used >= self.open_limit {
+            return None;
+        }
         while self.empty_hint < self.routes.len() {
             if self.routes[self.empty_hint].sites == 0 {
                 return Some(self.empty_hint);
@@ -337,25 +353,6 @@ impl<'a> Ls<'a> {
         }
         let _ = (delta, what);
         true
-    }
-
-    /// Checks every route's cached data against a recomputation (debug builds, tests).
-    pub(crate) fn check(&self) {
-        for (k, r) in self.routes.iter().enumerate() {
-            let seq = self.route_sites(k);
-            assert_eq!(seq.len(), r.sites, "route {k} length");
-            let mut prev = 0usize;
-            let mut dist = 0;
-            for &s in &seq {
-                assert_eq!(self.nodes[s as usize].route as usize, k, "site {s} route");
-                dist += self.d.d(prev, s as usize);
-                prev = s as usize;
-            }
-            if !seq.is_empty() {
-                dist += self.d.d(prev, 0);
-            }
-            assert_eq!(dist, r.dist, "route {k} distance");
-        }
     }
 
     /// Prices every route under `pen`.

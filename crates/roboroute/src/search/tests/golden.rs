@@ -102,3 +102,21 @@ fn a_short_run_of_the_iterated_local_search_beats_savings() {
         distance(&inst, &plan)
     );
 }
+
+/// The iterated local search's route ceiling: 5000 steps on X-n153-k22 end at 21257 with 23
+/// routes (the best-known plan: 21220 with 23). Without the ceiling the same steps gave 21354
+/// with 24 routes.
+#[test]
+fn golden_x_n153_k22_closes_a_route_and_reaches_21257() {
+    let Some((inst, _)) = cvrplib("X-n153-k22", None) else {
+        return;
+    };
+    let plan = run(
+        &inst,
+        &params(1, 5000, Crossings::Allow, Objective::Energy),
+        None,
+        &mut |_| {},
+    );
+    assert_valid(&inst, &plan);
+    assert_eq!((distance(&inst, &plan), plan.routes.len()), (21257.0, 23));
+}

@@ -269,6 +269,39 @@ fn local_search_deltas_match_recomputation_and_reach_a_local_optimum() {
 }
 
 #[test]
+fn the_route_ceiling_keeps_the_local_search_from_opening_routes() {
+    let pts: Vec<(f64, f64, f64)> = (0..60)
+        .map(|i| ((i * 37 % 97) as f64, (i * 53 % 89) as f64, 1.0))
+        .collect();
+    let inst = instance(
+        &pts,
+        vec![Robot::new(Id::Num(1), 20.0, 0.0)],
+        true,
+        Convention::Exact,
+    );
+    let data = data::Data::new(&inst, 20, 10);
+    let recount = |ls: &ls::Ls| ls.routes.iter().filter(|r| r.sites > 0).count();
+    // Two routes of 30 sites each, against a capacity of 20: under a high penalty the local
+    // search opens routes to take the excess, unless the ceiling says two.
+    let two: Vec<Vec<u32>> = vec![(1..=30).collect(), (31..=60).collect()];
+    for (limit, opens) in [(usize::MAX, true), (2, false)] {
+        let mut ls = ls::Ls::new(&data, false);
+        ls.open_limit = limit;
+        ls.load(&two);
+        assert_eq!((ls.used(), recount(&ls)), (2, 2));
+        let first = data.initial_penalty();
+        let pen = data::Penalty {
+            energy: 100.0 * first.energy,
+            ..first
+        };
+        ls.run(&mut rng::Rng::new(1), pen, &mut || false);
+        assert_eq!(ls.used(), recount(&ls), "the count of used routes is kept");
+        assert_eq!(ls.used() > 2, opens, "limit {limit}: {} routes", ls.used());
+        assert_eq!(ls.first_empty().is_some(), opens);
+    }
+}
+
+#[test]
 fn asymmetric_distances_keep_deltas_exact() {
     // A one-way ring: going clockwise costs 1 per step, anticlockwise 3.
     let n = 12;
