@@ -3,7 +3,9 @@
 //! Christiaens and Vanden Berghe 2020, Section 3.1), reinserts them greedily at their cheapest
 //! granular positions with blinks (Section 3.2), runs the granular local search only on what
 //! changed (as FILO, Accorsi and Vigo 2021, does at scale), and accepts the result by simulated
-//! annealing (SISR Section 4, a temperature falling geometrically over the budget).
+//! annealing (SISR Section 4, a temperature falling geometrically over the budget). With an
+//! unlimited fleet, crossings allowed and 150 sites or more, the number of routes never rises
+//! above that of the best feasible plan found (the route ceiling; see `anneal`).
 //!
 //! A step (`step::Step`) costs about the ruined area rather than the instance, so the search gets
 //! thousands of steps a second where the genetic search gets tens of offspring on a thousand
@@ -25,6 +27,12 @@ const T_END: f64 = 0.005;
 /// solutions.
 const PENALTY_EVERY: u64 = 100;
 const TARGET_FEASIBLE: f64 = 0.5;
+
+/// Least number of sites for the route ceiling (see `anneal`). On the E instances of 100 sites
+/// it cost more than it gave at 1 s: `bench --time-limit 1 --crossings allow`, seeds 1-24,
+/// E-n101-k14 1070.2 on average (17 of 24 above the best-known 1067) against 1068.1 (14),
+/// E-n101-k8 816.0 against 815.8; at 2 s (seeds 1-8) both were level.
+const CEILING_MIN: usize = 150;
 
 /// Steps between penalty updates on `sites` sites: `PENALTY_EVERY` up to 2000 sites, fewer
 /// beyond (down to 10 from 20,000), where steps are slow. With 100 the crossing-free search on
@@ -113,16 +121,16 @@ pub(crate) fn run_crossfree(
 /// temperature falling over what is left of the budget; under the crossing guard, steps that
 /// leave crossings between routes are undone.
 ///
-/// The route ceiling: the annealing of an unlimited fleet (with crossings allowed) opens no
-/// route beyond the number of routes of its best feasible plan so far: once it has one, the number of routes
-/// only falls. Without the ceiling the search spends its steps on plans with more routes than
-/// the best-known ones, which are then hard to close: on the eight X instances whose 2.4 n s
-/// plans had more routes than the best-known plan (X-n351-k40 .. X-n936-k151), `bench
-/// --time-limit 60 --crossings allow` gives 0.328% with the ceiling against 0.764% without it
-/// (X-n936-k151: 133401 with 161 routes against 136416 with 167). A ceiling one route above the
-/// best's gave 134431 there, and the crossing-free search does better without one (`bench
-/// --time-limit 30` on the ten X instances: 5.34% above the best-known costs with it against
-/// 5.21%; X-n801-k40 9.9% with 40 routes against 6.6% with 42).
+/// The route ceiling: the annealing of an unlimited fleet (with crossings allowed, from
+/// `CEILING_MIN` sites) opens no route beyond the number of routes of its best feasible plan so
+/// far, so that once it has one, the number of routes only falls. Without the ceiling the search
+/// spends its steps on plans with more routes than the best-known ones, which are then hard to
+/// close: on the eight X instances whose 2.4 n s plans had more routes than the best-known plan
+/// (X-n351-k40 .. X-n936-k151), `bench --time-limit 60 --crossings allow` gives 0.328% with the
+/// ceiling against 0.764% without it (X-n936-k151: 133401 with 161 routes against 136416 with
+/// 167). A ceiling one route above the best's gave 134431 there, and the crossing-free search
+/// does better without one (`bench --time-limit 30` on the ten X instances: 5.34% above the
+/// best-known costs with it against 5.21%; X-n801-k40 9.9% with 40 routes against 6.6% with 42).
 fn anneal(
     step: &mut Step,
     clock: &mut Clock,
@@ -139,7 +147,7 @@ fn anneal(
     let every = penalty_every(data.sites());
     // The route ceiling (see the function's documentation), from the best feasible plan
     // accepted so far.
-    let ceiling = data.unlimited && step.geo.is_none();
+    let ceiling = data.unlimited && step.geo.is_none() && data.sites() >= CEILING_MIN;
     let mut best = f64::INFINITY;
     while !clock.done() {
         clock.iteration += 1;

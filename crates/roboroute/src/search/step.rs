@@ -168,7 +168,7 @@ impl<'l, 'a> Step<'l, 'a> {
                 consider(&mut cands, ls.routes[e].start, ls.routes[e].end);
             }
             if cands.is_empty() {
-                // Every neighbour is out and no route is empty: try every position.
+                // Every neighbour is out and no empty route may open: try every position.
                 for k in 0..ls.routes.len() {
                     let mut a = ls.routes[k].start;
                     while a != ls.routes[k].end {

@@ -146,3 +146,14 @@ pub(super) fn square(m: &[Vec<f64>], field: &str) -> Result<(), ApiError> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn great_circle_of_a_degree_of_latitude() {
+        let d = great_circle(Point::new(2.0, 48.0), Point::new(2.0, 49.0));
+        assert!((d - 111_195.0).abs() < 5.0, "{d}");
+    }
+}

@@ -333,12 +333,6 @@ mod tests {
     }
 
     #[test]
-    fn great_circle_of_a_degree_of_latitude() {
-        let d = great_circle(Point::new(2.0, 48.0), Point::new(2.0, 49.0));
-        assert!((d - 111_195.0).abs() < 5.0, "{d}");
-    }
-
-    #[test]
     fn jobs_and_vehicles_become_sites_and_robots() {
         let c = parse(serde_json::json!({
             "vehicles": [{"id": 7, "start_index": 0, "end_index": 0, "capacity": [10], "max_tasks": 2}],
