@@ -3,9 +3,9 @@
 //! Christiaens and Vanden Berghe 2020, Section 3.1), reinserts them greedily at their cheapest
 //! granular positions with blinks (Section 3.2), runs the granular local search only on what
 //! changed (as FILO, Accorsi and Vigo 2021, does at scale), and accepts the result by simulated
-//! annealing (SISR Section 4, a temperature falling geometrically over the budget). With an
-//! unlimited fleet, crossings allowed and 150 sites or more, the number of routes never rises
-//! above that of the best feasible plan found (the route ceiling; see `anneal`).
+//! annealing (SISR Section 4, a temperature falling geometrically over the budget). Under
+//! `Crossings::Allow`, with an unlimited fleet and 150 sites or more, the number of routes never
+//! rises above that of the best feasible plan found (the route ceiling; see `anneal`).
 //!
 //! A step (`step::Step`) costs about the ruined area rather than the instance, so the search gets
 //! thousands of steps a second where the genetic search gets tens of offspring on a thousand
@@ -43,13 +43,15 @@ fn penalty_every(sites: usize) -> u64 {
     (200_000 / sites.max(1)).clamp(10, PENALTY_EVERY as usize) as u64
 }
 
-/// Runs the search from the best of `seeds` after a local search, until the clock says stop.
+/// Runs the search from the best of `seeds` after a local search, until the clock says stop;
+/// with the route ceiling (see `anneal`) when `ceiling` (crossings allowed).
 pub(crate) fn run(
     data: &Data,
     seeds: &[Vec<Vec<u32>>],
     clock: &mut Clock,
     sink: &mut dyn Sink,
     seed: u64,
+    ceiling: bool,
 ) {
     let n = data.sites();
     if n == 0 || seeds.is_empty() {
@@ -90,7 +92,7 @@ pub(crate) fn run(
     }
     let Some((_, cur)) = start else { return };
     let mut step = Step::new(data, &mut ls, cur);
-    anneal(&mut step, clock, sink, &mut rng, pen);
+    anneal(&mut step, clock, sink, &mut rng, pen, ceiling);
 }
 
 /// Runs the search from `start`, a crossing-free solution, keeping every accepted solution
@@ -114,15 +116,15 @@ pub(crate) fn run_crossfree(
     ls.set_penalty(pen);
     let mut step = Step::new(data, &mut ls, start);
     step.geo = Some(geo.clone());
-    anneal(&mut step, clock, sink, &mut rng, pen);
+    anneal(&mut step, clock, sink, &mut rng, pen, false);
 }
 
 /// Ruin and recreate steps from the step's current solution until the clock says stop, the
 /// temperature falling over what is left of the budget; under the crossing guard, steps that
 /// leave crossings between routes are undone.
 ///
-/// The route ceiling: the annealing of an unlimited fleet (with crossings allowed, from
-/// `CEILING_MIN` sites) opens no route beyond the number of routes of its best feasible plan so
+/// The route ceiling (when `ceiling`, from `CEILING_MIN` sites, with an unlimited fleet): the
+/// annealing opens no route beyond the number of routes of its best feasible plan so
 /// far, so that once it has one, the number of routes only falls. Without the ceiling the search
 /// spends its steps on plans with more routes than the best-known ones, which are then hard to
 /// close: on the eight X instances whose 2.4 n s plans had more routes than the best-known plan
@@ -131,12 +133,15 @@ pub(crate) fn run_crossfree(
 /// 167). A ceiling one route above the best's gave 134431 there, and the crossing-free search
 /// does better without one (`bench --time-limit 30` on the ten X instances: 5.34% above the
 /// best-known costs with it against 5.21%; X-n801-k40 9.9% with 40 routes against 6.6% with 42).
+/// Under `Crossings::Avoid` the search with crossings keeps none either: with it, the ten gave
+/// 5.22% against 5.02%, side by side (X-n801-k40 7.9% with 45 routes against 6.1% with 41).
 fn anneal(
     step: &mut Step,
     clock: &mut Clock,
     sink: &mut dyn Sink,
     rng: &mut Rng,
     mut pen: Penalty,
+    ceiling: bool,
 ) {
     let data = step.ls.d;
     let used = step.cur.iter().filter(|r| !r.is_empty()).count();
@@ -147,7 +152,7 @@ fn anneal(
     let every = penalty_every(data.sites());
     // The route ceiling (see the function's documentation), from the best feasible plan
     // accepted so far.
-    let ceiling = data.unlimited && step.geo.is_none() && data.sites() >= CEILING_MIN;
+    let ceiling = ceiling && data.unlimited && data.sites() >= CEILING_MIN;
     let mut best = f64::INFINITY;
     while !clock.done() {
         clock.iteration += 1;

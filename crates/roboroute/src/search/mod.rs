@@ -253,7 +253,7 @@ pub fn run(
         if let Some(e) = keep.elite.as_mut() {
             e.sparse = true;
         }
-        ils::run(&data, &seeds, &mut clock, &mut keep, params.seed);
+        ils::run(&data, &seeds, &mut clock, &mut keep, params.seed, !avoid);
     } else {
         hgs::run(&data, &settings, &seeds, &mut clock, &mut keep, params.seed);
     }
