@@ -32,6 +32,12 @@ fn distance(inst: &Instance, plan: &Plan) -> f64 {
 /// The distance of the plan `run` gives for CVRPLIB instance `name` (seed 1, `iterations`,
 /// `robots` fixing the fleet); `None` without the data.
 pub(in crate::search) fn golden(name: &str, robots: Option<usize>, iterations: u64) -> Option<f64> {
+    let (inst, plan) = golden_plan(name, robots, iterations)?;
+    Some(distance(&inst, &plan))
+}
+
+/// The instance and the valid plan, serving every site, behind `golden`.
+fn golden_plan(name: &str, robots: Option<usize>, iterations: u64) -> Option<(Instance, Plan)> {
     let (inst, _) = cvrplib(name, robots)?;
     let plan = run(
         &inst,
@@ -41,7 +47,7 @@ pub(in crate::search) fn golden(name: &str, robots: Option<usize>, iterations: u
     );
     assert_valid(&inst, &plan);
     assert!(plan.unassigned.is_empty());
-    Some(distance(&inst, &plan))
+    Some((inst, plan))
 }
 
 #[test]
@@ -108,15 +114,8 @@ fn a_short_run_of_the_iterated_local_search_beats_savings() {
 /// with 24 routes.
 #[test]
 fn golden_x_n153_k22_closes_a_route_and_reaches_21257() {
-    let Some((inst, _)) = cvrplib("X-n153-k22", None) else {
+    let Some((inst, plan)) = golden_plan("X-n153-k22", None, 5000) else {
         return;
     };
-    let plan = run(
-        &inst,
-        &params(1, 5000, Crossings::Allow, Objective::Energy),
-        None,
-        &mut |_| {},
-    );
-    assert_valid(&inst, &plan);
     assert_eq!((distance(&inst, &plan), plan.routes.len()), (21257.0, 23));
 }
