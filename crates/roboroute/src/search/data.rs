@@ -140,6 +140,15 @@ impl Excess {
 }
 
 impl Slot {
+    /// Whether `o` has the same costs and limits (it may belong to another robot).
+    pub(crate) fn same_limits(&self, o: &Slot) -> bool {
+        self.weight == o.weight
+            && self.alpha == o.alpha
+            && self.usable == o.usable
+            && self.max_sites == o.max_sites
+            && self.max_dist == o.max_dist
+    }
+
     /// How far a route of length `dist`, task energy `task` and `sites` sites is over the limits.
     #[inline(always)]
     pub(crate) fn excess(&self, dist: i64, task: f64, sites: usize) -> Excess {
@@ -188,6 +197,9 @@ pub(crate) struct Data {
     pub slots: Vec<Slot>,
     /// Whether slots are copies of one robot (the fleet is unlimited).
     pub unlimited: bool,
+    /// Whether every slot has the same costs and limits (an unlimited fleet, or a fixed fleet of
+    /// robots alike but for their ids): then which slot serves a route does not matter.
+    pub alike: bool,
     /// A typical distance (the largest from the depot), for initial penalties.
     pub big_dist: i64,
 }
@@ -293,7 +305,8 @@ impl Data {
                     .map_or(i64::MAX, |m| (m * scale * (1.0 + 1e-12)).floor() as i64),
             }
         };
-        let slots = robots.iter().map(|&r| slot(r)).collect();
+        let slots: Vec<Slot> = robots.iter().map(|&r| slot(r)).collect();
+        let alike = slots.windows(2).all(|w| w[0].same_limits(&w[1]));
         Data {
             nodes,
             dist,
@@ -304,6 +317,7 @@ impl Data {
             symmetric,
             slots,
             unlimited: inst.fleet.is_unlimited(),
+            alike,
             big_dist,
         }
     }

@@ -71,3 +71,23 @@ fn asymmetric_matrices_keep_each_direction_in_32_and_64_bits() {
         assert_eq!(name(&data.dist), want);
     }
 }
+
+#[test]
+fn slots_are_alike_for_an_unlimited_fleet_and_for_identical_robots_only() {
+    let pts = [(10.0, 10.0, 1.0), (20.0, 30.0, 2.0), (40.0, 5.0, 1.0)];
+    let robot = |id: u64, cap: f64| Robot::new(Id::Num(id), cap, 0.1);
+    let alike = |robots: Vec<Robot>, unlimited: bool| {
+        let slots = if unlimited { 3 } else { robots.len() };
+        let inst = crate::search::tests::instance(&pts, robots, unlimited, Convention::Exact);
+        Data::new(&inst, slots, 2).alike
+    };
+    assert!(alike(vec![robot(1, 50.0)], true));
+    assert!(alike(vec![robot(1, 50.0), robot(2, 50.0)], false));
+    assert!(!alike(vec![robot(1, 50.0), robot(2, 60.0)], false));
+    let mut slow = robot(2, 50.0);
+    slow.travel_energy_rate = 0.2;
+    assert!(!alike(vec![robot(1, 50.0), slow], false));
+    let mut short = robot(2, 50.0);
+    short.max_sites = Some(2);
+    assert!(!alike(vec![robot(1, 50.0), short], false));
+}

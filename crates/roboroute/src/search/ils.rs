@@ -4,8 +4,9 @@
 //! granular positions with blinks (Section 3.2), runs the granular local search only on what
 //! changed (as FILO, Accorsi and Vigo 2021, does at scale), and accepts the result by simulated
 //! annealing (SISR Section 4, a temperature falling geometrically over the budget). Under
-//! `Crossings::Allow`, with an unlimited fleet and 150 sites or more, the number of routes never
-//! rises above that of the best feasible plan found (the route ceiling; see `anneal`).
+//! `Crossings::Allow`, with robots alike (an unlimited fleet, or a fixed fleet of identical
+//! robots) and 150 sites or more, the number of routes never rises above that of the best
+//! feasible plan found (the route ceiling; see `anneal`).
 //!
 //! A step (`step::Step`) costs about the ruined area rather than the instance, so the search gets
 //! thousands of steps a second where the genetic search gets tens of offspring on a thousand
@@ -123,8 +124,9 @@ pub(crate) fn run_crossfree(
 /// temperature falling over what is left of the budget; under the crossing guard, steps that
 /// leave crossings between routes are undone.
 ///
-/// The route ceiling (when `ceiling`, from `CEILING_MIN` sites, with an unlimited fleet): the
-/// annealing opens no route beyond the number of routes of its best feasible plan so
+/// The route ceiling (when `ceiling`, from `CEILING_MIN` sites, with slots alike: an unlimited
+/// fleet, or a fixed fleet of identical robots, where a route in another slot is the same
+/// route): the annealing opens no route beyond the number of routes of its best feasible plan so
 /// far, so that once it has one, the number of routes only falls. Without the ceiling the search
 /// spends its steps on plans with more routes than the best-known ones, which are then hard to
 /// close: on the eight X instances whose 2.4 n s plans had more routes than the best-known plan
@@ -135,6 +137,8 @@ pub(crate) fn run_crossfree(
 /// best-known costs with it against 5.21%; X-n801-k40 9.9% with 40 routes against 6.6% with 42).
 /// Under `Crossings::Avoid` the search with crossings keeps none either: with it, the ten gave
 /// 5.22% against 5.02%, side by side (X-n801-k40 7.9% with 45 routes against 6.1% with 41).
+/// A fixed fleet larger than the plan needs gains as much: `solve X-n936-k151.vrp --time-limit
+/// 60 --crossings allow --robots 170` gives 133243 with 160 routes against 135814 with 165.
 fn anneal(
     step: &mut Step,
     clock: &mut Clock,
@@ -152,7 +156,7 @@ fn anneal(
     let every = penalty_every(data.sites());
     // The route ceiling (see the function's documentation), from the best feasible plan
     // accepted so far.
-    let ceiling = ceiling && data.unlimited && data.sites() >= CEILING_MIN;
+    let ceiling = ceiling && data.alike && data.sites() >= CEILING_MIN;
     let mut best = f64::INFINITY;
     while !clock.done() {
         clock.iteration += 1;

@@ -48,7 +48,7 @@ pub(crate) struct Ls<'a> {
     pub(crate) improved: bool,
     empty_hint: usize,
     /// Routes with at least one site, and the most that moves and insertions may open up to
-    /// (`usize::MAX`: no ceiling; see `ils`, which sets it for an unlimited fleet).
+    /// (`usize::MAX`: no ceiling; see `ils`, which sets it for robots alike).
     used: usize,
     pub(crate) open_limit: usize,
     pub ba: Vec<u32>,

@@ -119,3 +119,13 @@ fn golden_x_n153_k22_closes_a_route_and_reaches_21257() {
     };
     assert_eq!((distance(&inst, &plan), plan.routes.len()), (21257.0, 23));
 }
+
+#[test]
+fn golden_x_n153_k22_with_40_identical_robots_closes_a_route_and_reaches_21267() {
+    // The route ceiling holds for a fixed fleet of identical robots too: without it, 21385 with
+    // 24 routes.
+    let Some((inst, plan)) = golden_plan("X-n153-k22", Some(40), 5000) else {
+        return;
+    };
+    assert_eq!((distance(&inst, &plan), plan.routes.len()), (21267.0, 23));
+}
