@@ -76,8 +76,10 @@ pub(crate) fn ruin_recreate(
         let mut empty_seen = false;
         for (k, r) in routes.iter().enumerate() {
             if r.is_empty() {
-                // With an unlimited fleet the empty slots are alike: one stands for all.
-                if data.unlimited && empty_seen {
+                // With slots alike (an unlimited fleet, or identical robots) the empty slots
+                // are one option: one stands for all, so that its copies do not crowd the `TRIED`
+                // candidates.
+                if data.alike && empty_seen {
                     continue;
                 }
                 empty_seen = true;
