@@ -140,15 +140,6 @@ impl Excess {
 }
 
 impl Slot {
-    /// Whether `o` has the same costs and limits (it may belong to another robot).
-    pub(crate) fn same_limits(&self, o: &Slot) -> bool {
-        self.weight == o.weight
-            && self.alpha == o.alpha
-            && self.usable == o.usable
-            && self.max_sites == o.max_sites
-            && self.max_dist == o.max_dist
-    }
-
     /// How far a route of length `dist`, task energy `task` and `sites` sites is over the limits.
     #[inline(always)]
     pub(crate) fn excess(&self, dist: i64, task: f64, sites: usize) -> Excess {
@@ -287,11 +278,12 @@ impl Data {
         let uniform = listed
             .iter()
             .all(|r| r.travel_energy_rate == listed[0].travel_energy_rate);
-        let slot = |robot: usize| {
-            let r = inst.fleet.robot(robot).expect("slot within the fleet");
+        let robot = |k: usize| inst.fleet.robot(k).expect("slot within the fleet");
+        let slot = |k: usize| {
+            let r = robot(k);
             let u = r.usable();
             Slot {
-                robot,
+                robot: k,
                 weight: if uniform {
                     1
                 } else {
@@ -305,8 +297,11 @@ impl Data {
                     .map_or(i64::MAX, |m| (m * scale * (1.0 + 1e-12)).floor() as i64),
             }
         };
-        let slots: Vec<Slot> = robots.iter().map(|&r| slot(r)).collect();
-        let alike = slots.windows(2).all(|w| w[0].same_limits(&w[1]));
+        let slots = robots.iter().map(|&r| slot(r)).collect();
+        // A slot's costs and limits follow from its robot's limits (and the fleet's).
+        let alike = robots
+            .windows(2)
+            .all(|w| robot(w[0]).same_limits(&robot(w[1])));
         Data {
             nodes,
             dist,
