@@ -168,11 +168,21 @@ fn anneal(
         let bound = step.cur_total - t * u.ln();
         step.ruin(rng);
         step.recreate(rng);
-        step.ls
-            .run_from(rng, pen, false, &mut || clock.out_of_time());
+        // Under the guard (crossing-free search), a step that leaves crossings is undone. One
+        // whose ruin and recreate leave crossings (a shortcut of the ruin, or a site with no
+        // crossing-free position) is undone before its local search: the guard lets that search
+        // remove crossings, but it was slow and seldom ended crossing free and accepted (5% of
+        // such steps on Ghent1, where they were half of all steps, against 64% of the others).
+        // Undone at once, they leave the time to the others: Ghent1 at 30 s made 16503 steps
+        // against 5402, and the five XXL instances at 60 s ended 22.25% above the best-known
+        // costs against 24.38% (docs/performance.md).
+        let clean = step.ls.guard_crossings().is_none_or(|n| n == 0);
+        if clean {
+            step.ls
+                .run_from(rng, pen, false, &mut || clock.out_of_time());
+        }
         let total = step.ls.total();
-        // Under the guard (crossing-free search), a step that leaves crossings is undone.
-        if total < bound && step.ls.guard_crossings().is_none_or(|n| n == 0) {
+        if clean && total < bound && step.ls.guard_crossings().is_none_or(|n| n == 0) {
             step.accept(total);
             if ceiling && total < best && step.ls.feasible() {
                 best = total;
