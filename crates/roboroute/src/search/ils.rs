@@ -174,8 +174,8 @@ fn anneal(
         // remove crossings, but it was slow and seldom ended crossing free and accepted (5% of
         // such steps on Ghent1, where they were half of all steps, against 64% of the others).
         // Undone at once, they leave the time to the others: Ghent1 at 30 s made 16503 steps
-        // against 5402, and the five XXL instances at 60 s ended 22.25% above the best-known
-        // costs against 24.38% (docs/performance.md).
+        // against 5402, and the five XXL instances at 60 s ended 22.95% and 22.51% above the
+        // best-known costs (seeds 1, 2) against 24.38% and 24.05% (docs/performance.md).
         let clean = step.ls.guard_crossings().is_none_or(|n| n == 0);
         if clean {
             step.ls
