@@ -168,10 +168,10 @@ fn anneal(
         let bound = step.cur_total - t * u.ln();
         step.ruin(rng);
         step.recreate(rng);
-        // Under the guard (crossing-free search), a step that leaves crossings is undone. One
-        // whose ruin and recreate leave crossings (a shortcut of the ruin, or a site with no
-        // crossing-free position) is undone before its local search: the guard lets that search
-        // remove crossings, but it was slow and seldom ended crossing free and accepted (5% of
+        // Under the guard (crossing-free search), a step whose ruin and recreate leave crossings
+        // (a shortcut of the ruin, or a site with no crossing-free position) is undone before
+        // its local search, which cannot add any. The guard lets that search remove crossings,
+        // but it was slow there and seldom ended crossing free and accepted (5% of
         // such steps on Ghent1, where they were half of all steps, against 64% of the others).
         // Undone at once, they leave the time to the others: Ghent1 at 30 s made 16503 steps
         // against 5402, and the five XXL instances at 60 s ended 22.95% and 22.51% above the
@@ -180,9 +180,11 @@ fn anneal(
         if clean {
             step.ls
                 .run_from(rng, pen, false, &mut || clock.out_of_time());
+            // The guard keeps a local search from adding crossings.
+            debug_assert!(step.ls.guard_crossings().is_none_or(|n| n == 0));
         }
         let total = step.ls.total();
-        if clean && total < bound && step.ls.guard_crossings().is_none_or(|n| n == 0) {
+        if clean && total < bound {
             step.accept(total);
             if ceiling && total < best && step.ls.feasible() {
                 best = total;
