@@ -6,36 +6,42 @@
 //! both pieces reversed (8) or `u` to `y` and `v` to `x` (9). Reversals are priced with the
 //! cached reversal cost, so the moves stay exact on asymmetric distances.
 
-use super::ls::Ls;
+use super::ls::{Ls, Removal};
 
 impl Ls<'_> {
     /// Moves between site `u` and its neighbour site `v`; true when one was applied.
-    pub(crate) fn pair_moves(&mut self, u: u32, v: u32) -> bool {
+    pub(crate) fn pair_moves(&mut self, rm: &Removal, v: u32) -> bool {
+        let u = rm.u;
+        debug_assert_eq!(*rm, self.removal_of(u), "stale removal data");
         let intra = self.nodes[u as usize].route == self.nodes[v as usize].route;
-        self.relocate(u, v, 1)
-            || self.relocate(u, v, 2)
-            || self.relocate(u, v, 3)
-            || (u <= v && self.swap11(u, v))
-            || self.swap21(u, v)
-            || (u <= v && self.swap22(u, v))
+        self.relocate(rm, v, 1)
+            || self.relocate(rm, v, 2)
+            || self.relocate(rm, v, 3)
+            || (u <= v && self.swap11(rm, v))
+            || self.swap21(rm, v)
+            || (u <= v && self.swap22(rm, v))
             || (intra && self.two_opt(u, v))
             || (!intra && (self.two_opt_star_rev(u, v) || self.two_opt_star(u, v)))
     }
 
     /// Moves that put `u` right after the start depot `depot` of a neighbour's route.
-    pub(crate) fn depot_moves(&mut self, u: u32, depot: u32) -> bool {
+    pub(crate) fn depot_moves(&mut self, rm: &Removal, depot: u32) -> bool {
+        let u = rm.u;
+        debug_assert_eq!(*rm, self.removal_of(u), "stale removal data");
         let intra = self.nodes[u as usize].route == self.nodes[depot as usize].route;
-        self.relocate(u, depot, 1)
-            || self.relocate(u, depot, 2)
-            || self.relocate(u, depot, 3)
+        self.relocate(rm, depot, 1)
+            || self.relocate(rm, depot, 2)
+            || self.relocate(rm, depot, 3)
             || (!intra && self.two_opt_star_rev(u, depot))
     }
 
     /// Moves of `u` into the empty route starting at `depot`.
-    pub(crate) fn empty_moves(&mut self, u: u32, depot: u32) -> bool {
-        self.relocate(u, depot, 1)
-            || self.relocate(u, depot, 2)
-            || self.relocate(u, depot, 3)
+    pub(crate) fn empty_moves(&mut self, rm: &Removal, depot: u32) -> bool {
+        let u = rm.u;
+        debug_assert_eq!(*rm, self.removal_of(u), "stale removal data");
+        self.relocate(rm, depot, 1)
+            || self.relocate(rm, depot, 2)
+            || self.relocate(rm, depot, 3)
             || self.two_opt_star(u, depot)
     }
 
@@ -45,39 +51,31 @@ impl Ls<'_> {
     }
 
     /// Relocates `u` (kind 1), `(u, x)` (2) or `(x, u)` (3) after `v`.
-    fn relocate(&mut self, u: u32, v: u32, kind: u8) -> bool {
+    fn relocate(&mut self, rm: &Removal, v: u32, kind: u8) -> bool {
+        let u = rm.u;
         let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
-        let (x, y, pu) = (nu.next, nv.next, nu.prev);
+        let (x, y) = (rm.x, nv.next);
         if u == y {
             return false;
         }
         let (ru, rv) = (nu.route as usize, nv.route as usize);
         let (len, rem, ins, tseg) = if kind == 1 {
-            let rem = self.dd(pu, x) - self.dd(pu, u) - self.dd(u, x);
             (
                 1,
-                rem,
+                rm.rem1,
                 self.dd(v, u) + self.dd(u, y) - self.dd(v, y),
-                self.t(u),
+                rm.t1,
             )
         } else {
             if self.is_depot(x) || v == x {
                 return false;
             }
-            let nx = self.nodes[x as usize].next;
-            let base = self.dd(pu, nx) - self.dd(pu, u) - self.dd(x, nx);
-            if kind == 2 {
-                let ux = self.dd(u, x);
-                (
-                    2,
-                    base - ux,
-                    self.dd(v, u) + ux + self.dd(x, y) - self.dd(v, y),
-                    self.t(u) + self.t(x),
-                )
+            let ins = if kind == 2 {
+                self.dd(v, u) + rm.dux + self.dd(x, y) - self.dd(v, y)
             } else {
-                let ins = self.dd(v, x) + self.dd(x, u) + self.dd(u, y) - self.dd(v, y);
-                (2, base - self.dd(u, x), ins, self.t(u) + self.t(x))
-            }
+                self.dd(v, x) + rm.dxu + self.dd(u, y) - self.dd(v, y)
+            };
+            (2, rm.rem2, ins, rm.t2)
         };
         if self.hopeless(ru, rem, rv, ins) {
             return false;
@@ -123,20 +121,21 @@ impl Ls<'_> {
     }
 
     /// Swaps sites `u` and `v`.
-    fn swap11(&mut self, u: u32, v: u32) -> bool {
+    fn swap11(&mut self, rm: &Removal, v: u32) -> bool {
+        let u = rm.u;
         let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
-        let (x, y, pu, pv) = (nu.next, nv.next, nu.prev, nv.prev);
+        let (x, y, pu, pv) = (rm.x, nv.next, rm.pu, nv.prev);
         if u == pv || u == y {
             return false;
         }
         let (ru, rv) = (nu.route as usize, nv.route as usize);
-        let ddu = self.dd(pu, v) + self.dd(v, x) - self.dd(pu, u) - self.dd(u, x);
+        let ddu = self.dd(pu, v) + self.dd(v, x) - rm.around1;
         let ddv = self.dd(pv, u) + self.dd(u, y) - self.dd(pv, v) - self.dd(v, y);
         if self.hopeless(ru, ddu, rv, ddv) {
             return false;
         }
         let (a, b) = (&self.routes[ru], &self.routes[rv]);
-        let (tu, tv) = (self.t(u), self.t(v));
+        let (tu, tv) = (rm.t1, self.t(v));
         let delta = if ru != rv {
             self.delta2(
                 ru,
@@ -167,22 +166,23 @@ impl Ls<'_> {
     }
 
     /// Swaps `(u, x)` with `v`.
-    fn swap21(&mut self, u: u32, v: u32) -> bool {
+    fn swap21(&mut self, rm: &Removal, v: u32) -> bool {
+        let u = rm.u;
         let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
-        let (x, y, pu, pv) = (nu.next, nv.next, nu.prev, nv.prev);
+        let (x, y, pu, pv) = (rm.x, nv.next, rm.pu, nv.prev);
         if self.is_depot(x) || u == pv || x == pv || u == y {
             return false;
         }
-        let nx = self.nodes[x as usize].next;
+        let nx = rm.nx;
         let (ru, rv) = (nu.route as usize, nv.route as usize);
-        let ux = self.dd(u, x);
-        let ddu = self.dd(pu, v) + self.dd(v, nx) - self.dd(pu, u) - ux - self.dd(x, nx);
+        let ux = rm.dux;
+        let ddu = self.dd(pu, v) + self.dd(v, nx) - rm.around2;
         let ddv = self.dd(pv, u) + ux + self.dd(x, y) - self.dd(pv, v) - self.dd(v, y);
         if self.hopeless(ru, ddu, rv, ddv) {
             return false;
         }
         let (a, b) = (&self.routes[ru], &self.routes[rv]);
-        let (tp, tv) = (self.t(u) + self.t(x), self.t(v));
+        let (tp, tv) = (rm.t2, self.t(v));
         let delta = if ru != rv {
             self.delta2(
                 ru,
@@ -229,25 +229,26 @@ impl Ls<'_> {
     }
 
     /// Swaps `(u, x)` with `(v, y)`.
-    fn swap22(&mut self, u: u32, v: u32) -> bool {
+    fn swap22(&mut self, rm: &Removal, v: u32) -> bool {
+        let u = rm.u;
         let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
-        let (x, y, pu, pv) = (nu.next, nv.next, nu.prev, nv.prev);
+        let (x, y, pu, pv) = (rm.x, nv.next, rm.pu, nv.prev);
         if self.is_depot(x) || self.is_depot(y) || y == pu || u == y || x == v {
             return false;
         }
-        let (nx, ny) = (self.nodes[x as usize].next, self.nodes[y as usize].next);
+        let (nx, ny) = (rm.nx, self.nodes[y as usize].next);
         if v == nx {
             return false;
         }
         let (ru, rv) = (nu.route as usize, nv.route as usize);
-        let (ux, vy) = (self.dd(u, x), self.dd(v, y));
-        let ddu = self.dd(pu, v) + vy + self.dd(y, nx) - self.dd(pu, u) - ux - self.dd(x, nx);
+        let (ux, vy) = (rm.dux, self.dd(v, y));
+        let ddu = self.dd(pu, v) + vy + self.dd(y, nx) - rm.around2;
         let ddv = self.dd(pv, u) + ux + self.dd(x, ny) - self.dd(pv, v) - vy - self.dd(y, ny);
         if self.hopeless(ru, ddu, rv, ddv) {
             return false;
         }
         let (a, b) = (&self.routes[ru], &self.routes[rv]);
-        let (tp, tq) = (self.t(u) + self.t(x), self.t(v) + self.t(y));
+        let (tp, tq) = (rm.t2, self.t(v) + self.t(y));
         let delta = if ru != rv {
             self.delta2(
                 ru,

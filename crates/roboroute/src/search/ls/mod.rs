@@ -13,9 +13,11 @@
 use super::data::{Data, Penalty};
 
 mod cost;
+mod removal;
 mod route;
 mod run;
 
+pub(crate) use removal::Removal;
 pub(crate) use route::{ByChange, Node, Route, Sector};
 
 /// Largest slots times nodes for which SWAP*'s insertion positions are cached.

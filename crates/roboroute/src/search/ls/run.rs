@@ -83,6 +83,7 @@ impl Ls<'_> {
                 let last = self.nodes[u as usize].tested;
                 self.nodes[u as usize].tested = self.moves;
                 let nl = self.near[u as usize].len();
+                let mut rm = self.removal_of(u);
                 for vi in 0..nl {
                     let v = self.near[u as usize][vi];
                     let (ru, rv) = (
@@ -92,11 +93,13 @@ impl Ls<'_> {
                     if loop_id == 0 || self.routes[ru].modified.max(self.routes[rv].modified) > last
                     {
                         self.evaluated += 1;
-                        if self.pair_moves(u, v) {
+                        if self.pair_moves(&rm, v) {
+                            rm = self.removal_of(u);
                             continue;
                         }
                         let pv = self.nodes[v as usize].prev;
-                        if pv == self.routes[rv].start && self.depot_moves(u, pv) {
+                        if pv == self.routes[rv].start && self.depot_moves(&rm, pv) {
+                            rm = self.removal_of(u);
                             continue;
                         }
                     }
@@ -105,7 +108,7 @@ impl Ls<'_> {
                     && let Some(e) = self.first_empty()
                 {
                     let depot = self.routes[e].start;
-                    self.empty_moves(u, depot);
+                    self.empty_moves(&rm, depot);
                 }
             }
             if self.swap_star {
