@@ -73,8 +73,8 @@ pub struct SearchArgs {
     /// Stop the search after SECONDS (with the best plan so far).
     #[arg(long = "time-limit", value_name = "SECONDS")]
     pub time_limit: Option<f64>,
-    /// Stop the search after N iterations: offspring of the genetic search below 100 sites,
-    /// ruin-and-recreate steps from 100 sites (same seed and N: same plan on every machine).
+    /// Stop the search after N iterations: offspring of the genetic search up to 100 sites,
+    /// ruin-and-recreate steps from 101 sites (same seed and N: same plan on every machine).
     /// With `--method exact`: iterations of the search that gives its starting plan (500).
     #[arg(long, value_name = "N")]
     pub iterations: Option<u64>,

@@ -1,4 +1,4 @@
-//! The improvement search behind `--method best` on the seed paper's energy model: from 100
+//! The improvement search behind `--method best` on the seed paper's energy model: from 101
 //! sites (`ILS_MIN`) an iterated local search by ruin and recreate (`ils`: SISR's removal,
 //! simulated annealing, the granular local search on what changed), below that and for the
 //! makespan objective a hybrid genetic search in the family of HGS-CVRP (Vidal 2022). Both
@@ -130,9 +130,13 @@ const SWEEP_SECONDS_PER_SITE: f64 = 0.0005;
 
 /// Number of sites from which the search is the iterated local search (`ils`) rather than the
 /// genetic search (under the energy objective). Measured at 30 s on X-n153-k22 .. X-n1001-k43
-/// (`bench`), the iterated local search is ahead from here on; below, on the A and E sets at
-/// 1-2 s, the two are level.
-const ILS_MIN: usize = 100;
+/// (`bench`), the iterated local search is ahead from 153 sites; below, on the A and E sets at
+/// 1-2 s, the two are level, and on the eleven X instances of 100-147 sites at 2 s and 10 s. On
+/// the two E instances of 100 sites the genetic search is ahead at 2 s (`solve --time-limit 2
+/// --crossings allow`, seeds 1-80, one per core, side by side): both at their best-known costs
+/// with 47 seeds against 29 (E-n101-k14 at 1067 in 52 against 40, E-n101-k8 at 815 in 70 against
+/// 58), and level under `avoid` (seeds 1-16: 1100.1 and 817.1 against 1099.1 and 817.9).
+const ILS_MIN: usize = 101;
 
 /// Number of granular neighbours of each site.
 const GRANULAR: usize = 20;

@@ -31,7 +31,7 @@ fn distance(inst: &Instance, plan: &Plan) -> f64 {
 
 /// The distance of the plan `run` gives for CVRPLIB instance `name` (seed 1, `iterations`,
 /// `robots` fixing the fleet); `None` without the data.
-pub(in crate::search) fn golden(name: &str, robots: Option<usize>, iterations: u64) -> Option<f64> {
+fn golden(name: &str, robots: Option<usize>, iterations: u64) -> Option<f64> {
     let (inst, plan) = golden_plan(name, robots, iterations)?;
     Some(distance(&inst, &plan))
 }
@@ -71,31 +71,42 @@ fn golden_e_n30_k3_unlimited_reaches_503() {
     }
 }
 
-/// From the best-known plan of X-n101-k25 (27591, the iterated local search's size) a short
+/// The genetic search on 100 sites (see `ILS_MIN`) with a fixed fleet: 815 is the best-known
+/// cost (CVRPLIB).
+#[test]
+fn golden_e_n101_k8_with_eight_robots_reaches_815() {
+    if let Some(cost) = golden("E-n101-k8", Some(8), 3000) {
+        assert_eq!(cost, 815.0);
+    }
+}
+
+/// From the best-known plan of X-n106-k14 (26362, the iterated local search's size) a short
 /// run returns a plan no worse: the caller's plan is kept as given. Before, the local search
-/// under the first penalties left the capacity and the run returned the sweep's 35551.
+/// under the first penalties left the capacity and the run returned the sweep (35551 on
+/// X-n101-k25).
 #[test]
 fn from_the_best_known_plan_a_short_run_returns_no_worse() {
-    let Some((inst, sol)) = cvrplib("X-n101-k25", None) else {
+    let Some((inst, sol)) = cvrplib("X-n106-k14", None) else {
         return;
     };
     let sol = crate::formats::read_plan(&sol).unwrap();
     let initial = crate::formats::to_plan(&inst, &sol).unwrap();
-    assert_eq!(distance(&inst, &initial), 27591.0);
+    assert_eq!(distance(&inst, &initial), 26362.0);
     for iterations in [0, 1, 200] {
         let p = params(1, iterations, Crossings::Allow, Objective::Energy);
         let plan = run(&inst, &p, Some(&initial), &mut |_| {});
         assert_valid(&inst, &plan);
-        assert_eq!(distance(&inst, &plan), 27591.0, "{iterations} iterations");
+        assert_eq!(distance(&inst, &plan), 26362.0, "{iterations} iterations");
     }
 }
 
 /// Without a plan to start from, a short run ends below the savings plan it starts from: the
 /// start's local search is repaired back within the capacity. Before, every start broke the
-/// capacity and 1000 steps returned the sweep's 35551 against 28986 for savings.
+/// capacity and 1000 steps returned the sweep's 35551 against 28986 for savings (X-n101-k25,
+/// then the iterated local search's).
 #[test]
 fn a_short_run_of_the_iterated_local_search_beats_savings() {
-    let Some((inst, _)) = cvrplib("X-n101-k25", None) else {
+    let Some((inst, _)) = cvrplib("X-n106-k14", None) else {
         return;
     };
     let savings = crate::construct::savings(&inst);

@@ -373,5 +373,3 @@ fn a_fixed_fleet_too_small_leaves_sites_unassigned() {
 
 mod golden;
 mod start;
-
-pub(in crate::search) use golden::golden;
