@@ -80,33 +80,33 @@ fn golden_e_n101_k8_with_eight_robots_reaches_815() {
     }
 }
 
-/// From the best-known plan of X-n106-k14 (26362, the iterated local search's size) a short
+/// From the best-known plan of X-n125-k30 (55539, the iterated local search's size) a short
 /// run returns a plan no worse: the caller's plan is kept as given. Before, the local search
 /// under the first penalties left the capacity and the run returned the sweep (35551 on
-/// X-n101-k25).
+/// X-n101-k25); here, without the given plan kept, 0 iterations give 56869.
 #[test]
 fn from_the_best_known_plan_a_short_run_returns_no_worse() {
-    let Some((inst, sol)) = cvrplib("X-n106-k14", None) else {
+    let Some((inst, sol)) = cvrplib("X-n125-k30", None) else {
         return;
     };
     let sol = crate::formats::read_plan(&sol).unwrap();
     let initial = crate::formats::to_plan(&inst, &sol).unwrap();
-    assert_eq!(distance(&inst, &initial), 26362.0);
+    assert_eq!(distance(&inst, &initial), 55539.0);
     for iterations in [0, 1, 200] {
         let p = params(1, iterations, Crossings::Allow, Objective::Energy);
         let plan = run(&inst, &p, Some(&initial), &mut |_| {});
         assert_valid(&inst, &plan);
-        assert_eq!(distance(&inst, &plan), 26362.0, "{iterations} iterations");
+        assert_eq!(distance(&inst, &plan), 55539.0, "{iterations} iterations");
     }
 }
 
 /// Without a plan to start from, a short run ends below the savings plan it starts from: the
 /// start's local search is repaired back within the capacity. Before, every start broke the
 /// capacity and 1000 steps returned the sweep's 35551 against 28986 for savings (X-n101-k25,
-/// then the iterated local search's).
+/// then the iterated local search's). Here without the repair: 71483 against 59659.
 #[test]
 fn a_short_run_of_the_iterated_local_search_beats_savings() {
-    let Some((inst, _)) = cvrplib("X-n106-k14", None) else {
+    let Some((inst, _)) = cvrplib("X-n125-k30", None) else {
         return;
     };
     let savings = crate::construct::savings(&inst);
