@@ -131,7 +131,8 @@ const SWEEP_SECONDS_PER_SITE: f64 = 0.0005;
 /// Number of sites from which the search is the iterated local search (`ils`) rather than the
 /// genetic search (under the energy objective). Measured at 30 s on X-n153-k22 .. X-n1001-k43
 /// (`bench`), the iterated local search is ahead from 153 sites; below, on the A and E sets at
-/// 1-2 s, the two are level, and on the eleven X instances of 100-147 sites at 2 s and 10 s. On
+/// 1-2 s, the two are level, and on the eleven X instances of 100-147 sites at 2 s and 10 s
+/// (at 2.4 n s the iterated local search is ahead there: 0.000% against 0.010%). On
 /// the two E instances of 100 sites the genetic search is ahead at 2 s (`solve --time-limit 2
 /// --crossings allow`, seeds 1-80, one per core, side by side): both at their best-known costs
 /// with 47 seeds against 29 (E-n101-k14 at 1067 in 52 against 40, E-n101-k8 at 815 in 70 against
