@@ -45,11 +45,6 @@ impl Ls<'_> {
             || self.two_opt_star(u, depot)
     }
 
-    #[inline(always)]
-    fn t(&self, a: u32) -> f64 {
-        self.d.task[self.site(a)]
-    }
-
     /// Relocates `u` (kind 1), `(u, x)` (2) or `(x, u)` (3) after `v`.
     fn relocate(&mut self, rm: &Removal, v: u32, kind: u8) -> bool {
         let u = rm.u;

@@ -157,6 +157,12 @@ impl<'a> Ls<'a> {
         self.d.d(self.site(a), self.site(b))
     }
 
+    /// Task energy of LS node `a` (of its instance node).
+    #[inline(always)]
+    pub(crate) fn t(&self, a: u32) -> f64 {
+        self.d.task[self.site(a)]
+    }
+
     /// Whether LS node `a` is a depot.
     #[inline(always)]
     pub(crate) fn is_depot(&self, a: u32) -> bool {

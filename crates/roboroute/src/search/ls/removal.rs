@@ -39,7 +39,7 @@ impl Ls<'_> {
         let (x, pu) = (nu.next, nu.prev);
         let (dux, dxu) = (self.dd(u, x), self.dd(x, u));
         let dpu = self.dd(pu, u);
-        let t1 = self.d.task[self.site(u)];
+        let t1 = self.t(u);
         let mut r = Removal {
             u,
             pu,
@@ -58,7 +58,7 @@ impl Ls<'_> {
             r.nx = self.nodes[x as usize].next;
             r.around2 = dpu + dux + self.dd(x, r.nx);
             r.rem2 = self.dd(pu, r.nx) - r.around2;
-            r.t2 = t1 + self.d.task[self.site(x)];
+            r.t2 = t1 + self.t(x);
         }
         r
     }
