@@ -122,15 +122,16 @@ impl Indiv {
     /// Broken-pairs distance to `other` in `[0, 1]` (HGS-CVRP).
     pub(crate) fn broken_pairs(&self, other: &Indiv) -> f64 {
         let n = self.succ.len();
-        let mut diff = 0usize;
-        for j in 1..n {
-            if self.succ[j] != other.succ[j] && self.succ[j] != other.pred[j] {
-                diff += 1;
-            }
-            if self.pred[j] == 0 && other.pred[j] != 0 && other.succ[j] != 0 {
-                diff += 1;
-            }
-        }
+        // Zipped slices rather than indexing: no bounds checks, and the loop vectorises (the
+        // population computes this distance to every member for each offspring).
+        let mine = self.succ[1..].iter().zip(&self.pred[1..]);
+        let theirs = other.succ[1..].iter().zip(&other.pred[1..]);
+        let diff: usize = mine
+            .zip(theirs)
+            .map(|((&s, &p), (&os, &op))| {
+                usize::from(s != os && s != op) + usize::from(p == 0 && op != 0 && os != 0)
+            })
+            .sum();
         diff as f64 / (n - 1).max(1) as f64
     }
 }
@@ -150,5 +151,37 @@ fn barycentre_angle(data: &Data, r: &[u32]) -> i64 {
             (t * 1e6) as i64
         }
         None => r[0] as i64,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::tests::instance;
+    use super::*;
+    use crate::model::{Convention, Robot};
+
+    /// Broken pairs count each site whose successor is neither of the other's neighbours, and
+    /// each route start of one solution that is inside a route of the other (Vidal 2022).
+    #[test]
+    fn broken_pairs_counts_the_edges_not_shared() {
+        let pts: Vec<(f64, f64, f64)> = (0..6).map(|i| (i as f64 * 10.0, 0.0, 1.0)).collect();
+        let inst = instance(
+            &pts,
+            vec![Robot::new(crate::model::Id::Num(1), 100.0, 0.0)],
+            true,
+            Convention::Exact,
+        );
+        let data = Data::new(&inst, 5, 0);
+        let pen = data.initial_penalty();
+        let indiv = |r: Vec<Vec<u32>>| Indiv::new(&data, &pen, r, false);
+        let a = indiv(vec![vec![1, 2, 3], vec![4, 5, 6]]);
+        let reversed = indiv(vec![vec![3, 2, 1], vec![6, 5, 4]]);
+        let b = indiv(vec![vec![1, 2], vec![3, 4, 5, 6]]);
+        assert_eq!(a.broken_pairs(&a), 0.0);
+        assert_eq!(a.broken_pairs(&reversed), 0.0);
+        // From `a`: 2 -> 3 is broken (2 ends a route of `b`), and 4, which starts a route of
+        // `a`, lies inside one of `b`. From `b`: 2 -> depot and 3 -> 4 are broken.
+        assert_eq!(a.broken_pairs(&b), 2.0 / 6.0);
+        assert_eq!(b.broken_pairs(&a), 2.0 / 6.0);
     }
 }
