@@ -14,9 +14,7 @@ impl Ls<'_> {
         let u = rm.u;
         debug_assert_eq!(*rm, self.removal_of(u), "stale removal data");
         let intra = self.nodes[u as usize].route == self.nodes[v as usize].route;
-        self.relocate(rm, v, 1)
-            || self.relocate(rm, v, 2)
-            || self.relocate(rm, v, 3)
+        self.relocate(rm, v)
             || (u <= v && self.swap11(rm, v))
             || self.swap21(rm, v)
             || (u <= v && self.swap22(rm, v))
@@ -29,52 +27,63 @@ impl Ls<'_> {
         let u = rm.u;
         debug_assert_eq!(*rm, self.removal_of(u), "stale removal data");
         let intra = self.nodes[u as usize].route == self.nodes[depot as usize].route;
-        self.relocate(rm, depot, 1)
-            || self.relocate(rm, depot, 2)
-            || self.relocate(rm, depot, 3)
-            || (!intra && self.two_opt_star_rev(u, depot))
+        self.relocate(rm, depot) || (!intra && self.two_opt_star_rev(u, depot))
     }
 
     /// Moves of `u` into the empty route starting at `depot`.
     pub(crate) fn empty_moves(&mut self, rm: &Removal, depot: u32) -> bool {
         let u = rm.u;
         debug_assert_eq!(*rm, self.removal_of(u), "stale removal data");
-        self.relocate(rm, depot, 1)
-            || self.relocate(rm, depot, 2)
-            || self.relocate(rm, depot, 3)
-            || self.two_opt_star(u, depot)
+        self.relocate(rm, depot) || self.two_opt_star(u, depot)
     }
 
-    /// Relocates `u` (kind 1), `(u, x)` (2) or `(x, u)` (3) after `v`.
-    fn relocate(&mut self, rm: &Removal, v: u32, kind: u8) -> bool {
+    /// Relocates `u` (kind 1), `(u, x)` (2) or `(x, u)` (3) after `v`, the first of the three
+    /// that improves. One function for the three kinds, which share their reads of `v`'s side
+    /// and their distances (`d(v, y)` in all three, `d(v, u)` in 1 and 2, `d(u, y)` in 1 and 3).
+    fn relocate(&mut self, rm: &Removal, v: u32) -> bool {
         let u = rm.u;
-        let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
-        let (x, y) = (rm.x, nv.next);
+        let nv = self.nodes[v as usize];
+        let y = nv.next;
         if u == y {
             return false;
         }
-        let (ru, rv) = (nu.route as usize, nv.route as usize);
-        let (len, rem, ins, tseg) = if kind == 1 {
-            (
-                1,
-                rm.rem1,
-                self.dd(v, u) + self.dd(u, y) - self.dd(v, y),
-                rm.t1,
+        let (ru, rv) = (self.nodes[u as usize].route as usize, nv.route as usize);
+        let (dvy, dvu, duy) = (self.dd(v, y), self.dd(v, u), self.dd(u, y));
+        if self.relocate_kind(rm, v, (ru, rv), 1, rm.rem1, dvu + duy - dvy) {
+            return true;
+        }
+        let x = rm.x;
+        if self.is_depot(x) || v == x {
+            return false;
+        }
+        let ins2 = dvu + rm.dux + self.dd(x, y) - dvy;
+        self.relocate_kind(rm, v, (ru, rv), 2, rm.rem2, ins2)
+            || self.relocate_kind(
+                rm,
+                v,
+                (ru, rv),
+                3,
+                rm.rem2,
+                self.dd(v, x) + rm.dxu + duy - dvy,
             )
-        } else {
-            if self.is_depot(x) || v == x {
-                return false;
-            }
-            let ins = if kind == 2 {
-                self.dd(v, u) + rm.dux + self.dd(x, y) - self.dd(v, y)
-            } else {
-                self.dd(v, x) + rm.dxu + self.dd(u, y) - self.dd(v, y)
-            };
-            (2, rm.rem2, ins, rm.t2)
-        };
+    }
+
+    /// Relocate of kind `kind` from route `ru` into `rv` (after `v`), which changes their
+    /// distances by `rem` and `ins`: applied when it improves.
+    #[inline(always)]
+    fn relocate_kind(
+        &mut self,
+        rm: &Removal,
+        v: u32,
+        (ru, rv): (usize, usize),
+        kind: u8,
+        rem: i64,
+        ins: i64,
+    ) -> bool {
         if self.hopeless(ru, rem, rv, ins) {
             return false;
         }
+        let (len, tseg) = if kind == 1 { (1, rm.t1) } else { (2, rm.t2) };
         let (a, b) = (&self.routes[ru], &self.routes[rv]);
         let delta = if ru != rv {
             self.delta2(
@@ -89,6 +98,16 @@ impl Ls<'_> {
         if self.worse(delta, ru, rv) {
             return false;
         }
+        self.apply_relocate(rm, v, kind, delta)
+    }
+
+    /// Applies the relocate of kind `kind` of `u`'s side after `v`, of cost change `delta`.
+    #[inline(never)]
+    fn apply_relocate(&mut self, rm: &Removal, v: u32, kind: u8, delta: f64) -> bool {
+        let (u, x) = (rm.u, rm.x);
+        let (nu, nv) = (self.nodes[u as usize], self.nodes[v as usize]);
+        let (ru, rv) = (nu.route as usize, nv.route as usize);
+        let len = if kind == 1 { 1 } else { 2 };
         let iu = nu.pos as usize - 1;
         let seg: [u32; 2] = if kind == 3 { [x, u] } else { [u, x] };
         let mut ba = std::mem::take(&mut self.ba);
