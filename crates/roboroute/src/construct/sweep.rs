@@ -176,15 +176,15 @@ pub fn sweep(inst: &Instance) -> Plan {
         })
         .collect();
     // Tours are improved on the most promising trials only (all of them up to 1000 sites).
+    // By the exact scores: `better`'s tolerance is not transitive, so it is no order to sort
+    // by (the sort may panic on one that is not total, as on coordinates of 4e9).
     let mut rank: Vec<usize> = (0..results.len()).collect();
     rank.sort_by(|&a, &b| {
-        if better(results[a].1, results[b].1) {
-            std::cmp::Ordering::Less
-        } else if better(results[b].1, results[a].1) {
-            std::cmp::Ordering::Greater
-        } else {
-            a.cmp(&b)
-        }
+        let (x, y) = (results[a].1, results[b].1);
+        x.0.cmp(&y.0)
+            .then(x.1.total_cmp(&y.1))
+            .then(x.2.total_cmp(&y.2))
+            .then(a.cmp(&b))
     });
     let keep = if n <= 1000 { rank.len() } else { 4 };
     let improved: Vec<(Plan, (usize, f64, f64))> = rank[..keep]
@@ -227,6 +227,20 @@ mod tests {
     use crate::formats::{Overrides, load_text};
     use crate::plan::Report;
     use crate::solve::{Method, Options, solve};
+
+    #[test]
+    fn far_sites_rank_the_trials_without_a_panic() {
+        // One coordinate of 4294967297: the trials' energies differ by less than the tolerance
+        // of `better`, which made its ranking no total order (a panic of the sort).
+        let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures"));
+        let text = std::fs::read_to_string(dir.join("E-n22-k4.vrp")).unwrap();
+        let text = text.replace("\n5 128 252\n", "\n5 128 4294967297\n");
+        assert!(text.contains("4294967297"));
+        let inst = load_text(&text, "far.vrp", None, &Overrides::default()).unwrap();
+        let plan = solve(&inst, &Options::method(Method::Sweep)).unwrap();
+        let r = Report::new(&inst, &plan);
+        assert!(r.feasible && r.unassigned.is_empty());
+    }
 
     #[test]
     fn clusters_do_not_share_a_ray_from_the_depot() {
