@@ -50,8 +50,8 @@ pub struct ServeArgs {
 
 fn seconds(what: &str, s: f64) -> Result<Duration> {
     anyhow::ensure!(
-        s.is_finite() && s >= 0.0,
-        "{what} must be a number of seconds >= 0"
+        s.is_finite() && (0.0..=1e18).contains(&s),
+        "{what} must be a number of seconds >= 0, at most 1e18"
     );
     Ok(Duration::from_secs_f64(s))
 }

@@ -95,9 +95,10 @@ impl SearchArgs {
         o.seed = self.seed;
         o.iterations = self.iterations;
         if let Some(t) = self.time_limit {
+            // A `Duration` holds up to about 1.8e19 seconds (the library caps it far below).
             anyhow::ensure!(
-                t.is_finite() && t >= 0.0,
-                "--time-limit must be a number of seconds >= 0"
+                t.is_finite() && (0.0..=1e18).contains(&t),
+                "--time-limit must be a number of seconds >= 0, at most 1e18"
             );
             o.time_limit = Some(Duration::from_secs_f64(t));
         }

@@ -124,7 +124,10 @@ pub fn run_one(
     let inst = formats::load(path, &o)?;
     let mut so = opts.solve.clone();
     if let Some(t) = opts.time_per_site {
-        so.time_limit = Some(Duration::from_secs_f64(t * inst.n_sites() as f64));
+        let limit = Duration::try_from_secs_f64(t * inst.n_sites() as f64).map_err(|_| {
+            crate::Error::Invalid(format!("time per site {t}: not a number of seconds >= 0"))
+        })?;
+        so.time_limit = Some(limit);
     }
     let start = Instant::now();
     let plan = solve::solve_observed(&inst, &so, observer)?;

@@ -10,7 +10,7 @@ use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
 
-pub use search::{Crossings, Objective, Status};
+pub use search::{Crossings, LONGEST_TIME_LIMIT, Objective, Status};
 
 /// Share of the time limit that the conflict phase gets after the search on a network under
 /// `Crossings::Avoid` (the search gets the rest).
@@ -78,6 +78,17 @@ pub fn solve_observed(
     opts: &Options,
     observer: &mut dyn FnMut(&Status),
 ) -> crate::Result<Plan> {
+    let capped;
+    let opts = match opts.time_limit {
+        Some(t) if t > LONGEST_TIME_LIMIT => {
+            capped = Options {
+                time_limit: Some(LONGEST_TIME_LIMIT),
+                ..opts.clone()
+            };
+            &capped
+        }
+        _ => opts,
+    };
     if matches!(opts.method, Method::Paper | Method::Sweep) && !inst.has_positions() {
         return Err(crate::Error::Invalid(format!(
             "method {:?} sweeps around the depot and needs site coordinates; {} has none (use savings or best)",
@@ -129,11 +140,12 @@ pub fn solve_observed(
                 if paths {
                     let settings = conflicts::Settings {
                         makespan: opts.objective == Objective::Makespan,
-                        deadline: limit.map(|l| started + l),
+                        deadline: limit.and_then(|l| started.checked_add(l)),
                         stop: opts.stop.clone(),
                         // Kicks until the deadline; a fixed number for a run bounded by
-                        // iterations alone, which must repeat exactly.
-                        kicks: if opts.time_limit.is_some() || opts.iterations.is_none() {
+                        // iterations (as the search is), which repeats exactly when the time
+                        // limit does not cut it.
+                        kicks: if opts.iterations.is_none() {
                             usize::MAX
                         } else {
                             conflicts::Settings::default().kicks
@@ -341,6 +353,30 @@ mod tests {
                 prop_assert_eq!(served + report.unassigned.len(), sites.len());
                 // Same input, same routes.
                 prop_assert_eq!(solve(&inst, &o).unwrap(), plan);
+            }
+        }
+    }
+
+    #[test]
+    fn the_longest_time_limit_has_a_deadline() {
+        // `Duration::MAX` would overflow every deadline; an iteration limit ends these runs.
+        let e22 = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/E-n22-k4.vrp");
+        let aisles = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../examples/network-aisles.json"
+        );
+        for path in [e22, aisles] {
+            let inst =
+                crate::formats::load(std::path::Path::new(path), &Overrides::default()).unwrap();
+            let mut o = Options::method(Method::Best);
+            o.iterations = Some(20);
+            o.time_limit = Some(Duration::MAX);
+            assert!(!solve(&inst, &o).unwrap().routes.is_empty(), "{path}");
+            if path == aisles {
+                // Eight sites: the proof is quick.
+                o.method = Method::Exact;
+                o.crossings = Crossings::Allow;
+                assert!(!solve(&inst, &o).unwrap().routes.is_empty());
             }
         }
     }

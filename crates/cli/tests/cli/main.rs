@@ -217,6 +217,20 @@ fn bad_input_exits_1_with_a_message_naming_the_problem() {
     let bin = tmp("binary.vrp");
     std::fs::write(&bin, b"\x00\x01\x02garbage\xff\xfe").unwrap();
     assert_eq!(rr(&["solve", bin.to_str().unwrap()]).status.code(), Some(1));
+    // Time limits no `Duration` holds are refused, not a panic.
+    let e22 = fixture("E-n22-k4.vrp");
+    for args in [
+        vec!["solve", &e22, "--time-limit", "1e308"],
+        vec!["solve", &e22, "--time-limit", "NaN"],
+        vec!["bench", &e22, "--time-per-site", "1e308"],
+        vec!["bench", &e22, "--time-per-site", "NaN"],
+        vec!["serve", "--max-time-limit", "1e308"],
+    ] {
+        let out = rr(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains("seconds >= 0"), "{args:?}: {err}");
+    }
 }
 
 #[test]

@@ -9,8 +9,12 @@ pub(super) type Places = [(usize, usize)];
 /// A move: the routes it changes and their new site lists.
 pub(super) type Move = Vec<(usize, Vec<usize>)>;
 
-/// The moves for `u` and `v` on `routes`.
+/// The moves for `u` and `v` on `routes` (both on a route).
 pub(super) fn moves(routes: &[Vec<usize>], at: &Places, u: usize, v: usize) -> Vec<Move> {
+    debug_assert!(
+        at[u].0 != usize::MAX && at[v].0 != usize::MAX,
+        "a site on no route"
+    );
     let ((a, i), (b, j)) = (at[u], at[v]);
     let (ra, rb) = (&routes[a], &routes[b]);
     let mut out: Vec<Move> = Vec::new();

@@ -148,7 +148,11 @@ impl State<'_> {
                 return false;
             };
             let u = self.routes[r][rng.below(self.routes[r].len())];
-            let Some(&v) = near[u].get(rng.below(near[u].len())) else {
+            // `v` may be a site on no route (unassigned), which no move can take.
+            let Some(&v) = near[u]
+                .get(rng.below(near[u].len()))
+                .filter(|&&v| at[v].0 != usize::MAX)
+            else {
                 continue;
             };
             let all = moves::moves(&self.routes, at, u, v);

@@ -201,3 +201,36 @@ fn kicks_repeat_for_a_seed() {
     );
     assert!(Report::new(&inst, &a).feasible);
 }
+
+#[test]
+fn kicks_leave_unassigned_sites_alone() {
+    // The one-way aisles with a site no robot can serve and three sites per robot: the conflict
+    // phase kicks from sites whose neighbours are on no route (an index out of bounds before).
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/network-aisles.json"
+    );
+    let text = std::fs::read_to_string(path).unwrap();
+    let text = text.replace(
+        r#"{"id": "n21", "task_energy": 30}"#,
+        r#"{"id": "n21", "task_energy": 4294967297}"#,
+    );
+    let o = crate::formats::Overrides {
+        max_sites: Some(3),
+        reserve: Some(3.0),
+        ..Default::default()
+    };
+    let inst = crate::formats::load_text(&text, "aisles.json", None, &o).unwrap();
+    for seed in 1..6 {
+        let opts = crate::solve::Options {
+            iterations: Some(30),
+            seed,
+            ..crate::solve::Options::method(crate::solve::Method::Best)
+        };
+        let plan = crate::solve::solve(&inst, &opts).unwrap();
+        let r = Report::new(&inst, &plan);
+        // The island, the site of too much energy, and one site beyond 2 robots x 3 sites.
+        assert_eq!(r.unassigned.len(), 3, "{:?}", r.unassigned);
+        assert!(r.routes.iter().all(|k| k.sites.len() <= 3));
+    }
+}

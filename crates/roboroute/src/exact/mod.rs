@@ -176,7 +176,8 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
         ));
     };
     let started = Instant::now();
-    let deadline = started + settings.time_limit.unwrap_or(DEFAULT_TIME_LIMIT);
+    let limit = settings.time_limit.unwrap_or(DEFAULT_TIME_LIMIT);
+    let deadline = started + limit.min(search::LONGEST_TIME_LIMIT);
     let params = search::Params {
         seed: settings.seed,
         time_limit: settings.time_limit.map(|t| t / 4),

@@ -42,10 +42,15 @@ impl Buckets {
                 && (a.x - b.x).abs() <= 1.0
                 && (a.y - b.y).abs() <= 1.0;
         }
-        let area = (hi.x - lo.x).max(1e-9) * (hi.y - lo.y).max(1e-9);
+        let (w, h) = (hi.x - lo.x, hi.y - lo.y);
+        let area = w.max(1e-9) * h.max(1e-9);
         let mean = if count > 0 { total / count as f64 } else { 1.0 };
+        // At most about 4 cells per node along each side and over the area, so that a long
+        // thin box (one node far along one axis) cannot ask for billions of cells.
+        let cells = 4.0 * net.len().max(1) as f64;
         let size = mean
-            .max((area / (4.0 * net.len().max(1) as f64)).sqrt())
+            .max((area / cells).sqrt())
+            .max(w.max(h) / cells)
             .max(1e-9);
         let nx = ((hi.x - lo.x) / size) as usize + 1;
         let ny = ((hi.y - lo.y) / size) as usize + 1;
@@ -93,5 +98,41 @@ impl Buckets {
                 f(&mut self.items[y * self.nx + x]);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::graph::{Arc, ArcStatus};
+    use crate::model::Id;
+
+    #[test]
+    fn a_far_node_keeps_the_grid_small() {
+        // A 10 x 3 ladder of unit arcs and one node 1e20 along x (a typo in a mission): the
+        // box is long and thin, and the cells stay about 4 per node.
+        let mut pos: Vec<Point> = (0..30)
+            .map(|i| Point::new((i % 10) as f64, (i / 10) as f64))
+            .collect();
+        pos.push(Point::new(1e20, 0.0));
+        let mut arcs: Vec<Arc> = (0..29)
+            .filter(|i| i % 10 != 9)
+            .map(|i| Arc {
+                from: i,
+                to: i + 1,
+                length: 1.0,
+                status: ArcStatus::TwoWay,
+            })
+            .collect();
+        arcs.push(Arc {
+            from: 9,
+            to: 30,
+            length: 1e20,
+            status: ArcStatus::TwoWay,
+        });
+        let ids = (0..pos.len() as u64).map(Id::Num).collect();
+        let b = Buckets::new(&Network::new(ids, pos, &arcs));
+        assert!(b.items.len() <= 3 * 4 * 31 + 1, "{} cells", b.items.len());
+        assert_eq!(b.cell(Point::new(1e20, 0.0)), (b.nx - 1, 0));
     }
 }

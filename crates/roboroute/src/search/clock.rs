@@ -74,9 +74,9 @@ impl<'o> Clock<'o> {
         self.out_of_time()
     }
 
-    /// When the time limit ends, if there is one.
+    /// When the time limit ends, if there is one (and it can be represented).
     pub(crate) fn deadline(&self) -> Option<Instant> {
-        self.limit.map(|l| self.start + l)
+        self.limit.and_then(|l| self.start.checked_add(l))
     }
 
     /// Whether the search must stop.
