@@ -294,6 +294,10 @@ fn restrict(plan: &Plan, keep: &[usize]) -> Plan {
 }
 
 #[cfg(test)]
+#[path = "solve_mutation_tests.rs"]
+mod mutation_tests;
+
+#[cfg(test)]
 mod tests {
     use super::*;
     use crate::formats::{Overrides, load_text, plan_json};
