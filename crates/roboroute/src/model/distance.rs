@@ -39,8 +39,10 @@ impl Distances {
                 match convention {
                     Convention::Exact => d,
                     // nint of a non-negative number: truncation of d + 0.5 (a cast is much
-                    // faster than `floor`, which is a library call on baseline x86-64).
-                    Convention::Rounded => (d + 0.5) as u64 as f64,
+                    // faster than `floor`, which is a library call on baseline x86-64). From
+                    // 2^53 every f64 is an integer already (and a cast would saturate at 2^64).
+                    Convention::Rounded if d < 9.0e15 => (d + 0.5) as u64 as f64,
+                    Convention::Rounded => d,
                 }
             }
             Distances::Matrix { n, d } => d[i * n + j],

@@ -112,12 +112,12 @@ impl Penalty {
     }
 }
 
-/// One adaptive step of a penalty weight (HGS-CVRP): times 1.2 (at most 1e6) when the fraction
-/// `kept` of recent solutions keeping the limit is below `target - 0.05`, times 0.85 (at least
-/// 0.1) when it is above `target + 0.05`, else unchanged.
-pub(crate) fn adapt(weight: f64, kept: f64, target: f64) -> f64 {
+/// One adaptive step of a penalty weight (HGS-CVRP): times 1.2 (at most `cap`, see
+/// `Data::pen_cap`) when the fraction `kept` of recent solutions keeping the limit is below
+/// `target - 0.05`, times 0.85 (at least 0.1) when it is above `target + 0.05`, else unchanged.
+pub(crate) fn adapt(weight: f64, kept: f64, target: f64, cap: f64) -> f64 {
     if kept < target - 0.05 {
-        (weight * 1.2).min(1e6)
+        (weight * 1.2).min(cap)
     } else if kept > target + 0.05 {
         (weight * 0.85).max(0.1)
     } else {
@@ -193,16 +193,32 @@ pub(crate) struct Data {
     pub alike: bool,
     /// A typical distance (the largest from the depot), for initial penalties.
     pub big_dist: i64,
+    /// Largest weight of each penalty: HGS-CVRP's 1e6 (search units per unit of excess), or 100
+    /// times the initial weight where distances are so long that 1e6 would not make a limit
+    /// bind (coordinates of 1e10: the search then stayed among plans over the limits).
+    pub pen_cap: Penalty,
 }
 
+/// Largest fixed-point distance the scale allows, so that sums over routes and penalised costs
+/// stay far inside `i64`.
+const MAX_FIXED: f64 = 1e12;
+
 /// Fixed-point scale for values up to `max`: 1 when every value is integral, else the largest
-/// power of ten (at most 10^6) that keeps `max * scale` below 10^12.
+/// power of ten (at most 10^6) that keeps `max * scale` below `MAX_FIXED`; below 1 (a power of
+/// ten) when `max` itself is above it (coordinates of 1e12 and more), so that the search works
+/// on coarser distances instead of overflowing.
 fn scale_for(max: f64, integral: bool) -> f64 {
-    if integral {
-        return 1.0;
-    }
     let mut s = 1.0;
-    while s < 1e6 && max * s * 10.0 <= 1e12 {
+    if !max.is_finite() {
+        return s;
+    }
+    while max * s > MAX_FIXED {
+        s /= 10.0;
+    }
+    if integral {
+        return s;
+    }
+    while s < 1e6 && max * s * 10.0 <= MAX_FIXED {
         s *= 10.0;
     }
     s
@@ -221,17 +237,15 @@ impl Data {
         let nodes = inst.nodes.len();
         let (dist, scale, symmetric) = match &inst.dist {
             Distances::Euclidean { pos, convention } => {
-                let rounded = *convention == Convention::Rounded;
                 let (mut lo, mut hi) = (f64::MAX, f64::MIN);
                 for p in pos {
                     lo = lo.min(p.x.min(p.y));
                     hi = hi.max(p.x.max(p.y));
                 }
-                let scale = if rounded {
-                    1.0
-                } else {
-                    scale_for(2.0 * (hi - lo).max(1.0), false)
-                };
+                let span = 2.0 * (hi - lo).max(1.0);
+                // Rounded distances are integers, and exact in fixed point below `MAX_FIXED`.
+                let rounded = *convention == Convention::Rounded && span <= MAX_FIXED;
+                let scale = if rounded { 1.0 } else { scale_for(span, false) };
                 let c = Dist::Coords {
                     pos: pos.clone(),
                     scale,
@@ -302,7 +316,7 @@ impl Data {
         let alike = robots
             .windows(2)
             .all(|w| robot(w[0]).same_limits(&robot(w[1])));
-        Data {
+        let mut data = Data {
             nodes,
             dist,
             scale,
@@ -314,7 +328,19 @@ impl Data {
             unlimited: inst.fleet.is_unlimited(),
             alike,
             big_dist,
-        }
+            pen_cap: Penalty {
+                energy: 1e6,
+                dist: 1e6,
+                sites: 1e6,
+            },
+        };
+        let (energy, b) = data.energy_per_excess();
+        data.pen_cap = Penalty {
+            energy: (100.0 * energy).max(1e6),
+            dist: 1e6,
+            sites: (100.0 * b).max(1e6),
+        };
+        data
     }
 
     /// Distance from node `i` to node `j` in fixed point.
@@ -330,15 +356,22 @@ impl Data {
 
     /// Starting penalties: a unit of excess costs about a long edge.
     pub(crate) fn initial_penalty(&self) -> Penalty {
+        let (energy, b) = self.energy_per_excess();
+        Penalty {
+            energy: energy.clamp(0.1, self.pen_cap.energy),
+            dist: 1.0,
+            sites: b.max(1.0),
+        }
+    }
+
+    /// A typical distance per unit of energy (the largest distance from the depot over the
+    /// largest task or travel energy of one leg), and that distance.
+    fn energy_per_excess(&self) -> (f64, f64) {
         let max_task = self.task.iter().fold(0.0f64, |m, &t| m.max(t));
         let amax = self.slots.iter().map(|s| s.alpha).fold(0.0f64, f64::max);
         let unit = max_task.max(amax * self.big_dist as f64).max(1e-9);
         let b = self.big_dist as f64;
-        Penalty {
-            energy: (b / unit).clamp(0.1, 1e6),
-            dist: 1.0,
-            sites: b.max(1.0),
-        }
+        (b / unit, b)
     }
 }
 

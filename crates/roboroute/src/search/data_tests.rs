@@ -91,3 +91,39 @@ fn slots_are_alike_for_an_unlimited_fleet_and_for_identical_robots_only() {
     short.max_sites = Some(2);
     assert!(!alike(vec![robot(1, 50.0), short], false));
 }
+
+#[test]
+fn scales_keep_fixed_point_distances_inside_the_range() {
+    // Fractions: the largest power of ten up to 10^6 under `MAX_FIXED`.
+    assert_eq!(scale_for(10.0, false), 1e6);
+    assert_eq!(scale_for(3e9, false), 100.0);
+    // Integers are exact below `MAX_FIXED`; above it, a power of ten below 1.
+    assert_eq!(scale_for(3e9, true), 1.0);
+    assert_eq!(scale_for(5e14, true), 1e-3);
+    assert_eq!(scale_for(5e14, false), 1e-3);
+    for spread in [1e13, 1e18, 1e21] {
+        let pts: Vec<(f64, f64, f64)> = (0..20)
+            .map(|i| {
+                (
+                    (i * 37 % 20) as f64 * spread / 20.0,
+                    i as f64 * spread / 20.0,
+                    1.0,
+                )
+            })
+            .collect();
+        let robot = Robot::new(Id::Num(1), 1e9, 0.0);
+        let inst = crate::search::tests::instance(&pts, vec![robot], true, Convention::Rounded);
+        let data = Data::new(&inst, 1, 0);
+        assert!(data.scale < 1.0, "{spread}");
+        for i in 0..data.nodes {
+            for j in 0..data.nodes {
+                let want = inst.d(i, j) * data.scale;
+                let got = data.d(i, j) as f64;
+                assert!(
+                    got <= MAX_FIXED && (got - want).abs() <= 1.0,
+                    "{spread} {i} {j}"
+                );
+            }
+        }
+    }
+}

@@ -183,10 +183,15 @@ impl Run<'_, '_, '_> {
     fn manage_penalties(&mut self) {
         let n = self.hist.len().max(1) as f64;
         let mut pen = self.pen;
-        let slots = [&mut pen.energy, &mut pen.dist, &mut pen.sites];
-        for (k, p) in slots.into_iter().enumerate() {
+        let cap = self.data.pen_cap;
+        let slots = [
+            (&mut pen.energy, cap.energy),
+            (&mut pen.dist, cap.dist),
+            (&mut pen.sites, cap.sites),
+        ];
+        for (k, (p, cap)) in slots.into_iter().enumerate() {
             let frac = self.hist.iter().filter(|h| h[k]).count() as f64 / n;
-            *p = adapt(*p, frac, TARGET_FEASIBLE);
+            *p = adapt(*p, frac, TARGET_FEASIBLE, cap);
         }
         self.hist.clear();
         if pen != self.pen {

@@ -199,11 +199,12 @@ fn anneal(
         }
         if steps.is_multiple_of(every) {
             let frac = feasible as f64 / every as f64;
-            let step_to = |w: f64| adapt(w, frac, TARGET_FEASIBLE).clamp(0.1, 1e6);
+            let step_to = |w: f64, cap: f64| adapt(w, frac, TARGET_FEASIBLE, cap).clamp(0.1, cap);
+            let cap = data.pen_cap;
             pen = Penalty {
-                energy: step_to(pen.energy),
-                dist: step_to(pen.dist),
-                sites: step_to(pen.sites),
+                energy: step_to(pen.energy, cap.energy),
+                dist: step_to(pen.dist, cap.dist),
+                sites: step_to(pen.sites, cap.sites),
             };
             step.ls.set_penalty(pen);
             step.cur_total = step.ls.total();

@@ -140,3 +140,37 @@ fn golden_x_n153_k22_with_40_identical_robots_closes_a_route_and_reaches_21267()
     };
     assert_eq!((distance(&inst, &plan), plan.routes.len()), (21267.0, 23));
 }
+
+/// E-n22-k4 (the repository's copy) with every coordinate times `k`.
+fn e22_times(k: f64) -> Instance {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/E-n22-k4.vrp");
+    let text = std::fs::read_to_string(path).unwrap();
+    let (head, rest) = text.split_once("NODE_COORD_SECTION\n").unwrap();
+    let (coords, tail) = rest.split_once("DEMAND_SECTION").unwrap();
+    let scaled: String = coords
+        .lines()
+        .map(|l| {
+            let f: Vec<f64> = l.split_whitespace().map(|v| v.parse().unwrap()).collect();
+            format!("{} {} {}\n", f[0], f[1] * k, f[2] * k)
+        })
+        .collect();
+    let text = format!("{head}NODE_COORD_SECTION\n{scaled}DEMAND_SECTION{tail}");
+    crate::formats::load_text(&text, "e22.vrp", None, &Default::default()).unwrap()
+}
+
+#[test]
+fn long_distances_reach_the_same_plans() {
+    // Coordinates up to 3e21: penalties that make the capacity bind, and a fixed point coarser
+    // than the units beyond 1e12 (the search stayed over capacity from 1e11 on, and from 1e17
+    // the distances overflowed).
+    for k in [1e11, 1e15, 1e19] {
+        let inst = e22_times(k);
+        for (crossings, want) in [(Crossings::Allow, 375.2798), (Crossings::Avoid, 383.5168)] {
+            let p = params(1, 200, crossings, Objective::Energy);
+            let plan = run(&inst, &p, None, &mut |_| {});
+            assert_valid(&inst, &plan);
+            let got = distance(&inst, &plan) / k;
+            assert!((got - want).abs() < 1e-3, "{k} {crossings:?}: {got}");
+        }
+    }
+}
