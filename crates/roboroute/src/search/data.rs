@@ -204,12 +204,13 @@ pub(crate) struct Data {
 const MAX_FIXED: f64 = 1e12;
 
 /// Fixed-point scale for values up to `max`: 1 when every value is integral, else the largest
-/// power of ten (at most 10^6) that keeps `max * scale` below `MAX_FIXED`; below 1 (a power of
-/// ten) when `max` itself is above it (coordinates of 1e12 and more), so that the search works
-/// on coarser distances instead of overflowing.
+/// power of ten (at most 10^6, or more while `max * scale` stays below 10^6: coordinates in
+/// degrees or kilometres) that keeps `max * scale` below `MAX_FIXED`; below 1 (a power of ten)
+/// when `max` itself is above it (coordinates of 1e12 and more), so that the search works on
+/// coarser distances instead of overflowing.
 fn scale_for(max: f64, integral: bool) -> f64 {
     let mut s = 1.0;
-    if !max.is_finite() {
+    if !(max.is_finite() && max > 0.0) {
         return s;
     }
     while max * s > MAX_FIXED {
@@ -218,7 +219,7 @@ fn scale_for(max: f64, integral: bool) -> f64 {
     if integral {
         return s;
     }
-    while s < 1e6 && max * s * 10.0 <= MAX_FIXED {
+    while max * s * 10.0 <= MAX_FIXED && (s < 1e6 || max * s * 10.0 <= 1e6) {
         s *= 10.0;
     }
     s
@@ -242,7 +243,7 @@ impl Data {
                     lo = lo.min(p.x.min(p.y));
                     hi = hi.max(p.x.max(p.y));
                 }
-                let span = 2.0 * (hi - lo).max(1.0);
+                let span = 2.0 * (hi - lo);
                 // Rounded distances are integers, and exact in fixed point below `MAX_FIXED`.
                 let rounded = *convention == Convention::Rounded && span <= MAX_FIXED;
                 let scale = if rounded { 1.0 } else { scale_for(span, false) };
@@ -261,7 +262,7 @@ impl Data {
             }
             Distances::Matrix { n, d } => {
                 let max = d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                let scale = scale_for(max.max(1.0), d.iter().all(|v| v.fract() == 0.0));
+                let scale = scale_for(max, d.iter().all(|v| v.fract() == 0.0));
                 let at = |k: usize| (d[k] * scale).round() as i64;
                 let m = dense32(*n, at).unwrap_or_else(|| dense64(*n, at));
                 (m, scale, inst.dist.is_symmetric())

@@ -97,6 +97,10 @@ fn scales_keep_fixed_point_distances_inside_the_range() {
     // Fractions: the largest power of ten up to 10^6 under `MAX_FIXED`.
     assert_eq!(scale_for(10.0, false), 1e6);
     assert_eq!(scale_for(3e9, false), 100.0);
+    assert_eq!(scale_for(0.5, false), 1e6);
+    // Tiny spans (degrees, kilometres): finer, up to 10^6 units.
+    assert_eq!(scale_for(0.002, false), 1e8);
+    assert_eq!(scale_for(2e-9, false), 1e14);
     // Integers are exact below `MAX_FIXED`; above it, a power of ten below 1.
     assert_eq!(scale_for(3e9, true), 1.0);
     assert_eq!(scale_for(5e14, true), 1e-3);

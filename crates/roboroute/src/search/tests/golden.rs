@@ -141,7 +141,7 @@ fn golden_x_n153_k22_with_40_identical_robots_closes_a_route_and_reaches_21267()
     assert_eq!((distance(&inst, &plan), plan.routes.len()), (21267.0, 23));
 }
 
-/// E-n22-k4 (the repository's copy) with every coordinate times `k`.
+/// E-n22-k4 (the repository's copy) with every coordinate times `k` (exact distances below 1).
 fn e22_times(k: f64) -> Instance {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/E-n22-k4.vrp");
     let text = std::fs::read_to_string(path).unwrap();
@@ -155,15 +155,19 @@ fn e22_times(k: f64) -> Instance {
         })
         .collect();
     let text = format!("{head}NODE_COORD_SECTION\n{scaled}DEMAND_SECTION{tail}");
-    crate::formats::load_text(&text, "e22.vrp", None, &Default::default()).unwrap()
+    let o = crate::formats::Overrides {
+        distance: (k < 1.0).then_some(crate::model::Convention::Exact),
+        ..Default::default()
+    };
+    crate::formats::load_text(&text, "e22.vrp", None, &o).unwrap()
 }
 
 #[test]
-fn long_distances_reach_the_same_plans() {
+fn every_distance_scale_reaches_the_same_plans() {
     // Coordinates up to 3e21: penalties that make the capacity bind, and a fixed point coarser
     // than the units beyond 1e12 (the search stayed over capacity from 1e11 on, and from 1e17
-    // the distances overflowed).
-    for k in [1e11, 1e15, 1e19] {
+    // the distances overflowed); down to 3e-7: a finer fixed point (all distances were 0).
+    for k in [1e-9, 1e-6, 1e11, 1e15, 1e19] {
         let inst = e22_times(k);
         for (crossings, want) in [(Crossings::Allow, 375.2798), (Crossings::Avoid, 383.5168)] {
             let p = params(1, 200, crossings, Objective::Energy);
