@@ -8,6 +8,8 @@
 //! larger Euclidean instances compute distances on the fly, which keeps memory linear. The plan
 //! returned is re-measured in `f64` by the caller.
 
+pub(crate) use super::fixed::Dist;
+use super::fixed::{MAX_FIXED, dense32, dense64, scale_for};
 use crate::model::{Convention, Distances, Instance, Point};
 
 /// Largest number of nodes for which a dense fixed-point matrix of 64-bit entries is built from
@@ -28,54 +30,6 @@ const GRID_NEAR_MIN: usize = 600;
 /// Relative slack on the energy bound: half the model's tolerance, so that what the search
 /// calls feasible also passes `Robot::fits` on the exact measures.
 const TOLERANCE: f64 = 0.5e-9;
-
-/// Fixed-point distances.
-#[derive(Clone, Debug)]
-pub(crate) enum Dist {
-    Dense {
-        n: usize,
-        d: Vec<i64>,
-    },
-    /// A dense matrix whose entries fit in 32 bits: half the memory, so that twice the nodes
-    /// stay in cache.
-    Dense32 {
-        n: usize,
-        d: Vec<i32>,
-    },
-    Coords {
-        pos: Vec<Point>,
-        scale: f64,
-        rounded: bool,
-    },
-}
-
-impl Dist {
-    /// Distance from node `i` to node `j` in fixed point.
-    #[inline(always)]
-    pub(crate) fn get(&self, i: usize, j: usize) -> i64 {
-        match self {
-            Dist::Dense { n, d } => d[i * n + j],
-            Dist::Dense32 { n, d } => d[i * n + j] as i64,
-            Dist::Coords {
-                pos,
-                scale,
-                rounded,
-            } => coord_dist(pos[i], pos[j], *scale, *rounded),
-        }
-    }
-}
-
-#[inline(always)]
-fn coord_dist(a: Point, b: Point, scale: f64, rounded: bool) -> i64 {
-    let d = ((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)).sqrt();
-    // `d >= 0`, so truncation is `floor`: `f64::floor`/`round` are library calls without
-    // SSE4.1 and cost a fifth of the search's time on X-n1001-k43 (perf).
-    if rounded {
-        (d + 0.5) as i64
-    } else {
-        (d * scale + 0.5) as i64
-    }
-}
 
 /// The robot behind one route slot, with its limits in the search's units.
 #[derive(Clone, Debug)]
@@ -197,32 +151,6 @@ pub(crate) struct Data {
     /// times the initial weight where distances are so long that 1e6 would not make a limit
     /// bind (coordinates of 1e10: the search then stayed among plans over the limits).
     pub pen_cap: Penalty,
-}
-
-/// Largest fixed-point distance the scale allows, so that sums over routes and penalised costs
-/// stay far inside `i64`.
-const MAX_FIXED: f64 = 1e12;
-
-/// Fixed-point scale for values up to `max`: 1 when every value is integral, else the largest
-/// power of ten (at most 10^6, or more while `max * scale` stays below 10^6: coordinates in
-/// degrees or kilometres) that keeps `max * scale` below `MAX_FIXED`; below 1 (a power of ten)
-/// when `max` itself is above it (coordinates of 1e12 and more), so that the search works on
-/// coarser distances instead of overflowing.
-fn scale_for(max: f64, integral: bool) -> f64 {
-    let mut s = 1.0;
-    if !(max.is_finite() && max > 0.0) {
-        return s;
-    }
-    while max * s > MAX_FIXED {
-        s /= 10.0;
-    }
-    if integral {
-        return s;
-    }
-    while max * s * 10.0 <= MAX_FIXED && (s < 1e6 || max * s * 10.0 <= 1e6) {
-        s *= 10.0;
-    }
-    s
 }
 
 impl Data {
@@ -373,25 +301,6 @@ impl Data {
         let unit = max_task.max(amax * self.big_dist as f64).max(1e-9);
         let b = self.big_dist as f64;
         (b / unit, b)
-    }
-}
-
-/// The dense matrix of `n` nodes whose entry `k` (row-major) is `at(k)`, with 32-bit entries;
-/// `None` when one does not fit (checked first, so that no wider copy is ever held).
-fn dense32(n: usize, at: impl Fn(usize) -> i64) -> Option<Dist> {
-    (0..n * n)
-        .all(|k| i32::try_from(at(k)).is_ok())
-        .then(|| Dist::Dense32 {
-            n,
-            d: (0..n * n).map(|k| at(k) as i32).collect(),
-        })
-}
-
-/// The same with 64-bit entries.
-fn dense64(n: usize, at: impl Fn(usize) -> i64) -> Dist {
-    Dist::Dense {
-        n,
-        d: (0..n * n).map(at).collect(),
     }
 }
 

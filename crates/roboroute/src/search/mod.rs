@@ -12,12 +12,12 @@
 //! (`Reason::FleetFull`). With `Crossings::Avoid` the cheapest crossing-free plan found is
 //! returned whenever one was found (see `uncross`).
 //!
-//! Modules: `data` (fixed-point distances, neighbours, slots), `start` (polar tour, slots'
-//! robots, plan conversions), `split`, `individual`, `ls` with `moves` and `swapstar` (the local
-//! search), `population`, `hgs` (the genetic loop), `ils` with `step` (ruin and recreate),
-//! `uncross` (crossing-free plans), `keeper` (the best solutions found), `repair` (limits on
-//! exact measures), `clock` (budget and status), `bench` (the local search alone, for
-//! benchmarks).
+//! Modules: `data` (neighbours, slots, penalties) over `fixed` (fixed-point distances), `start`
+//! (polar tour, slots' robots, plan conversions), `split`, `individual`, `ls` with `moves` and
+//! `swapstar` (the local search), `population`, `hgs` (the genetic loop), `ils` with `step`
+//! (ruin and recreate), `uncross` (crossing-free plans), `keeper` (the best solutions found),
+//! `repair` (limits on exact measures), `clock` (budget and status), `bench` (the local search
+//! alone, for benchmarks).
 //!
 //! Budget: `time_limit` and/or `iterations` (offspring after the initial population, or ruin and
 //! recreate steps of `ils`); with
@@ -26,6 +26,7 @@
 mod bench;
 mod clock;
 mod data;
+mod fixed;
 mod grid;
 mod hgs;
 mod ils;
