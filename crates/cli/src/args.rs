@@ -1,8 +1,19 @@
-//! Arguments shared by the subcommands that read an instance.
+//! Arguments shared by the subcommands that read an instance, and the check of a number of
+//! seconds.
 
 use clap::{Args, ValueEnum};
 use roboroute::formats::Overrides;
 use roboroute::model::Convention;
+use std::time::Duration;
+
+/// `s` seconds of option `what`, at most 1e18 (a `Duration` holds up to about 1.8e19).
+pub fn seconds(what: &str, s: f64) -> anyhow::Result<Duration> {
+    anyhow::ensure!(
+        s.is_finite() && (0.0..=1e18).contains(&s),
+        "{what} must be a number of seconds >= 0, at most 1e18"
+    );
+    Ok(Duration::from_secs_f64(s))
+}
 
 /// How distances are computed from coordinates.
 #[derive(Clone, Copy, Debug, ValueEnum)]

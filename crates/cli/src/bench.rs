@@ -65,10 +65,7 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
         "no .vrp instance under the paths given"
     );
     if let Some(t) = a.time_per_site {
-        anyhow::ensure!(
-            t.is_finite() && (0.0..=1e12).contains(&t),
-            "--time-per-site must be a number of seconds >= 0, at most 1e12"
-        );
+        crate::args::seconds("--time-per-site", t)?;
     }
     let mut solve = a.search.options()?;
     if solve.time_limit.is_none() && solve.iterations.is_none() && a.time_per_site.is_none() {

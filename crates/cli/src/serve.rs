@@ -1,5 +1,6 @@
 //! `roboroute serve`: the planning service and its web viewer over HTTP (see docs/service.md).
 
+use crate::args::seconds;
 use anyhow::{Context, Result};
 use clap::Args;
 use roboroute_server::Limits;
@@ -46,14 +47,6 @@ pub struct ServeArgs {
     /// after) and its body (408 after).
     #[arg(long = "read-timeout", value_name = "SECONDS", default_value_t = 30.0)]
     pub read_timeout: f64,
-}
-
-fn seconds(what: &str, s: f64) -> Result<Duration> {
-    anyhow::ensure!(
-        s.is_finite() && (0.0..=1e18).contains(&s),
-        "{what} must be a number of seconds >= 0, at most 1e18"
-    );
-    Ok(Duration::from_secs_f64(s))
 }
 
 fn positive_seconds(what: &str, s: f64) -> Result<Duration> {

@@ -9,7 +9,6 @@ use roboroute::formats::{self, plan_json, sol, summary, svg};
 use roboroute::plan::Report;
 use roboroute::solve::{self as planner, Crossings, Method, Objective, Options};
 use std::path::{Path, PathBuf};
-use std::time::Duration;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum MethodArg {
@@ -95,12 +94,7 @@ impl SearchArgs {
         o.seed = self.seed;
         o.iterations = self.iterations;
         if let Some(t) = self.time_limit {
-            // A `Duration` holds up to about 1.8e19 seconds (the library caps it far below).
-            anyhow::ensure!(
-                t.is_finite() && (0.0..=1e18).contains(&t),
-                "--time-limit must be a number of seconds >= 0, at most 1e18"
-            );
-            o.time_limit = Some(Duration::from_secs_f64(t));
+            o.time_limit = Some(crate::args::seconds("--time-limit", t)?);
         }
         o.crossings = match self.crossings {
             CrossingsArg::Avoid => Crossings::Avoid,

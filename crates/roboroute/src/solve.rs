@@ -10,7 +10,7 @@ use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
 
-pub use search::{Crossings, LONGEST_TIME_LIMIT, Objective, Status};
+pub use search::{Crossings, Objective, Status};
 
 /// Share of the time limit that the conflict phase gets after the search on a network under
 /// `Crossings::Avoid` (the search gets the rest).
@@ -78,17 +78,6 @@ pub fn solve_observed(
     opts: &Options,
     observer: &mut dyn FnMut(&Status),
 ) -> crate::Result<Plan> {
-    let capped;
-    let opts = match opts.time_limit {
-        Some(t) if t > LONGEST_TIME_LIMIT => {
-            capped = Options {
-                time_limit: Some(LONGEST_TIME_LIMIT),
-                ..opts.clone()
-            };
-            &capped
-        }
-        _ => opts,
-    };
     if matches!(opts.method, Method::Paper | Method::Sweep) && !inst.has_positions() {
         return Err(crate::Error::Invalid(format!(
             "method {:?} sweeps around the depot and needs site coordinates; {} has none (use savings or best)",

@@ -58,6 +58,9 @@ pub const MAX_ENTRIES: usize = 1 << 23;
 /// The time limit when none is given: the proof of a hard instance may take far longer.
 pub const DEFAULT_TIME_LIMIT: Duration = Duration::from_secs(60);
 
+/// Longest time limit the deadline holds (about 136 years; `Instant` cannot add `Duration::MAX`).
+const LONGEST_TIME_LIMIT: Duration = Duration::from_secs(u32::MAX as u64);
+
 /// Iterations of the improvement search that gives the starting plan, when none are given.
 pub const START_ITERATIONS: u64 = 500;
 
@@ -177,7 +180,7 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
     };
     let started = Instant::now();
     let limit = settings.time_limit.unwrap_or(DEFAULT_TIME_LIMIT);
-    let deadline = started + limit.min(search::LONGEST_TIME_LIMIT);
+    let deadline = started + limit.min(LONGEST_TIME_LIMIT);
     let params = search::Params {
         seed: settings.seed,
         time_limit: settings.time_limit.map(|t| t / 4),

@@ -147,10 +147,6 @@ pub(crate) struct Data {
     pub alike: bool,
     /// A typical distance (the largest from the depot), for initial penalties.
     pub big_dist: i64,
-    /// Largest weight of each penalty: HGS-CVRP's 1e6 (search units per unit of excess), or 100
-    /// times the initial weight where distances are so long that 1e6 would not make a limit
-    /// bind (coordinates of 1e10: the search then stayed among plans over the limits).
-    pub pen_cap: Penalty,
 }
 
 impl Data {
@@ -245,7 +241,7 @@ impl Data {
         let alike = robots
             .windows(2)
             .all(|w| robot(w[0]).same_limits(&robot(w[1])));
-        let mut data = Data {
+        Data {
             nodes,
             dist,
             scale,
@@ -257,19 +253,7 @@ impl Data {
             unlimited: inst.fleet.is_unlimited(),
             alike,
             big_dist,
-            pen_cap: Penalty {
-                energy: 1e6,
-                dist: 1e6,
-                sites: 1e6,
-            },
-        };
-        let (energy, b) = data.energy_per_excess();
-        data.pen_cap = Penalty {
-            energy: (100.0 * energy).max(1e6),
-            dist: 1e6,
-            sites: (100.0 * b).max(1e6),
-        };
-        data
+        }
     }
 
     /// Distance from node `i` to node `j` in fixed point.
@@ -287,9 +271,21 @@ impl Data {
     pub(crate) fn initial_penalty(&self) -> Penalty {
         let (energy, b) = self.energy_per_excess();
         Penalty {
-            energy: energy.clamp(0.1, self.pen_cap.energy),
+            energy: energy.clamp(0.1, self.pen_cap().energy),
             dist: 1.0,
             sites: b.max(1.0),
+        }
+    }
+
+    /// Largest weight of each penalty: HGS-CVRP's 1e6 (search units per unit of excess), or 100
+    /// times the initial weight where distances are so long that 1e6 would not make a limit
+    /// bind (coordinates of 1e10: the search then stayed among plans over the limits).
+    pub(crate) fn pen_cap(&self) -> Penalty {
+        let (energy, b) = self.energy_per_excess();
+        Penalty {
+            energy: (100.0 * energy).max(1e6),
+            dist: 1e6,
+            sites: (100.0 * b).max(1e6),
         }
     }
 

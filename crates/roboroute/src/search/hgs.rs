@@ -183,7 +183,7 @@ impl Run<'_, '_, '_> {
     fn manage_penalties(&mut self) {
         let n = self.hist.len().max(1) as f64;
         let mut pen = self.pen;
-        let cap = self.data.pen_cap;
+        let cap = self.data.pen_cap();
         let slots = [
             (&mut pen.energy, cap.energy),
             (&mut pen.dist, cap.dist),

@@ -200,7 +200,7 @@ fn anneal(
         if steps.is_multiple_of(every) {
             let frac = feasible as f64 / every as f64;
             let step_to = |w: f64, cap: f64| adapt(w, frac, TARGET_FEASIBLE, cap).clamp(0.1, cap);
-            let cap = data.pen_cap;
+            let cap = data.pen_cap();
             pen = Penalty {
                 energy: step_to(pen.energy, cap.energy),
                 dist: step_to(pen.dist, cap.dist),

@@ -55,10 +55,6 @@ use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
 
-/// Longest time limit (about 136 years): `solve` takes a longer one as this one, so that every
-/// deadline can be represented.
-pub const LONGEST_TIME_LIMIT: Duration = Duration::from_secs(u32::MAX as u64);
-
 /// Whether the returned plan must avoid crossings between robots' routes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Crossings {
