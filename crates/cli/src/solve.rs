@@ -63,6 +63,9 @@ pub enum ObjectiveArg {
     Makespan,
 }
 
+/// Most searches `--threads` runs at once (each holds its own copy of the search's data).
+const MAX_THREADS: usize = 256;
+
 /// Search settings shared by `solve` and `bench`.
 #[derive(Args, Clone, Debug)]
 pub struct SearchArgs {
@@ -86,6 +89,10 @@ pub struct SearchArgs {
     /// What the search minimises.
     #[arg(long, value_enum, default_value = "energy")]
     pub objective: ObjectiveArg,
+    /// Independent searches run at once by `--method best`, each with its own seed and the
+    /// whole budget; the best plan wins (1: the plain search; 0: one per core).
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub threads: usize,
 }
 
 impl SearchArgs {
@@ -93,6 +100,13 @@ impl SearchArgs {
         let mut o = Options::method(self.method.method());
         o.seed = self.seed;
         o.iterations = self.iterations;
+        o.threads = match self.threads {
+            0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+            n if n > MAX_THREADS => {
+                anyhow::bail!("--threads {n}: at most {MAX_THREADS} searches at once")
+            }
+            n => n,
+        };
         if let Some(t) = self.time_limit {
             o.time_limit = Some(crate::args::seconds("--time-limit", t)?);
         }

@@ -49,6 +49,10 @@ pub struct Options {
     pub initial: Option<Plan>,
     /// Set to `true` to stop the search early (it returns the best plan so far).
     pub stop: Option<Arc<AtomicBool>>,
+    /// Independent searches run at once by `Method::Best`, each with its own seed
+    /// (`search::thread_seed`) and the whole budget; the best plan is returned. 0 and 1 mean
+    /// one search, the plain one.
+    pub threads: usize,
 }
 
 impl Options {
@@ -63,6 +67,7 @@ impl Options {
             objective: Objective::Energy,
             initial: None,
             stop: None,
+            threads: 1,
         }
     }
 }
@@ -124,7 +129,8 @@ pub fn solve_observed(
                     objective: opts.objective,
                     stop: opts.stop.clone(),
                 };
-                let searched = search::run(&sub, &params, initial.as_ref(), observer);
+                let searched =
+                    search::run_threads(&sub, &params, opts.threads, initial.as_ref(), observer);
                 let best = safety_net(&sub, opts, searched);
                 if paths {
                     let settings = conflicts::Settings {
@@ -204,18 +210,16 @@ fn exact(
     Ok(out.plan)
 }
 
-/// The search's plan, unless a construction does better on what matters first: fewer
-/// unassigned sites, then (with `Crossings::Avoid`) fewer crossings, then the objective. The
-/// constructions run only when the search's plan leaves sites unassigned or has crossings it
-/// was asked to avoid, so the common case costs nothing.
+/// The best of the searches' plans (one per thread, the first winning ties), unless a
+/// construction does better on what matters first: fewer unassigned sites, then (with
+/// `Crossings::Avoid`) fewer crossings, then the objective. The constructions run only when the
+/// best plan leaves sites unassigned or has crossings it was asked to avoid, so the common case
+/// costs nothing.
 ///
 /// On a network crossings are left to the conflict phase (`conflicts`), which keeps the price in
 /// distance bounded: a construction would trade any distance for fewer crossings.
-fn safety_net(inst: &Instance, opts: &Options, searched: Plan) -> Plan {
+fn safety_net(inst: &Instance, opts: &Options, searched: Vec<Plan>) -> Plan {
     let avoid = opts.crossings == Crossings::Avoid && inst.network.is_none();
-    if !avoid && searched.unassigned.is_empty() && inst.excluded.is_empty() {
-        return searched; // what `key` would find, without expanding every path
-    }
     let key = |p: &Plan| {
         let r = crate::plan::Report::new(inst, p);
         let crossings = if avoid { r.crossings.unwrap_or(0) } else { 0 };
@@ -225,11 +229,27 @@ fn safety_net(inst: &Instance, opts: &Options, searched: Plan) -> Plan {
         };
         (r.unassigned.len(), crossings, first, second)
     };
-    let mut best_key = key(&searched);
-    if best_key.0 == 0 && best_key.1 == 0 {
-        return searched;
+    let better = |k: &(usize, usize, f64, f64), than: &(usize, usize, f64, f64)| {
+        (k.0, k.1) < (than.0, than.1)
+            || ((k.0, k.1) == (than.0, than.1) && (k.2, k.3) < (than.2, than.3))
+    };
+    let mut searched = searched.into_iter();
+    let mut best = searched.next().unwrap_or_default();
+    let rest: Vec<Plan> = searched.collect();
+    if rest.is_empty() && !avoid && best.unassigned.is_empty() && inst.excluded.is_empty() {
+        return best; // what `key` would find, without expanding every path
     }
-    let mut best = searched;
+    let mut best_key = key(&best);
+    for p in rest {
+        let k = key(&p);
+        if better(&k, &best_key) {
+            best = p;
+            best_key = k;
+        }
+    }
+    if best_key.0 == 0 && best_key.1 == 0 {
+        return best;
+    }
     let mut others = vec![construct::savings(inst)];
     if inst.has_positions() {
         others.push(construct::sweep(inst));
@@ -237,9 +257,7 @@ fn safety_net(inst: &Instance, opts: &Options, searched: Plan) -> Plan {
     }
     for p in others {
         let k = key(&p);
-        if (k.0, k.1) < (best_key.0, best_key.1)
-            || ((k.0, k.1) == (best_key.0, best_key.1) && (k.2, k.3) < (best_key.2, best_key.3))
-        {
+        if better(&k, &best_key) {
             best = p;
             best_key = k;
         }

@@ -2,6 +2,7 @@
 //! outputs, exit codes) on small fixtures and, where present, CVRPLIB files from `shared/data`.
 
 mod check;
+mod threads;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -43,6 +43,7 @@ mod step;
 mod swapstar;
 #[cfg(test)]
 mod tests;
+mod threads;
 mod uncross;
 
 use crate::model::Instance;
@@ -54,6 +55,7 @@ use start::{from_plan, polar_tour, slot_robots, to_plan};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
+pub use threads::{run_threads, thread_seed};
 
 /// Whether the returned plan must avoid crossings between robots' routes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,0 +1,161 @@
+//! Independent searches on several threads: a portfolio of seeds, one search per thread, the
+//! best plan kept by the caller (`solve`). No search shares anything with another while it
+//! runs; the progress of all of them reaches the caller's observer from the calling thread.
+//!
+//! Written with `std::thread::scope` rather than rayon: the searches are a few long tasks that
+//! must all run at once (each has the whole time limit), and rayon's pool would run no more of
+//! them at a time than it has threads.
+
+use super::{Params, Status, run};
+use crate::model::Instance;
+use crate::plan::Plan;
+use std::sync::mpsc;
+
+/// The seed of thread `i`: `seed` itself for the first thread (so one thread is the plain
+/// search), a splitmix64 mix of `seed` and `i` for the others.
+///
+/// ```
+/// use roboroute::search::thread_seed;
+/// assert_eq!(thread_seed(7, 0), 7);
+/// assert_ne!(thread_seed(7, 1), thread_seed(7, 2));
+/// assert_ne!(thread_seed(7, 1), thread_seed(8, 1));
+/// ```
+pub fn thread_seed(seed: u64, i: usize) -> u64 {
+    if i == 0 {
+        return seed;
+    }
+    let mut z = seed ^ (i as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// Runs `threads` searches of `params` at once (at least one), thread `i` with
+/// `thread_seed(params.seed, i)`, and returns their plans in thread order. Each search has the
+/// whole time limit and the whole iteration limit; a stop flag stops them all. The observer
+/// hears, at most every 250 ms per search, the elapsed time and fraction of the furthest and
+/// least advanced search, the iterations of all, and the best cost any has found.
+///
+/// With an iteration limit each plan depends only on its seed, so the plans are the same on
+/// every run and every machine, whatever the number of cores.
+pub fn run_threads(
+    inst: &Instance,
+    params: &Params,
+    threads: usize,
+    initial: Option<&Plan>,
+    observer: &mut dyn FnMut(&Status),
+) -> Vec<Plan> {
+    let threads = threads.max(1);
+    if threads == 1 {
+        return vec![run(inst, params, initial, observer)];
+    }
+    let (tx, rx) = mpsc::channel::<(usize, Status)>();
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|i| {
+                let tx = tx.clone();
+                let params = Params {
+                    seed: thread_seed(params.seed, i),
+                    ..params.clone()
+                };
+                scope.spawn(move || {
+                    run(inst, &params, initial, &mut |s| {
+                        // The caller may have stopped listening; the search goes on regardless.
+                        let _ = tx.send((i, s.clone()));
+                    })
+                })
+            })
+            .collect();
+        drop(tx);
+        let mut last: Vec<Option<Status>> = vec![None; threads];
+        for (i, s) in rx {
+            last[i] = Some(s);
+            observer(&combined(&last));
+        }
+        handles
+            .into_iter()
+            .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect()
+    })
+}
+
+/// One status for the searches that have reported so far.
+fn combined(last: &[Option<Status>]) -> Status {
+    let seen = last.iter().flatten();
+    Status {
+        elapsed: seen.clone().map(|s| s.elapsed).max().unwrap_or_default(),
+        iterations: seen.clone().map(|s| s.iterations).sum(),
+        fraction: if last.iter().all(Option::is_some) {
+            seen.clone().map(|s| s.fraction).fold(1.0, f64::min)
+        } else {
+            0.0
+        },
+        best: seen.filter_map(|s| s.best).min_by(f64::total_cmp),
+        proof: None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Convention, Id, Robot};
+    use crate::search::{Crossings, Objective};
+
+    fn params(seed: u64, iterations: u64) -> Params {
+        super::super::tests::params(seed, iterations, Crossings::Avoid, Objective::Energy)
+    }
+
+    /// 120 sites on a pseudo-random pattern: seeds end apart after a few steps.
+    fn scattered() -> Instance {
+        let pts: Vec<(f64, f64, f64)> = (1..=120u64)
+            .map(|i| {
+                let h = i.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+                let (x, y, t) = (h % 1000, h / 1000 % 1000, h / 1_000_000 % 9);
+                (x as f64 / 10.0, y as f64 / 10.0, 1.0 + t as f64)
+            })
+            .collect();
+        let robot = Robot::new(Id::Num(1), 80.0, 0.0);
+        super::super::tests::instance(&pts, vec![robot], true, Convention::Exact)
+    }
+
+    #[test]
+    fn each_thread_gives_the_plan_of_its_seed_alone() {
+        let inst = scattered();
+        let mut statuses = 0;
+        let plans = run_threads(&inst, &params(5, 40), 3, None, &mut |_| statuses += 1);
+        assert_eq!(plans.len(), 3);
+        for (i, p) in plans.iter().enumerate() {
+            let alone = run(&inst, &params(thread_seed(5, i), 40), None, &mut |_| {});
+            assert_eq!(p.routes, alone.routes, "thread {i}");
+        }
+        assert_ne!(
+            plans[0].routes, plans[1].routes,
+            "seeds that end alike tell nothing"
+        );
+        assert!(
+            statuses >= 3,
+            "every search reports at least its last status"
+        );
+    }
+
+    #[test]
+    fn the_combined_status_follows_the_slowest_search_and_the_best_cost() {
+        let s = |elapsed: u64, iterations, fraction, best| Status {
+            elapsed: std::time::Duration::from_millis(elapsed),
+            iterations,
+            fraction,
+            best,
+            proof: None,
+        };
+        let c = combined(&[Some(s(300, 10, 0.5, Some(9.0))), None]);
+        assert_eq!((c.iterations, c.fraction, c.best), (10, 0.0, Some(9.0)));
+        let c = combined(&[
+            Some(s(300, 10, 0.5, Some(9.0))),
+            Some(s(500, 7, 0.25, Some(8.0))),
+        ]);
+        assert_eq!(c.elapsed.as_millis(), 500);
+        assert_eq!((c.iterations, c.fraction, c.best), (17, 0.25, Some(8.0)));
+        let c = combined(&[Some(s(1, 1, 1.0, None)), Some(s(1, 1, 1.0, None))]);
+        assert_eq!(c.best, None);
+    }
+}
