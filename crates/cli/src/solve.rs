@@ -72,11 +72,13 @@ pub struct SearchArgs {
     /// Planning method.
     #[arg(long, value_enum, default_value = "best")]
     pub method: MethodArg,
-    /// Stop the search after SECONDS (with the best plan so far).
+    /// Stop the search after SECONDS (with the best plan so far); with `--iterations`, only a
+    /// stop: the iterations shape the run.
     #[arg(long = "time-limit", value_name = "SECONDS")]
     pub time_limit: Option<f64>,
     /// Stop the search after N iterations: offspring of the genetic search up to 100 sites,
-    /// ruin-and-recreate steps from 101 sites (same seed and N: same plan on every machine).
+    /// ruin-and-recreate steps from 101 sites (same seed and N: same plan on every machine, with
+    /// or without a time limit that does not cut the run).
     /// With `--method exact`: iterations of the search that gives its starting plan (500).
     #[arg(long, value_name = "N")]
     pub iterations: Option<u64>,

@@ -1,5 +1,6 @@
-//! The gate in front of the solvers: at most `max_solves` jobs run at once, each on a blocking
-//! thread (never on the async executor); up to `max_waiting` more wait at most `queue_wait` for a
+//! The gate in front of the solvers: at most `max_solves` solver slots are busy at once (a job
+//! takes one, or one per thread of a search on several), each job on a blocking thread (never
+//! on the async executor); up to `max_waiting` more wait at most `queue_wait` for a
 //! free solver, and the rest are refused at once with 503. Nothing is dropped silently: every
 //! request either runs or is answered 503.
 //!
@@ -107,7 +108,18 @@ impl Gate {
         T: Send + 'static,
         F: FnOnce(Arc<AtomicBool>) -> T + Send + 'static,
     {
-        let permit = match self.permits.clone().try_acquire_owned() {
+        self.run_on(1, job).await
+    }
+
+    /// `run` for a job that keeps `slots` solvers busy (a search on that many threads; at least
+    /// 1, at most `max_solves`).
+    pub async fn run_on<T, F>(&self, slots: usize, job: F) -> Result<T, ApiError>
+    where
+        T: Send + 'static,
+        F: FnOnce(Arc<AtomicBool>) -> T + Send + 'static,
+    {
+        let slots = slots.clamp(1, self.max_solves) as u32;
+        let permit = match self.permits.clone().try_acquire_many_owned(slots) {
             Ok(p) => p,
             Err(_) => {
                 if self.waiting.fetch_add(1, Ordering::SeqCst) >= self.max_waiting {
@@ -118,7 +130,7 @@ impl Gate {
                     )));
                 }
                 let _queued = Dec(&self.waiting);
-                let acquire = self.permits.clone().acquire_owned();
+                let acquire = self.permits.clone().acquire_many_owned(slots);
                 match tokio::time::timeout(self.queue_wait, acquire).await {
                     Ok(Ok(p)) => p,
                     Ok(Err(_)) => return Err(ApiError::internal("the solver pool is closed")),
@@ -216,6 +228,23 @@ mod tests {
         assert!(seen.load(Ordering::SeqCst));
         assert_eq!(gate.stats().cancelled, 1);
         assert_eq!(gate.stats().running, 0);
+    }
+
+    #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+    async fn a_job_on_two_threads_holds_two_solvers() {
+        let gate = Arc::new(Gate::new(2, 4, Duration::from_millis(50)));
+        let g = gate.clone();
+        let wide = tokio::spawn(async move {
+            g.run_on(2, |_| std::thread::sleep(Duration::from_millis(400)))
+                .await
+        });
+        while gate.stats().running == 0 {
+            tokio::time::sleep(Duration::from_millis(2)).await;
+        }
+        // Both solvers are busy: a one-thread job waits, then is refused.
+        assert_eq!(gate.run(|_| ()).await.unwrap_err().status, 503);
+        wide.await.unwrap().unwrap();
+        assert_eq!(gate.run(|_| 7).await.unwrap(), 7);
     }
 
     #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

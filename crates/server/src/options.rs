@@ -1,5 +1,6 @@
 //! Planning options of a request: `method`, `time_limit` (seconds), `crossings`, `objective`,
-//! `seed`, `iterations`, given as query parameters (`/plan?method=sweep&seed=3`) or as the
+//! `seed`, `iterations`, `threads` (searches at once, each taking one of the service's solver
+//! slots), given as query parameters (`/plan?method=sweep&seed=3`) or as the
 //! `options` object of a wrapped request (`{"mission": ..., "options": {...}}`); query parameters
 //! win over the object. Unknown options and wrong types are errors that name the option.
 
@@ -67,6 +68,7 @@ pub struct PlanOptions {
     objective: Option<ObjectiveName>,
     seed: Option<u64>,
     iterations: Option<u64>,
+    threads: Option<usize>,
 }
 
 /// Deserializes `T` from `value`; errors name the field's path after `prefix`.
@@ -115,6 +117,7 @@ impl PlanOptions {
             objective: self.objective.or(other.objective),
             seed: self.seed.or(other.seed),
             iterations: self.iterations.or(other.iterations),
+            threads: self.threads.or(other.threads),
         }
     }
 
@@ -131,6 +134,16 @@ impl PlanOptions {
             o.seed = s;
         }
         o.iterations = self.iterations;
+        o.threads = match self.threads {
+            None => 1,
+            Some(n) if (1..=limits.max_solves).contains(&n) => n,
+            Some(n) => {
+                return Err(ApiError::bad(format!(
+                    "threads: from 1 to {} (the service's solves at once), not {n}",
+                    limits.max_solves
+                )));
+            }
+        };
         let t = match self.time_limit {
             Some(t) if !t.is_finite() || t < 0.0 => {
                 return Err(ApiError::bad(format!(
@@ -201,6 +214,27 @@ mod tests {
             .resolve(MethodName::Best, &limits)
             .unwrap();
         assert_eq!(r.time_limit, Some(Duration::from_secs(1)));
+    }
+
+    #[test]
+    fn threads_default_to_one_and_stay_within_the_solves() {
+        let limits = Limits {
+            max_solves: 3,
+            ..Limits::default()
+        };
+        let r = PlanOptions::default().resolve(MethodName::Best, &limits);
+        assert_eq!(r.unwrap().threads, 1);
+        let o = PlanOptions::from_query(Some("threads=3")).unwrap();
+        assert_eq!(o.resolve(MethodName::Best, &limits).unwrap().threads, 3);
+        for bad in ["threads=0", "threads=4"] {
+            let o = PlanOptions::from_query(Some(bad)).unwrap();
+            let e = o.resolve(MethodName::Best, &limits).unwrap_err();
+            assert!(
+                e.message.starts_with("threads: from 1 to 3"),
+                "{}",
+                e.message
+            );
+        }
     }
 
     #[test]

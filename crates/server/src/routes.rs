@@ -152,7 +152,7 @@ async fn plan(State(s): Shared, RawQuery(q): RawQuery, body: Body) -> Result<Res
     let service = s.clone();
     let out = s
         .gate
-        .run(move |stop| {
+        .run_on(opts.threads, move |stop| {
             let inst = load(&req.mission.0, &service)?;
             opts.stop = Some(stop);
             let mut proof = None;

@@ -1,6 +1,7 @@
 //! The search's budget: time limit, iteration limit and stop flag, and the periodic status for
-//! progress displays. Under an iteration limit alone nothing depends on time, so that the same
-//! seed gives the same plan on every machine.
+//! progress displays. Under an iteration limit nothing depends on time, so that the same seed
+//! gives the same plan on every machine: a time limit given with it is a hard stop (`hard`)
+//! that ends the run early but shapes none of its phases.
 
 use super::Status;
 use super::hgs::Sink;
@@ -16,6 +17,8 @@ pub(crate) struct Clock<'o> {
     start: Instant,
     pub limit: Option<Duration>,
     pub iterations: Option<u64>,
+    /// A deadline that only stops the search (a time limit given with an iteration limit).
+    pub hard: Option<Instant>,
     stop: Option<Arc<AtomicBool>>,
     observer: &'o mut dyn FnMut(&Status),
     last: Duration,
@@ -38,6 +41,7 @@ impl<'o> Clock<'o> {
             start: Instant::now(),
             limit,
             iterations,
+            hard: None,
             stop,
             observer,
             last: Duration::ZERO,
@@ -58,6 +62,7 @@ impl<'o> Clock<'o> {
             return true;
         }
         self.limit.is_some_and(|l| self.start.elapsed() >= l)
+            || self.hard.is_some_and(|h| Instant::now() >= h)
     }
 
     /// Takes the status's cost from `sink` when the plan it would return has changed.
@@ -74,9 +79,11 @@ impl<'o> Clock<'o> {
         self.out_of_time()
     }
 
-    /// When the time limit ends, if there is one (and it can be represented).
+    /// When the time limit or the hard stop ends the run, if either does (and can be
+    /// represented).
     pub(crate) fn deadline(&self) -> Option<Instant> {
-        self.limit.and_then(|l| self.start.checked_add(l))
+        let limit = self.limit.and_then(|l| self.start.checked_add(l));
+        limit.into_iter().chain(self.hard).min()
     }
 
     /// Whether the search must stop.

@@ -238,7 +238,7 @@ fn offer(data: &Data, ls: &mut Ls, sink: &mut dyn Sink, clock: &mut Clock) {
 #[cfg(test)]
 mod tests {
     use super::super::tests::{assert_valid, instance, params};
-    use super::super::{Crossings, Objective, run};
+    use super::super::{Crossings, Objective, Params, run};
     use crate::model::{Convention, Id, Robot};
     use proptest::prelude::*;
 
@@ -337,5 +337,30 @@ mod tests {
             &mut |_| {},
         );
         assert_valid(&inst, &other);
+    }
+
+    #[test]
+    fn a_time_limit_beside_an_iteration_limit_changes_no_plan() {
+        // 60 sites: the genetic search; 120: the iterated local search; under `avoid` the
+        // crossing-free phases too, whose shares a time limit alone would set.
+        for (n, cr) in [
+            (60, Crossings::Avoid),
+            (120, Crossings::Avoid),
+            (120, Crossings::Allow),
+        ] {
+            let robot = Robot::new(Id::Num(1), 60.0, 0.0);
+            let inst = instance(&points(n, 11), vec![robot], true, Convention::Exact);
+            let p = params(2, 40, cr, Objective::Energy);
+            let timed = Params {
+                time_limit: Some(std::time::Duration::from_secs(1000)),
+                ..p.clone()
+            };
+            let a = run(&inst, &p, None, &mut |_| {});
+            assert_eq!(
+                a,
+                run(&inst, &timed, None, &mut |_| {}),
+                "{n} sites, {cr:?}"
+            );
+        }
     }
 }

@@ -20,8 +20,9 @@
 //! alone, for benchmarks).
 //!
 //! Budget: `time_limit` and/or `iterations` (offspring after the initial population, or ruin and
-//! recreate steps of `ils`); with
-//! neither, `default_time_limit` (one second per 50 sites, between 1 and 60 seconds).
+//! recreate steps of `ils`); with both, the iterations shape the run and the time limit only
+//! stops it early; with neither, `default_time_limit` (one second per 50 sites, between 1 and 60
+//! seconds).
 
 mod bench;
 mod clock;
@@ -175,11 +176,16 @@ pub fn run(
     if n == 0 {
         return Plan::default();
     }
-    let limit = match (params.time_limit, params.iterations) {
-        (None, None) => Some(default_time_limit(n)),
-        (t, _) => t,
+    // With an iteration limit the iterations shape every phase and a time limit only stops
+    // the run (`Clock::hard`), so that the plan is the same on every machine whenever the
+    // iterations end first.
+    let (limit, hard) = match (params.time_limit, params.iterations) {
+        (None, None) => (Some(default_time_limit(n)), None),
+        (Some(t), Some(_)) => (None, Some(t)),
+        (t, _) => (t, None),
     };
     let mut clock = clock::Clock::new(limit, params.iterations, params.stop.clone(), observer);
+    clock.hard = hard.and_then(|t| std::time::Instant::now().checked_add(t));
     let probe = data::Data::new(inst, 1, 0);
     let polar = polar_tour(inst);
     let robots = slot_robots(inst, &probe, &polar);
@@ -202,6 +208,7 @@ pub fn run(
     if avoid && let Some(geo) = uncross::Geo::new(inst) {
         let mut elite = uncross::Elite::new(&data, geo, makespan, params.seed);
         (elite.deadline, elite.stop) = (clock.deadline(), params.stop.clone());
+        elite.timed = clock.limit.is_some();
         keep.elite = Some(elite);
     }
     use hgs::Sink;
@@ -255,6 +262,7 @@ pub fn run(
         }
         if let Some(e) = keep.elite.as_mut() {
             (e.deadline, e.stop) = (clock.deadline(), params.stop.clone());
+            e.timed = clock.limit.is_some();
         }
     }
     if large {

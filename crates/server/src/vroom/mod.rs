@@ -47,7 +47,7 @@ pub async fn handle(
     let service = s.clone();
     let out = s
         .gate
-        .run(move |stop| {
+        .run_on(opts.threads, move |stop| {
             let c = input::convert(problem, service.limits.max_sites)?;
             let loaded = started.elapsed().as_millis() as u64;
             opts.stop = Some(stop);

@@ -53,6 +53,48 @@ async fn wrapped_options_and_query_parameters() {
     assert_eq!(v["unassigned"][0]["site"], "island");
 }
 
+/// A mission of `n` sites at pseudo-random places (seeds of the search end apart on it).
+fn scattered(n: u64) -> String {
+    let sites: Vec<Value> = (1..=n)
+        .map(|i| {
+            let h = i.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+            json!({"id": i, "x": h % 1000, "y": h / 1000 % 1000, "task_energy": 1 + h / 1_000_000 % 9})
+        })
+        .collect();
+    json!({"depot": {"id": 0, "x": 500, "y": 500}, "sites": sites, "robots": [{"capacity": 60, "count": 30}]})
+        .to_string()
+}
+
+#[tokio::test]
+async fn a_search_on_two_threads_gives_the_library_s_plan() {
+    let text = scattered(120);
+    let inst = formats::load_text(&text, "mission", None, &Default::default()).unwrap();
+    let plan_of = |threads, seed| {
+        let mut o = Options::method(Method::Best);
+        (o.threads, o.iterations, o.seed) = (threads, Some(30), seed);
+        let plan = solve::solve(&inst, &o).unwrap();
+        plan_json::write(&inst, &Report::new(&inst, &plan), "best")
+    };
+    let app = router(Limits {
+        max_solves: 2,
+        ..Limits::default()
+    });
+    let mut second_won = 0;
+    for seed in 1..=3 {
+        // Under an iteration limit a time limit only stops a run (here a long one, which even a
+        // debug build never reaches): the plan is the library's without one.
+        let uri = format!("/plan?threads=2&iterations=30&seed={seed}&time_limit=60");
+        let (status, _, body) = call(&app, "POST", &uri, text.clone()).await;
+        assert_eq!(status, 200, "{body}");
+        assert_eq!(body, plan_of(2, seed), "seed {seed}");
+        second_won += usize::from(body != plan_of(1, seed));
+    }
+    assert!(
+        second_won > 0,
+        "the first search always won: the test tells nothing"
+    );
+}
+
 #[tokio::test]
 async fn bad_input_is_400_and_names_the_field() {
     let cases = [
@@ -70,6 +112,7 @@ async fn bad_input_is_400_and_names_the_field() {
         ),
         ("/plan?method=fastest", "{}", "query.method"),
         ("/plan?time_limit=-2", "{}", "time_limit"),
+        ("/plan?threads=100000", "{}", "threads: from 1 to"),
         (
             "/plan",
             "{\"mission\": {}, \"options\": {\"seeds\": 1}}",

@@ -54,6 +54,9 @@ pub(crate) struct Elite<'a> {
     pub members: Vec<Indiv>,
     /// Time after which repairs stop (with the stop flag).
     pub deadline: Option<Instant>,
+    /// Whether a time limit shapes the run (else the deadline, if any, is only a hard stop of
+    /// an iteration-limited run, and nothing may depend on time).
+    pub timed: bool,
     pub stop: Option<Arc<AtomicBool>>,
     /// When the elite was made, and the time its repairs took.
     born: Instant,
@@ -83,6 +86,7 @@ impl<'a> Elite<'a> {
             makespan,
             members: Vec::new(),
             deadline: None,
+            timed: false,
             stop: None,
             born: Instant::now(),
             spent: Duration::ZERO,
@@ -151,13 +155,14 @@ impl<'a> Elite<'a> {
     }
 
     /// Whether the solution with crossings now offered is to be repaired: within the repairs'
-    /// share of the time under a deadline; without one, every time, or with `sparse` the 1st,
+    /// share of the time under a time limit; without one, every time, or with `sparse` the 1st,
     /// 2nd, 4th, 8th... time.
     fn repair_due(&mut self) -> bool {
         self.offered += 1;
-        match self.deadline {
-            None => !self.sparse || self.offered.is_power_of_two(),
-            Some(_) => self.spent.as_secs_f64() <= REPAIR_SHARE * self.born.elapsed().as_secs_f64(),
+        if self.timed {
+            self.spent.as_secs_f64() <= REPAIR_SHARE * self.born.elapsed().as_secs_f64()
+        } else {
+            !self.sparse || self.offered.is_power_of_two()
         }
     }
 
@@ -300,7 +305,7 @@ pub(crate) fn finish(
     {
         return keep.best.clone();
     }
-    elite.deadline = clock.deadline();
+    (elite.deadline, elite.timed) = (clock.deadline(), clock.limit.is_some());
     // The cheapest crossing-free plan under the guarded local search first (on large instances
     // often all there is time for), then the repair of the cheapest plans found.
     if let Some(b) = elite.best() {
