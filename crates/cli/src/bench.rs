@@ -56,6 +56,10 @@ pub struct BenchArgs {
     /// Distance convention (CVRPLIB's best-known costs use rounded).
     #[arg(long, value_enum)]
     pub distance: Option<DistanceArg>,
+    /// Instances planned at once (one per core at most: each keeps its own time limit, so more
+    /// jobs than cores make every run slower); rows still come in order.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub jobs: usize,
 }
 
 pub fn run(a: &BenchArgs) -> Result<i32> {
@@ -67,6 +71,7 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
     if let Some(t) = a.time_per_site {
         crate::args::seconds("--time-per-site", t)?;
     }
+    anyhow::ensure!(a.jobs >= 1, "--jobs must be at least 1");
     let mut solve = a.search.options()?;
     if solve.time_limit.is_none() && solve.iterations.is_none() && a.time_per_site.is_none() {
         solve.time_limit = Some(std::time::Duration::from_secs(2));
@@ -114,28 +119,23 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
     let mut rows = Vec::new();
     let mut broken = 0;
     let mut skipped = 0;
-    for path in &instances {
+    let mut failed = None;
+    bench::run_parallel(&instances, &opts, a.jobs, &mut |path, r| {
         if let Some(b) = &bar {
-            b.set_message(
-                path.file_stem()
-                    .map(|s| s.to_string_lossy().to_string())
-                    .unwrap_or_default(),
-            );
+            b.inc(1);
         }
-        let r = match bench::run_one(path, &opts, &mut |_| {}) {
+        let r = match r {
             Ok(r) => r,
             // The method cannot plan this instance (too many sites for `exact`, no
             // coordinates for a sweep): say so and go on with the others.
             Err(roboroute::Error::Invalid(why)) => {
                 skipped += 1;
                 say(format!("{}: skipped: {why}", path.display()));
-                if let Some(b) = &bar {
-                    b.inc(1);
-                }
-                continue;
+                return true;
             }
             Err(e) => {
-                return Err(e).with_context(|| format!("while planning {}", path.display()));
+                failed = Some((path.to_path_buf(), e));
+                return false;
             }
         };
         let ok = r.violations == 0 && r.unassigned == 0;
@@ -152,10 +152,11 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
             r.seconds,
             if ok { "valid" } else { "FAILED" }
         ));
-        if let Some(b) = &bar {
-            b.inc(1);
-        }
         rows.push(r);
+        true
+    });
+    if let Some((path, e)) = failed {
+        return Err(e).with_context(|| format!("while planning {}", path.display()));
     }
     if let Some(b) = bar {
         b.finish_and_clear();

@@ -162,12 +162,62 @@ pub fn run(
     on_row: &mut dyn FnMut(&Row),
 ) -> Result<Vec<Row>> {
     let mut rows = Vec::new();
-    for p in find_instances(paths)? {
-        let row = run_one(&p, opts, &mut |_| {})?;
-        on_row(&row);
-        rows.push(row);
-    }
-    Ok(rows)
+    let mut failed = None;
+    run_parallel(&find_instances(paths)?, opts, 1, &mut |_, r| match r {
+        Ok(row) => {
+            on_row(&row);
+            rows.push(row);
+            true
+        }
+        Err(e) => {
+            failed = Some(e);
+            false
+        }
+    });
+    failed.map_or(Ok(rows), Err)
+}
+
+/// Plans the instances `files` on `jobs` threads at once (at least one; each instance's search
+/// keeps its own time limit, so more jobs than cores make every run slower). Each instance's
+/// result goes to `each` in the order of `files`, as soon as it and every one before it are
+/// done; when `each` returns false no further instance starts, and no further result is given.
+pub fn run_parallel(
+    files: &[PathBuf],
+    opts: &BenchOptions,
+    jobs: usize,
+    each: &mut dyn FnMut(&Path, Result<Row>) -> bool,
+) {
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    let (next, stop) = (AtomicUsize::new(0), AtomicBool::new(false));
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::scope(|scope| {
+        for _ in 0..jobs.clamp(1, files.len().max(1)) {
+            let (tx, next, stop) = (tx.clone(), &next, &stop);
+            scope.spawn(move || {
+                while !stop.load(Ordering::SeqCst) {
+                    let i = next.fetch_add(1, Ordering::SeqCst);
+                    let Some(path) = files.get(i) else { break };
+                    if tx.send((i, run_one(path, opts, &mut |_| {}))).is_err() {
+                        break;
+                    }
+                }
+            });
+        }
+        drop(tx);
+        let mut done = std::collections::BTreeMap::new();
+        let mut out = 0;
+        for (i, r) in rx {
+            done.insert(i, r);
+            while !stop.load(Ordering::SeqCst)
+                && let Some(r) = done.remove(&out)
+            {
+                if !each(&files[out], r) {
+                    stop.store(true, Ordering::SeqCst);
+                }
+                out += 1;
+            }
+        }
+    });
 }
 
 /// Mean gap over the rows that have one.
@@ -226,6 +276,48 @@ mod tests {
         let found = find_instances(std::slice::from_ref(&dir)).unwrap();
         assert_eq!(found.len(), 1);
         assert_eq!(best_known(&found[0]), Some(7.0));
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    #[test]
+    fn parallel_rows_come_in_the_order_of_the_files() {
+        let dir = std::env::temp_dir().join(format!("rr-bench-par-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let e22 = include_str!("../fixtures/E-n22-k4.vrp");
+        let e33 = include_str!("../fixtures/E-n33-k4.vrp");
+        let files: Vec<PathBuf> = [("a", e33), ("b", e22), ("c", e33), ("d", e22)]
+            .iter()
+            .map(|(name, text)| {
+                let f = dir.join(format!("{name}.vrp"));
+                std::fs::write(&f, text).unwrap();
+                f
+            })
+            .collect();
+        let opts = BenchOptions {
+            solve: Options {
+                iterations: Some(5),
+                ..Options::method(solve::Method::Best)
+            },
+            time_per_site: None,
+            robots_from_name: false,
+            overrides: Overrides::default(),
+        };
+        let mut seen = Vec::new();
+        run_parallel(&files, &opts, 3, &mut |p, r| {
+            seen.push((p.to_path_buf(), r.unwrap().cost));
+            true
+        });
+        let alone: Vec<(PathBuf, f64)> = files
+            .iter()
+            .map(|f| (f.clone(), run_one(f, &opts, &mut |_| {}).unwrap().cost))
+            .collect();
+        assert_eq!(seen, alone);
+        let mut calls = 0;
+        run_parallel(&files, &opts, 2, &mut |_, _| {
+            calls += 1;
+            false
+        });
+        assert_eq!(calls, 1, "no result after `each` said stop");
         std::fs::remove_dir_all(dir).unwrap();
     }
 }

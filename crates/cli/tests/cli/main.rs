@@ -1,6 +1,7 @@
 //! End-to-end tests of the `roboroute` command line: the contract scripts rely on (arguments,
 //! outputs, exit codes) on small fixtures and, where present, CVRPLIB files from `shared/data`.
 
+mod bench;
 mod check;
 mod threads;
 
@@ -359,32 +360,4 @@ fn exact_method_proves_small_missions_and_refuses_large_ones() {
     let out = rr(&["solve", large.to_str().unwrap(), "--method", "exact"]);
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("at most 22 sites"));
-}
-
-#[test]
-fn bench_skips_what_the_method_cannot_plan_and_goes_on() {
-    let dir = tmp("bench-skip");
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::copy(fixture("E-n22-k4.vrp"), dir.join("E-n22-k4.vrp")).unwrap();
-    // Explicit distances, no coordinates: a sweep cannot plan it.
-    std::fs::write(
-        dir.join("M-n3.vrp"),
-        "NAME : M-n3\nTYPE : CVRP\nDIMENSION : 3\nEDGE_WEIGHT_TYPE : EXPLICIT\n\
-         EDGE_WEIGHT_FORMAT : LOWER_ROW\nCAPACITY : 10\nEDGE_WEIGHT_SECTION\n4\n5 3\n\
-         DEMAND_SECTION\n1 0\n2 4\n3 4\nDEPOT_SECTION\n1\n-1\nEOF\n",
-    )
-    .unwrap();
-    let out = rr(&["bench", dir.to_str().unwrap(), "--method", "sweep"]);
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{text}{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(text.contains("M-n3.vrp: skipped: method Sweep"), "{text}");
-    assert!(
-        text.contains("over 1 instances; 1 plans valid; 1 skipped"),
-        "{text}"
-    );
 }
