@@ -49,7 +49,7 @@ SOL = plan_of("e22.vrp", E22, "--sol")
 VALUES = ["-1", "0", "1e308", "NaN", "inf", "-inf", "99999999999999999999", "", "x", "1.5", "-0",
           "4294967297", "18446744073709551616", "1e-320", '"a"', "null", "[]", "{}", "true"]
 OPTIONS = ["--capacity", "--travel-energy", "--max-sites", "--max-distance", "--reserve", "--robots",
-           "--seed", "--time-limit"]
+           "--seed", "--time-limit", "--threads"]
 OPTION_VALUES = ["0", "-1", "1e308", "NaN", "inf", "1", "0.0001", "18446744073709551615", "3", "100"]
 
 
