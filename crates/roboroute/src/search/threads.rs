@@ -139,6 +139,31 @@ mod tests {
     }
 
     #[test]
+    fn one_stop_flag_stops_every_search() {
+        use std::sync::Arc;
+        use std::sync::atomic::{AtomicBool, Ordering};
+        let inst = scattered();
+        let stop = Arc::new(AtomicBool::new(false));
+        let p = Params {
+            iterations: Some(u64::MAX),
+            stop: Some(stop.clone()),
+            ..params(1, 0)
+        };
+        // The first status (after at most 250 ms of a search) stops them all; without the flag
+        // reaching each search this would not return.
+        let plans = run_threads(&inst, &p, 2, None, &mut |_| {
+            stop.store(true, Ordering::SeqCst)
+        });
+        assert_eq!(plans.len(), 2);
+        for plan in &plans {
+            assert!(
+                plan.unassigned.is_empty(),
+                "a stopped search still returns its best plan"
+            );
+        }
+    }
+
+    #[test]
     fn the_combined_status_follows_the_slowest_search_and_the_best_cost() {
         let s = |elapsed: u64, iterations, fraction, best| Status {
             elapsed: std::time::Duration::from_millis(elapsed),
