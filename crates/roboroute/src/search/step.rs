@@ -7,7 +7,7 @@
 use super::data::Data;
 use super::ls::Ls;
 use super::rng::Rng;
-use super::uncross::{Cone, Geo};
+use super::uncross::{Cone, ConeIndex, Geo};
 use crate::geometry::segments_cross;
 
 /// Mean number of sites a ruin removes (SISR's c-bar).
@@ -36,6 +36,12 @@ pub(super) struct Step<'l, 'a> {
     /// Bounding box and cone (around the depot) of each route, with the route's `modified` stamp when
     /// computed.
     boxes: Vec<(u64, [f64; 4], Cone)>,
+    /// The routes by their cones (as in `boxes`), current for the changes up to move count
+    /// `indexed`, so that an insertion is tested only against the routes its cone meets.
+    index: ConeIndex,
+    indexed: u64,
+    /// Scratch of the index's answers.
+    meeting: Vec<u32>,
     /// Scratch of the cones.
     angles: Vec<f64>,
     /// Insertion candidates (cost, route, node before, node after).
@@ -59,6 +65,9 @@ impl<'l, 'a> Step<'l, 'a> {
             per_route: data.sites() as f64 / used as f64,
             geo: None,
             boxes: vec![(u64::MAX, [0.0; 4], Cone::Empty); data.slots.len()],
+            index: ConeIndex::new(data.slots.len(), data.slots.len().clamp(16, 1024)),
+            indexed: 0,
+            meeting: Vec::new(),
             angles: Vec::new(),
             cands: Vec::new(),
         }
@@ -201,65 +210,90 @@ impl<'l, 'a> Step<'l, 'a> {
         pick.map_or((0, self.ls.routes[0].start), |c| (c.1, c.2))
     }
 
-    /// Whether the segments a-s and s-b (in route `k`) cross a route other than `k`.
+    /// Whether the segments a-s and s-b (in route `k`) cross a route other than `k`: tested
+    /// against the routes whose cones meet the insertion's (debug builds also test every other
+    /// route and check that none is crossed).
     fn insertion_crosses(&mut self, s: u32, k: usize, a: u32, b: u32) -> bool {
         let Some(geo) = self.geo.as_ref() else {
             return false;
         };
         let ls = &*self.ls;
-        let (pa, ps, pb) = (geo.p(ls.site(a) as u32), geo.p(s), geo.p(ls.site(b) as u32));
-        let depot = geo.p(0);
-        let sb = [
-            pa.x.min(ps.x).min(pb.x),
-            pa.y.min(ps.y).min(pb.y),
-            pa.x.max(ps.x).max(pb.x),
-            pa.y.max(ps.y).max(pb.y),
-        ];
+        // Boxes, cones and the index for the routes changed since the last test.
+        for j in ls.changed_since(self.indexed) {
+            let r = &ls.routes[j];
+            if self.boxes[j].0 == r.modified {
+                continue;
+            }
+            let depot = geo.p(0);
+            let mut bx = [depot.x, depot.y, depot.x, depot.y];
+            let sites = std::iter::successors(Some(ls.nodes[r.start as usize].next), |&v| {
+                Some(ls.nodes[v as usize].next)
+            })
+            .take_while(|&v| v != r.end)
+            .inspect(|&v| {
+                let p = geo.p(v);
+                bx = [
+                    bx[0].min(p.x),
+                    bx[1].min(p.y),
+                    bx[2].max(p.x),
+                    bx[3].max(p.y),
+                ];
+            });
+            let own = geo.cone_of(sites, &mut self.angles);
+            self.boxes[j] = (r.modified, bx, own);
+            self.index.set(j, own);
+        }
+        self.indexed = ls.moves;
         let ends = [ls.site(a) as u32, s, ls.site(b) as u32];
         let cone = geo.cone_of(ends.into_iter(), &mut self.angles);
-        for j in 0..ls.routes.len() {
-            let r = &ls.routes[j];
-            if j == k || r.sites == 0 {
-                continue;
+        let mut meeting = std::mem::take(&mut self.meeting);
+        let crosses = if self.index.candidates(&cone, &mut meeting) {
+            // Disjoint cones meet only at the depot (see `uncross::cone`).
+            let hit = meeting.iter().any(|&j| {
+                let j = j as usize;
+                self.boxes[j].2.meets(&cone) && self.route_crossed(j, k, [a, s, b])
+            });
+            debug_assert!(
+                hit || !(0..ls.routes.len()).any(|j| self.route_crossed(j, k, [a, s, b])),
+                "an insertion crosses a route whose cone it misses"
+            );
+            hit
+        } else {
+            (0..ls.routes.len()).any(|j| self.route_crossed(j, k, [a, s, b]))
+        };
+        self.meeting = meeting;
+        crosses
+    }
+
+    /// Whether the insertion of `s` between `a` and `b` in route `k` crosses route `j` (another
+    /// route, non-empty, whose box meets the insertion's).
+    fn route_crossed(&self, j: usize, k: usize, [a, s, b]: [u32; 3]) -> bool {
+        let (ls, Some(geo)) = (&*self.ls, self.geo.as_ref()) else {
+            return false;
+        };
+        let r = &ls.routes[j];
+        if j == k || r.sites == 0 {
+            return false;
+        }
+        debug_assert_eq!(self.boxes[j].0, r.modified, "a stale box");
+        let (pa, ps, pb) = (geo.p(ls.site(a) as u32), geo.p(s), geo.p(ls.site(b) as u32));
+        let bx = &self.boxes[j].1;
+        if bx[0] > pa.x.max(ps.x).max(pb.x)
+            || pa.x.min(ps.x).min(pb.x) > bx[2]
+            || bx[1] > pa.y.max(ps.y).max(pb.y)
+            || pa.y.min(ps.y).min(pb.y) > bx[3]
+        {
+            return false;
+        }
+        let depot = geo.p(0);
+        let mut u = r.start;
+        while u != r.end {
+            let w = ls.nodes[u as usize].next;
+            let (pu, pw) = (geo.p(ls.site(u) as u32), geo.p(ls.site(w) as u32));
+            if segments_cross(pa, ps, pu, pw, depot) || segments_cross(ps, pb, pu, pw, depot) {
+                return true;
             }
-            if self.boxes[j].0 != r.modified {
-                // One walk over the route for its box and its cone.
-                let mut bx = [depot.x, depot.y, depot.x, depot.y];
-                let sites = std::iter::successors(Some(ls.nodes[r.start as usize].next), |&v| {
-                    Some(ls.nodes[v as usize].next)
-                })
-                .take_while(|&v| v != r.end)
-                .inspect(|&v| {
-                    let p = geo.p(v);
-                    bx = [
-                        bx[0].min(p.x),
-                        bx[1].min(p.y),
-                        bx[2].max(p.x),
-                        bx[3].max(p.y),
-                    ];
-                });
-                let own = geo.cone_of(sites, &mut self.angles);
-                self.boxes[j] = (r.modified, bx, own);
-            }
-            let (_, bx, route_cone) = &self.boxes[j];
-            if bx[0] > sb[2] || sb[0] > bx[2] || bx[1] > sb[3] || sb[1] > bx[3] {
-                continue;
-            }
-            // Disjoint cones meet only at the depot (see `uncross::cone`); debug builds check it.
-            let apart = !cone.meets(route_cone);
-            if apart && !cfg!(debug_assertions) {
-                continue;
-            }
-            let mut u = r.start;
-            while u != r.end {
-                let w = ls.nodes[u as usize].next;
-                let (pu, pw) = (geo.p(ls.site(u) as u32), geo.p(ls.site(w) as u32));
-                if segments_cross(pa, ps, pu, pw, depot) || segments_cross(ps, pb, pu, pw, depot) {
-                    debug_assert!(!apart, "an insertion crosses a route whose cone it misses");
-                    return true;
-                }
-                u = w;
-            }
+            u = w;
         }
         false
     }

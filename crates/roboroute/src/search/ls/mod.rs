@@ -307,6 +307,11 @@ impl<'a> Ls<'a> {
         self.recent.touch(k);
     }
 
+    /// The routes modified after move count `since`, the last changed first.
+    pub(crate) fn changed_since(&self, since: u64) -> impl Iterator<Item = usize> + '_ {
+        self.recent.since(&self.routes, since)
+    }
+
     /// Number of routes with at least one site.
     pub(crate) fn used(&self) -> usize {
         self.used

@@ -24,7 +24,7 @@ mod ruin;
 mod tests;
 mod untangle;
 mod windows;
-pub(crate) use cone::Cone;
+pub(crate) use cone::{Cone, ConeIndex};
 pub(crate) use elite::{Elite, finish};
 pub(crate) use guard::Guard;
 pub(crate) use untangle::{untangle, untangle_with};
