@@ -9,6 +9,7 @@ use super::ls::Ls;
 use super::rng::Rng;
 use super::uncross::{Cone, ConeIndex, Geo};
 use crate::geometry::segments_cross;
+use crate::model::Point;
 
 /// Mean number of sites a ruin removes (SISR's c-bar).
 const MEAN_REMOVED: f64 = 10.0;
@@ -16,6 +17,33 @@ const MEAN_REMOVED: f64 = 10.0;
 const MAX_STRING: usize = 10;
 /// Probability of skipping an insertion position (SISR's blink rate).
 const BLINK: usize = 100;
+/// Least number of routes for which the crossing-free recreate finds the routes an insertion
+/// may cross from an index of their cones rather than by testing every route's box: on Ghent1
+/// (600 routes) 38266 steps in 55 s against 37213, on X-n401-k29 (29 routes) 1-2% slower.
+const INDEX_FROM: usize = 64;
+
+/// An insertion's two new segments a-s-b: their points, box and cone.
+struct Insertion {
+    points: [Point; 3],
+    bbox: [f64; 4],
+    cone: Cone,
+}
+
+impl Insertion {
+    fn new(geo: &Geo, [a, s, b]: [u32; 3], cone: Cone) -> Self {
+        let (pa, ps, pb) = (geo.p(a), geo.p(s), geo.p(b));
+        Insertion {
+            points: [pa, ps, pb],
+            bbox: [
+                pa.x.min(ps.x).min(pb.x),
+                pa.y.min(ps.y).min(pb.y),
+                pa.x.max(ps.x).max(pb.x),
+                pa.y.max(ps.y).max(pb.y),
+            ],
+            cone,
+        }
+    }
+}
 
 /// The current solution and the scratch of one ruin-and-recreate step.
 pub(super) struct Step<'l, 'a> {
@@ -36,10 +64,10 @@ pub(super) struct Step<'l, 'a> {
     /// Bounding box and cone (around the depot) of each route, with the route's `modified` stamp when
     /// computed.
     boxes: Vec<(u64, [f64; 4], Cone)>,
-    /// The routes by their cones (as in `boxes`), current for the changes up to move count
-    /// `indexed`, so that an insertion is tested only against the routes its cone meets.
+    /// The routes by their cones (as in `boxes`), with `INDEX_FROM` routes or more; `boxes` and
+    /// the index are current for the changes up to move count `seen`.
     index: ConeIndex,
-    indexed: u64,
+    seen: u64,
     /// Scratch of the index's answers.
     meeting: Vec<u32>,
     /// Scratch of the cones.
@@ -66,7 +94,7 @@ impl<'l, 'a> Step<'l, 'a> {
             geo: None,
             boxes: vec![(u64::MAX, [0.0; 4], Cone::Empty); data.slots.len()],
             index: ConeIndex::new(data.slots.len(), data.slots.len().clamp(16, 1024)),
-            indexed: 0,
+            seen: 0,
             meeting: Vec::new(),
             angles: Vec::new(),
             cands: Vec::new(),
@@ -210,16 +238,18 @@ impl<'l, 'a> Step<'l, 'a> {
         pick.map_or((0, self.ls.routes[0].start), |c| (c.1, c.2))
     }
 
-    /// Whether the segments a-s and s-b (in route `k`) cross a route other than `k`: tested
-    /// against the routes whose cones meet the insertion's (debug builds also test every other
-    /// route and check that none is crossed).
+    /// Whether the segments a-s and s-b (in route `k`) cross a route other than `k`. With many
+    /// routes (`INDEX_FROM`), tested only against those whose cones meet the insertion's (debug
+    /// builds also test every other route and check that none is crossed).
     fn insertion_crosses(&mut self, s: u32, k: usize, a: u32, b: u32) -> bool {
         let Some(geo) = self.geo.as_ref() else {
             return false;
         };
         let ls = &*self.ls;
-        // Boxes, cones and the index for the routes changed since the last test.
-        for j in ls.changed_since(self.indexed) {
+        // Boxes and cones (and, with many routes, the index) of the routes changed since the
+        // last test.
+        let indexed = ls.routes.len() >= INDEX_FROM;
+        for j in ls.changed_since(self.seen) {
             let r = &ls.routes[j];
             if self.boxes[j].0 == r.modified {
                 continue;
@@ -241,56 +271,64 @@ impl<'l, 'a> Step<'l, 'a> {
             });
             let own = geo.cone_of(sites, &mut self.angles);
             self.boxes[j] = (r.modified, bx, own);
-            self.index.set(j, own);
+            if indexed {
+                self.index.set(j, own);
+            }
         }
-        self.indexed = ls.moves;
+        self.seen = ls.moves;
         let ends = [ls.site(a) as u32, s, ls.site(b) as u32];
-        let cone = geo.cone_of(ends.into_iter(), &mut self.angles);
+        let ins = Insertion::new(
+            geo,
+            [ends[0], s, ends[2]],
+            geo.cone_of(ends.into_iter(), &mut self.angles),
+        );
         let mut meeting = std::mem::take(&mut self.meeting);
-        let crosses = if self.index.candidates(&cone, &mut meeting) {
-            // Disjoint cones meet only at the depot (see `uncross::cone`).
-            let hit = meeting.iter().any(|&j| {
-                let j = j as usize;
-                self.boxes[j].2.meets(&cone) && self.route_crossed(j, k, [a, s, b])
-            });
+        let every = |step: &Self| (0..ls.routes.len()).any(|j| step.route_crossed(j, k, &ins));
+        let crosses = if indexed && self.index.candidates(&ins.cone, &mut meeting) {
+            let hit = meeting
+                .iter()
+                .any(|&j| self.route_crossed(j as usize, k, &ins));
             debug_assert!(
-                hit || !(0..ls.routes.len()).any(|j| self.route_crossed(j, k, [a, s, b])),
+                hit || !every(self),
                 "an insertion crosses a route whose cone it misses"
             );
             hit
         } else {
-            (0..ls.routes.len()).any(|j| self.route_crossed(j, k, [a, s, b]))
+            every(self)
         };
         self.meeting = meeting;
         crosses
     }
 
-    /// Whether the insertion of `s` between `a` and `b` in route `k` crosses route `j` (another
-    /// route, non-empty, whose box meets the insertion's).
-    fn route_crossed(&self, j: usize, k: usize, [a, s, b]: [u32; 3]) -> bool {
-        let (ls, Some(geo)) = (&*self.ls, self.geo.as_ref()) else {
-            return false;
-        };
+    /// Whether insertion `ins` into route `k` crosses route `j` (another route, non-empty).
+    fn route_crossed(&self, j: usize, k: usize, ins: &Insertion) -> bool {
+        let ls = &*self.ls;
         let r = &ls.routes[j];
         if j == k || r.sites == 0 {
             return false;
         }
-        debug_assert_eq!(self.boxes[j].0, r.modified, "a stale box");
-        let (pa, ps, pb) = (geo.p(ls.site(a) as u32), geo.p(s), geo.p(ls.site(b) as u32));
-        let bx = &self.boxes[j].1;
-        if bx[0] > pa.x.max(ps.x).max(pb.x)
-            || pa.x.min(ps.x).min(pb.x) > bx[2]
-            || bx[1] > pa.y.max(ps.y).max(pb.y)
-            || pa.y.min(ps.y).min(pb.y) > bx[3]
-        {
+        let (stamp, bx, cone) = &self.boxes[j];
+        debug_assert_eq!(*stamp, r.modified, "a stale box");
+        let sb = &ins.bbox;
+        if bx[0] > sb[2] || sb[0] > bx[2] || bx[1] > sb[3] || sb[1] > bx[3] {
             return false;
         }
+        // Disjoint cones meet only at the depot (see `uncross::cone`); debug builds check it.
+        let apart = !ins.cone.meets(cone);
+        if apart && !cfg!(debug_assertions) {
+            return false;
+        }
+        let Some(geo) = self.geo.as_ref() else {
+            return false;
+        };
+        let [pa, ps, pb] = ins.points;
         let depot = geo.p(0);
         let mut u = r.start;
         while u != r.end {
             let w = ls.nodes[u as usize].next;
             let (pu, pw) = (geo.p(ls.site(u) as u32), geo.p(ls.site(w) as u32));
             if segments_cross(pa, ps, pu, pw, depot) || segments_cross(ps, pb, pu, pw, depot) {
+                debug_assert!(!apart, "an insertion crosses a route whose cone it misses");
                 return true;
             }
             u = w;
