@@ -148,4 +148,10 @@ fn the_edits_that_once_panicked_plan_cleanly() {
         );
         plan_every_way(&text, name).unwrap();
     }
+    // A negative edge weight made a route's length negative, and the search's excess over the
+    // distance limit overflowed: it is refused at load now.
+    let negative = edit(EXPLICIT, (7123, 0, 16));
+    assert!(negative.contains("-1"), "no negative weight");
+    let e = load_text(&negative, "neg.vrp", None, &Overrides::default()).unwrap_err();
+    assert!(e.to_string().contains("is negative"), "{e}");
 }

@@ -194,7 +194,17 @@ pub fn parse(text: &str, file: &str) -> Result<VrpFile> {
             }
             Section::Weights => {
                 for tok in toks {
-                    weights.push(p.num(line, tok, "edge weight")?);
+                    let w = p.num(line, tok, "edge weight")?;
+                    // A negative length would pay a robot for driving, and a route could then
+                    // gain by any detour: no plan would be the shortest.
+                    if w < 0.0 {
+                        return Err(Error::at(
+                            file,
+                            line,
+                            format!("edge weight {w} is negative"),
+                        ));
+                    }
+                    weights.push(w);
                 }
             }
             Section::Ignored => {}

@@ -99,7 +99,7 @@ impl Slot {
     pub(crate) fn excess(&self, dist: i64, task: f64, sites: usize) -> Excess {
         Excess {
             energy: (task + self.alpha * dist as f64 - self.usable).max(0.0),
-            dist: (dist - self.max_dist).max(0),
+            dist: dist.saturating_sub(self.max_dist).max(0),
             sites: sites.saturating_sub(self.max_sites),
         }
     }

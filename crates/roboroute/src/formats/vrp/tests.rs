@@ -57,6 +57,15 @@ fn errors_name_the_line() {
             .to_string()
             .contains("negative")
     );
+    let weights = "NAME : w\nTYPE : CVRP\nDIMENSION : 3\nEDGE_WEIGHT_TYPE : EXPLICIT\n\
+        EDGE_WEIGHT_FORMAT : LOWER_ROW\nCAPACITY : 10\nEDGE_WEIGHT_SECTION\n4\n-1 3\n\
+        DEMAND_SECTION\n1 0\n2 1\n3 1\nDEPOT_SECTION\n1\n-1\nEOF\n";
+    let e = parse(weights, "w.vrp").unwrap_err().to_string();
+    assert!(
+        e.starts_with("w.vrp:9:") && e.contains("edge weight -1 is negative"),
+        "{e}"
+    );
+    assert!(parse(&weights.replace("-1 3", "1 3"), "w.vrp").is_ok());
     let dup = SMALL.replace("3 5\n", "2 5\n");
     assert!(
         parse(&dup, "t.vrp")
