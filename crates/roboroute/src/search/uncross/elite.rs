@@ -39,6 +39,13 @@ const CROSSING_VALUE: f64 = 3.0;
 /// Steps of the final crossing-free search per offspring of the genetic search, under an
 /// iteration limit (a time limit gives it the rest of the time instead).
 const FINISH_SHARE: f64 = 1.0;
+/// Most sites at which an iteration-limited run repairs the plans with crossings that the
+/// iterated local search offers (`sparse`). Beyond, such a repair of a plan with hundreds of
+/// crossings took most of the run for little: `solve NAME.vrp --iterations N --seed 1`
+/// (`avoid`), Leuven1 (3000 sites, N = 6000) 41.5 s of CPU and 236312 with them against 12.6 s
+/// and 232732 without, Ghent1 (10,000 sites, N = 12000) 385 s and 607612 against 89 s and
+/// 613522 (a 60 s time limit gives 587000-591000).
+const SPARSE_MAX_SITES: usize = 2000;
 
 /// The crossing-free elite and the tools to grow it.
 pub(crate) struct Elite<'a> {
@@ -156,13 +163,15 @@ impl<'a> Elite<'a> {
 
     /// Whether the solution with crossings now offered is to be repaired: within the repairs'
     /// share of the time under a time limit; without one, every time, or with `sparse` the 1st,
-    /// 2nd, 4th, 8th... time.
+    /// 2nd, 4th, 8th... time up to `SPARSE_MAX_SITES` sites and never beyond.
     fn repair_due(&mut self) -> bool {
         self.offered += 1;
         if self.timed {
             self.spent.as_secs_f64() <= REPAIR_SHARE * self.born.elapsed().as_secs_f64()
+        } else if self.sparse {
+            self.data.sites() <= SPARSE_MAX_SITES && self.offered.is_power_of_two()
         } else {
-            !self.sparse || self.offered.is_power_of_two()
+            true
         }
     }
 
