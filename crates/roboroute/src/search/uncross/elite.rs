@@ -321,7 +321,11 @@ pub(crate) fn finish(
         let mut routes = b.routes.clone();
         elite.improve(&mut routes);
     }
-    for indiv in keep.best.iter().chain(keep.crossfree.iter()) {
+    // Beyond `SPARSE_MAX_SITES` an iteration-limited run does not untangle the best plan with
+    // crossings either: on Ghent1 that took 45 s and gave no plan below the sweep's.
+    let untangle_best = elite.timed || data.sites() <= SPARSE_MAX_SITES;
+    let best = keep.best.iter().filter(|_| untangle_best);
+    for indiv in best.chain(keep.crossfree.iter()) {
         if indiv.cost.feasible {
             let mut routes = indiv.routes.clone();
             elite.repair(&mut routes);
