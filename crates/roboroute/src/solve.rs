@@ -229,10 +229,6 @@ fn safety_net(inst: &Instance, opts: &Options, searched: Vec<Plan>) -> Plan {
         };
         (r.unassigned.len(), crossings, first, second)
     };
-    let better = |k: &(usize, usize, f64, f64), than: &(usize, usize, f64, f64)| {
-        (k.0, k.1) < (than.0, than.1)
-            || ((k.0, k.1) == (than.0, than.1) && (k.2, k.3) < (than.2, than.3))
-    };
     let mut searched = searched.into_iter();
     let mut best = searched.next().unwrap_or_default();
     let rest: Vec<Plan> = searched.collect();
@@ -242,7 +238,7 @@ fn safety_net(inst: &Instance, opts: &Options, searched: Vec<Plan>) -> Plan {
     let mut best_key = key(&best);
     for p in rest {
         let k = key(&p);
-        if better(&k, &best_key) {
+        if k < best_key {
             best = p;
             best_key = k;
         }
@@ -257,7 +253,7 @@ fn safety_net(inst: &Instance, opts: &Options, searched: Vec<Plan>) -> Plan {
     }
     for p in others {
         let k = key(&p);
-        if better(&k, &best_key) {
+        if k < best_key {
             best = p;
             best_key = k;
         }

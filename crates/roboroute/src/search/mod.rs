@@ -207,8 +207,8 @@ pub fn run(
     let mut keep = Keeper::new(inst, &data, avoid);
     if avoid && let Some(geo) = uncross::Geo::new(inst) {
         let mut elite = uncross::Elite::new(&data, geo, makespan, params.seed);
-        (elite.deadline, elite.stop) = (clock.deadline(), params.stop.clone());
-        elite.timed = clock.limit.is_some();
+        elite.budget_from(&clock);
+        elite.stop = params.stop.clone();
         keep.elite = Some(elite);
     }
     use hgs::Sink;
@@ -261,8 +261,8 @@ pub fn run(
             clock.iterations = params.iterations.map(|i| (i as f64 * share) as u64);
         }
         if let Some(e) = keep.elite.as_mut() {
-            (e.deadline, e.stop) = (clock.deadline(), params.stop.clone());
-            e.timed = clock.limit.is_some();
+            e.budget_from(&clock);
+            e.stop = params.stop.clone();
         }
     }
     if large {

@@ -30,8 +30,10 @@ struct Insertion {
 }
 
 impl Insertion {
-    fn new(geo: &Geo, [a, s, b]: [u32; 3], cone: Cone) -> Self {
+    /// The insertion of `s` between the sites (or depot) `a` and `b`; `scratch` for the cone.
+    fn new(geo: &Geo, [a, s, b]: [u32; 3], scratch: &mut Vec<f64>) -> Self {
         let (pa, ps, pb) = (geo.p(a), geo.p(s), geo.p(b));
+        let cone = geo.cone_of([a, s, b].into_iter(), scratch);
         Insertion {
             points: [pa, ps, pb],
             bbox: [
@@ -277,11 +279,7 @@ impl<'l, 'a> Step<'l, 'a> {
         }
         self.seen = ls.moves;
         let ends = [ls.site(a) as u32, s, ls.site(b) as u32];
-        let ins = Insertion::new(
-            geo,
-            [ends[0], s, ends[2]],
-            geo.cone_of(ends.into_iter(), &mut self.angles),
-        );
+        let ins = Insertion::new(geo, ends, &mut self.angles);
         let mut meeting = std::mem::take(&mut self.meeting);
         let every = |step: &Self| (0..ls.routes.len()).any(|j| step.route_crossed(j, k, &ins));
         let crosses = if indexed && self.index.candidates(&ins.cone, &mut meeting) {

@@ -161,6 +161,11 @@ impl<'a> Elite<'a> {
         (before != Some(after.cost.objective)).then(|| after.clone())
     }
 
+    /// Takes its deadline from `clock`, and whether a time limit shapes the run.
+    pub(crate) fn budget_from(&mut self, clock: &Clock) {
+        (self.deadline, self.timed) = (clock.deadline(), clock.limit.is_some());
+    }
+
     /// Whether the solution with crossings now offered is to be repaired: within the repairs'
     /// share of the time under a time limit; without one, every time, or with `sparse` the 1st,
     /// 2nd, 4th, 8th... time up to `SPARSE_MAX_SITES` sites and never beyond.
@@ -314,7 +319,7 @@ pub(crate) fn finish(
     {
         return keep.best.clone();
     }
-    (elite.deadline, elite.timed) = (clock.deadline(), clock.limit.is_some());
+    elite.budget_from(clock);
     // The cheapest crossing-free plan under the guarded local search first (on large instances
     // often all there is time for), then the repair of the cheapest plans found.
     if let Some(b) = elite.best() {
