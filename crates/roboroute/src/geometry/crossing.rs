@@ -21,6 +21,7 @@
 //! ```
 
 use crate::model::Point;
+use std::ops::ControlFlow;
 
 fn orient(a: Point, b: Point, c: Point) -> f64 {
     (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)
@@ -58,6 +59,25 @@ pub fn count_crossings(depot: Point, routes: &[Vec<Point>]) -> usize {
     count
 }
 
+/// Whether any two segments of different routes cross: the sweep of `for_each_crossing`,
+/// stopped at the first crossing (a plan with crossings is told apart after a few segments where
+/// counting them all sweeps every one).
+///
+/// ```
+/// use roboroute::geometry::crosses;
+/// use roboroute::model::Point;
+/// let p = |x, y| Point::new(x, y);
+/// let depot = p(0.0, 0.0);
+/// let a = vec![depot, p(1.0, 1.0), p(2.0, 0.0), depot];
+/// let b = vec![depot, p(-1.0, 1.0), p(-2.0, 0.0), depot];
+/// assert!(!crosses(depot, &[a.clone(), b]));
+/// let c = vec![depot, p(1.0, 2.0), p(1.0, 0.1), depot];
+/// assert!(crosses(depot, &[a, c]));
+/// ```
+pub fn crosses(depot: Point, routes: &[Vec<Point>]) -> bool {
+    sweep(depot, routes, |_, _| ControlFlow::Break(())).is_break()
+}
+
 /// Calls `f` with `(route, segment)` of both sides of every pair of segments from different
 /// routes that cross (segment `i` of a route joins its points `i` and `i + 1`), each pair once,
 /// in the order of the sweep. Segments that are a point are left out.
@@ -66,6 +86,18 @@ pub fn for_each_crossing(
     routes: &[Vec<Point>],
     mut f: impl FnMut((usize, usize), (usize, usize)),
 ) {
+    let _ = sweep(depot, routes, |a, b| {
+        f(a, b);
+        ControlFlow::<()>::Continue(())
+    });
+}
+
+/// The sweep over the segments' x-extents behind `for_each_crossing`, until `f` breaks.
+fn sweep<B>(
+    depot: Point,
+    routes: &[Vec<Point>],
+    mut f: impl FnMut((usize, usize), (usize, usize)) -> ControlFlow<B>,
+) -> ControlFlow<B> {
     struct Seg {
         route: usize,
         index: usize,
@@ -105,16 +137,39 @@ pub fn for_each_crossing(
                 continue;
             }
             if segments_cross(s.a, s.b, t.a, t.b, depot) {
-                f((s.route, s.index), (t.route, t.index));
+                f((s.route, s.index), (t.route, t.index))?;
             }
         }
         active.push(i);
     }
+    ControlFlow::Continue(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// `crosses` tells a plan with crossings from one without exactly as the count does, on
+        /// routes of up to five points on a 6 x 6 grid (collinear and touching cases abound).
+        #[test]
+        fn crosses_agrees_with_the_count(
+            routes in prop::collection::vec(prop::collection::vec((0u8..6, 0u8..6), 1..5), 1..6)
+        ) {
+            let depot = p(2.0, 3.0);
+            let lines: Vec<Vec<Point>> = routes
+                .iter()
+                .map(|r| {
+                    std::iter::once(depot)
+                        .chain(r.iter().map(|&(x, y)| p(x as f64, y as f64)))
+                        .chain([depot])
+                        .collect()
+                })
+                .collect();
+            prop_assert_eq!(crosses(depot, &lines), count_crossings(depot, &lines) > 0);
+        }
+    }
 
     fn p(x: f64, y: f64) -> Point {
         Point::new(x, y)

@@ -3,7 +3,7 @@
 
 mod crossing;
 
-pub use crossing::{count_crossings, for_each_crossing, segments_cross};
+pub use crossing::{count_crossings, crosses, for_each_crossing, segments_cross};
 
 use crate::model::Point;
 

@@ -85,7 +85,7 @@ impl Keeper<'_> {
                 .crossfree
                 .as_ref()
                 .is_none_or(|c| indiv.cost.objective < c.cost.objective)
-            && (crossing_free || self.crossings(&indiv.routes) == 0)
+            && (crossing_free || uncross::crossing_free(self.inst, &indiv.routes))
         {
             debug_assert_eq!(self.crossings(&indiv.routes), 0, "known crossing free");
             self.set_crossfree(indiv.clone());

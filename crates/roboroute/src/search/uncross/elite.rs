@@ -136,9 +136,9 @@ impl<'a> Elite<'a> {
         self.members.first()
     }
 
-    /// Crossings between the routes.
-    fn crossings(&self, routes: &[Vec<u32>]) -> usize {
-        self.geo.total(routes)
+    /// Whether no two routes cross.
+    fn crossing_free(&self, routes: &[Vec<u32>]) -> bool {
+        self.geo.crossing_free(routes)
     }
 
     /// Offers a solution of the search: a feasible one that could join the elite is untangled
@@ -149,7 +149,7 @@ impl<'a> Elite<'a> {
             return None;
         }
         let before = self.best().map(|b| b.cost.objective);
-        if crossing_free || self.crossings(&indiv.routes) == 0 {
+        if crossing_free || self.crossing_free(&indiv.routes) {
             self.insert(indiv.clone());
         } else if !self.out_of_time() && self.repair_due() {
             let t = Instant::now();
@@ -219,7 +219,9 @@ impl<'a> Elite<'a> {
         if !out.cost.feasible {
             out = Indiv::new(self.data, &self.strict, routes.to_vec(), self.makespan);
         }
-        if !out.cost.feasible || self.crossings(&out.routes) > 0 || !self.admits(out.cost.objective)
+        if !out.cost.feasible
+            || !self.crossing_free(&out.routes)
+            || !self.admits(out.cost.objective)
         {
             return false;
         }
@@ -234,7 +236,7 @@ impl<'a> Elite<'a> {
         self.ls.load(routes);
         self.ls.run(&mut self.rng, self.strict, &mut stop);
         let out = Indiv::new(self.data, &self.strict, self.ls.export(), self.makespan);
-        if out.cost.feasible && self.crossings(&out.routes) == 0 {
+        if out.cost.feasible && self.crossing_free(&out.routes) {
             self.insert(out);
         }
     }
@@ -258,7 +260,7 @@ impl<'a> Elite<'a> {
         if !out.cost.feasible {
             out = Indiv::new(self.data, &self.strict, routes, self.makespan);
         }
-        if out.cost.feasible && self.crossings(&out.routes) == 0 {
+        if out.cost.feasible && self.crossing_free(&out.routes) {
             self.insert(out);
         }
     }
@@ -290,7 +292,7 @@ impl<'a> Elite<'a> {
         }
         self.ls.guard = self.guard.take();
         if cost.feasible && self.admits(cost.objective) {
-            if self.crossings(&routes) == 0 {
+            if self.crossing_free(&routes) {
                 let indiv = Indiv::new(self.data, &self.strict, routes, self.makespan);
                 self.insert(indiv);
             } else {
@@ -315,7 +317,7 @@ pub(crate) fn finish(
     if keep
         .best
         .as_ref()
-        .is_some_and(|b| elite.crossings(&b.routes) == 0)
+        .is_some_and(|b| elite.crossing_free(&b.routes))
     {
         return keep.best.clone();
     }

@@ -13,7 +13,7 @@
 //!   the search inside the crossing-free plans that returns the cheapest one found (the sweep
 //!   seed is one).
 
-use crate::geometry::{count_crossings, polar_angle};
+use crate::geometry::{count_crossings, crosses, polar_angle};
 use crate::model::{Instance, Point};
 
 mod cone;
@@ -33,6 +33,12 @@ pub(crate) use untangle::{untangle, untangle_with};
 pub(crate) fn count(inst: &Instance, routes: &[Vec<u32>]) -> usize {
     let pos = |s: u32| inst.nodes[s as usize].pos.unwrap_or(Point::new(0.0, 0.0));
     count_crossings(pos(0), &lines(pos, routes))
+}
+
+/// Whether no two routes (site lists) cross on the plane: `count` is 0, told without counting.
+pub(crate) fn crossing_free(inst: &Instance, routes: &[Vec<u32>]) -> bool {
+    let pos = |s: u32| inst.nodes[s as usize].pos.unwrap_or(Point::new(0.0, 0.0));
+    !crosses(pos(0), &lines(pos, routes))
 }
 
 /// The non-empty routes as polylines from the depot to the depot.
@@ -149,5 +155,16 @@ impl Geo {
                 .sum::<usize>();
         }
         n
+    }
+
+    /// Whether no two routes cross (`total` is 0), stopping at the first pair that does.
+    pub(super) fn crossing_free(&self, routes: &[Vec<u32>]) -> bool {
+        if routes.len() > guard::SWEEP_FROM {
+            return !crosses(self.pos[0], &lines(|s| self.p(s), routes));
+        }
+        routes
+            .iter()
+            .enumerate()
+            .all(|(i, r)| routes[i + 1..].iter().all(|o| self.pair(r, o) == 0))
     }
 }

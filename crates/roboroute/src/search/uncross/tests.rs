@@ -314,3 +314,35 @@ fn the_untangling_keeps_its_crossings_up_to_date_through_its_moves() {
         }
     }
 }
+
+#[test]
+fn crossing_free_agrees_with_the_counts_by_pairs_and_by_sweep() {
+    let mut seen = [0usize; 2];
+    for seed in 1..40 {
+        let inst = random_instance(60, 40.0, seed);
+        let geo = Geo::new(&inst).unwrap();
+        let mut rng = Rng::new(seed);
+        // Sectors of the polar order (crossing free, or nearly) with a few sites swapped
+        // between them, in 4 routes (compared by pairs) or 20 (by the sweep).
+        let k = if seed % 2 == 0 { 4 } else { 20 };
+        let mut order = polar_tour(&inst);
+        for _ in 0..rng.below(3) {
+            let (a, b) = (rng.below(order.len()), rng.below(order.len()));
+            order.swap(a, b);
+        }
+        let routes: Vec<Vec<u32>> = order
+            .chunks(60usize.div_ceil(k))
+            .map(|c| c.to_vec())
+            .collect();
+        let n = count(&inst, &routes);
+        assert_eq!(n, geo.total(&routes), "seed {seed}");
+        assert_eq!(
+            geo.crossing_free(&routes),
+            n == 0,
+            "seed {seed}: {n} crossings"
+        );
+        assert_eq!(super::crossing_free(&inst, &routes), n == 0, "seed {seed}");
+        seen[(n == 0) as usize] += 1;
+    }
+    assert!(seen[0] > 3 && seen[1] > 3, "both kinds of plan: {seen:?}");
+}
