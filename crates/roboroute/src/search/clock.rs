@@ -26,6 +26,10 @@ pub(crate) struct Clock<'o> {
     pub iteration: u64,
     /// Cost of the plan the search would return now (in the caller's units).
     pub best: Option<f64>,
+    /// The whole run's time and iteration limits. The phases of a run narrow `limit` and
+    /// `iterations` to their shares (`fraction` follows them), while the status reports the
+    /// fraction of the whole run, so that a progress bar never runs back.
+    whole: (Option<Duration>, Option<u64>),
     /// The sink's change count when `best` was read (see `follow`).
     seen: u64,
 }
@@ -48,6 +52,7 @@ impl<'o> Clock<'o> {
             iteration: 0,
             best: None,
             seen: 0,
+            whole: (limit, iterations),
         }
     }
 
@@ -91,14 +96,16 @@ impl<'o> Clock<'o> {
         self.iterations.is_some_and(|n| self.iteration >= n) || self.out_of_time()
     }
 
-    /// Fraction of the budget spent, in `[0, 1]`.
+    /// Fraction of the budget (of the current phase) spent, in `[0, 1]`.
     pub(crate) fn fraction(&self) -> f64 {
-        let by_time = self
-            .limit
-            .map(|l| self.start.elapsed().as_secs_f64() / l.as_secs_f64().max(1e-9));
-        let by_iter = self
-            .iterations
-            .map(|n| self.iteration as f64 / (n.max(1)) as f64);
+        self.fraction_of(self.limit, self.iterations)
+    }
+
+    /// Fraction of the time limit `limit` or of the iteration limit `iterations` spent, the
+    /// larger, in `[0, 1]`.
+    fn fraction_of(&self, limit: Option<Duration>, iterations: Option<u64>) -> f64 {
+        let by_time = limit.map(|l| self.start.elapsed().as_secs_f64() / l.as_secs_f64().max(1e-9));
+        let by_iter = iterations.map(|n| self.iteration as f64 / (n.max(1)) as f64);
         by_time
             .into_iter()
             .chain(by_iter)
@@ -114,11 +121,40 @@ impl<'o> Clock<'o> {
             let s = Status {
                 elapsed: now,
                 iterations: self.iteration,
-                fraction: self.fraction(),
+                fraction: self.fraction_of(self.whole.0, self.whole.1),
                 best: self.best,
                 proof: None,
             };
             (self.observer)(&s);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_status_reports_the_whole_run_while_a_phase_has_a_share() {
+        let mut seen = Vec::new();
+        let mut observer = |s: &Status| seen.push(s.fraction);
+        let mut clock = Clock::new(None, Some(100), None, &mut observer);
+        // A phase with a tenth of the iterations, eight of them done.
+        clock.iterations = Some(10);
+        clock.iteration = 8;
+        assert!(
+            (clock.fraction() - 0.8).abs() < 1e-12,
+            "the phase's fraction"
+        );
+        assert!(!clock.done());
+        clock.report(true);
+        // The phase is over; the next phase has the whole budget.
+        clock.iteration = 10;
+        assert!(clock.done());
+        clock.iterations = Some(100);
+        clock.report(true);
+        clock.iteration = 55;
+        clock.report(true);
+        assert_eq!(seen, vec![0.08, 0.1, 0.55]);
     }
 }
