@@ -265,12 +265,18 @@ pub fn run(
             e.stop = params.stop.clone();
         }
     }
-    if large {
+    // Beyond `SPARSE_MAX_SITES` sites an iteration-limited crossing-free run uses nothing the
+    // search with crossings finds: the elite repairs none of its plans there, and the finish
+    // does not untangle its best one. So the run goes to the crossing-free search at once, with
+    // every iteration: on Ghent1 (`--iterations 12000`) the search with crossings took 12 s of
+    // 29 s for its 5% of the iterations.
+    let crossfree_only = avoid && limit.is_none() && n > uncross::SPARSE_MAX_SITES;
+    if large && !crossfree_only {
         if let Some(e) = keep.elite.as_mut() {
             e.sparse = true;
         }
         ils::run(&data, &seeds, &mut clock, &mut keep, params.seed, !avoid);
-    } else {
+    } else if !large {
         hgs::run(&data, &settings, &seeds, &mut clock, &mut keep, params.seed);
     }
     clock.limit = limit;

@@ -372,4 +372,5 @@ fn a_fixed_fleet_too_small_leaves_sites_unassigned() {
 }
 
 mod golden;
+mod large;
 mod start;

@@ -45,7 +45,7 @@ const FINISH_SHARE: f64 = 1.0;
 /// (`avoid`), Leuven1 (3000 sites, N = 6000) 41.5 s of CPU and 236312 with them against 12.6 s
 /// and 232732 without, Ghent1 (10,000 sites, N = 12000) 385 s and 607612 against 89 s and
 /// 613522 (a 60 s time limit gives 587000-591000).
-const SPARSE_MAX_SITES: usize = 2000;
+pub(crate) const SPARSE_MAX_SITES: usize = 2000;
 
 /// The crossing-free elite and the tools to grow it.
 pub(crate) struct Elite<'a> {
