@@ -40,6 +40,31 @@ impl Dist {
     }
 }
 
+/// Distances from `p` to the points `(xs[i], ys[i])` into `out`, each as `coord_dist` gives it,
+/// with `roots` as scratch: the square roots in one pass over flat arrays, which the compiler
+/// vectorises, then the conversions to fixed point (whose saturating casts keep a loop scalar).
+/// SWAP*'s scan of a route's insertion positions from coordinates.
+pub(super) fn coord_row(
+    p: Point,
+    (xs, ys): (&[f64], &[f64]),
+    (scale, rounded): (f64, bool),
+    roots: &mut Vec<f64>,
+    out: &mut Vec<i64>,
+) {
+    let n = xs.len().min(ys.len());
+    roots.clear();
+    roots.resize(n, 0.0);
+    for ((r, &x), &y) in roots.iter_mut().zip(&xs[..n]).zip(&ys[..n]) {
+        *r = ((p.x - x) * (p.x - x) + (p.y - y) * (p.y - y)).sqrt();
+    }
+    out.clear();
+    if rounded {
+        out.extend(roots.iter().map(|&d| (d + 0.5) as i64));
+    } else {
+        out.extend(roots.iter().map(|&d| (d * scale + 0.5) as i64));
+    }
+}
+
 #[inline(always)]
 pub(super) fn coord_dist(a: Point, b: Point, scale: f64, rounded: bool) -> i64 {
     let d = ((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)).sqrt();
@@ -94,5 +119,36 @@ pub(super) fn dense64(n: usize, at: impl Fn(usize) -> i64) -> Dist {
     Dist::Dense {
         n,
         d: (0..n * n).map(at).collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_row_of_distances_equals_the_distances_one_by_one() {
+        let pts: Vec<Point> = (0..37u64)
+            .map(|i| {
+                let h = (i + 1).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+                Point::new(
+                    (h % 100_000) as f64 / 7.0,
+                    (h / 100_000 % 100_000) as f64 / 3.0,
+                )
+            })
+            .collect();
+        let xs: Vec<f64> = pts.iter().map(|p| p.x).collect();
+        let ys: Vec<f64> = pts.iter().map(|p| p.y).collect();
+        let (mut roots, mut row) = (Vec::new(), Vec::new());
+        for (scale, rounded) in [(1.0, true), (1e6, false), (0.1, false)] {
+            for &p in &pts[..5] {
+                coord_row(p, (&xs, &ys), (scale, rounded), &mut roots, &mut row);
+                let want: Vec<i64> = pts
+                    .iter()
+                    .map(|&q| coord_dist(p, q, scale, rounded))
+                    .collect();
+                assert_eq!(row, want, "scale {scale}, rounded {rounded}");
+            }
+        }
     }
 }

@@ -5,8 +5,26 @@
 //! place (Vidal's Theorem 1). Relocations of one site between the two routes are evaluated on the
 //! way, as in HGS-CVRP. The insertion positions of a site into a route are cached until the
 //! route changes (when slots times nodes stays below `CACHE_MAX`).
+//! The scan reads the other route as flat arrays (`Flat`); from coordinates, the distances from
+//! a site to all its stops come in one vectorised pass (`fixed::coord_row`): on Brussels1
+//! (15,000 sites) `--iterations 1500 --crossings allow` takes 23.1 s of CPU against 25.3 s, the
+//! same plan.
 
+use super::fixed::{Dist, coord_row};
 use super::ls::Ls;
+
+/// A route as flat arrays for SWAP*'s scan: its stops with the depot at both ends, its edge
+/// lengths, the stops' coordinates (distances from coordinates), and the distances from the
+/// site being placed to each stop.
+#[derive(Default)]
+pub(crate) struct Flat {
+    stops: Vec<u32>,
+    edges: Vec<i64>,
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    roots: Vec<f64>,
+    row: Vec<i64>,
+}
 
 /// The best move found for a pair of routes: exchange (u, v, where v goes in a, where u goes
 /// in b) or relocation (v or u = 0).
@@ -24,50 +42,82 @@ impl Ls<'_> {
     fn preprocess(&mut self, a: usize, b: usize) {
         let (ra, rb) = (self.routes[a], self.routes[b]);
         let cached = !self.cache_when.is_empty();
-        let sym = self.d.symmetric;
+        let data = self.d;
+        let sym = data.symmetric;
+        let coords = match &data.dist {
+            Dist::Coords {
+                pos,
+                scale,
+                rounded,
+            } => Some((pos, *scale, *rounded)),
+            _ => None,
+        };
         // Route b as flat arrays (stops with the depot at both ends, and edge lengths), so that
         // the inner loop reads memory in order instead of chasing links.
-        let mut stops = std::mem::take(&mut self.pb_stops);
-        let mut edges = std::mem::take(&mut self.pb_edges);
-        stops.clear();
-        edges.clear();
-        stops.push(0u32);
+        let mut f = std::mem::take(&mut self.pb);
+        f.stops.clear();
+        f.edges.clear();
+        f.stops.push(0u32);
         let mut p = self.nodes[rb.start as usize].next;
         while p != rb.end {
-            stops.push(p);
+            f.stops.push(p);
             p = self.nodes[p as usize].next;
         }
-        stops.push(0);
-        for w in stops.windows(2) {
-            edges.push(self.d.d(w[0] as usize, w[1] as usize));
+        f.stops.push(0);
+        for w in f.stops.windows(2) {
+            f.edges.push(data.d(w[0] as usize, w[1] as usize));
+        }
+        if let Some((pos, _, _)) = coords {
+            f.xs.clear();
+            f.ys.clear();
+            f.xs.extend(f.stops.iter().map(|&s| pos[s as usize].x));
+            f.ys.extend(f.stops.iter().map(|&s| pos[s as usize].y));
         }
         let mut u = self.nodes[ra.start as usize].next;
         while u != ra.end {
             let nu = self.nodes[u as usize];
             self.nodes[u as usize].removal =
                 self.dd(nu.prev, nu.next) - self.dd(nu.prev, u) - self.dd(u, nu.next);
-            let at = b * self.d.nodes + u as usize;
+            let at = b * data.nodes + u as usize;
             if cached && self.cache_when[at] >= rb.modified {
                 self.ins[u as usize] = self.cache[at];
                 u = nu.next;
                 continue;
             }
-            let mut best = [(i64::MAX, 0u32); 3];
             let su = u as usize;
-            // Row `u` of the matrix; on symmetric distances d(p, u) is the previous d(u, q).
-            let mut d_up = self.d.d(su, 0);
-            for i in 0..edges.len() {
-                let q = stops[i + 1] as usize;
-                let d_uq = self.d.d(su, q);
+            // `row[i]`: d(u, stop i), all at once from coordinates (symmetric), else read one
+            // by one from the matrix.
+            match coords {
+                Some((pos, scale, rounded)) => coord_row(
+                    pos[su],
+                    (&f.xs, &f.ys),
+                    (scale, rounded),
+                    &mut f.roots,
+                    &mut f.row,
+                ),
+                None => {
+                    f.row.clear();
+                    f.row
+                        .extend(f.stops.iter().map(|&q| data.d(su, q as usize)));
+                }
+            }
+            debug_assert!(
+                f.stops
+                    .iter()
+                    .zip(&f.row)
+                    .all(|(&q, &r)| r == data.d(su, q as usize)),
+                "SWAP*'s distances from coordinates differ from the search's"
+            );
+            let mut best = [(i64::MAX, 0u32); 3];
+            for i in 0..f.edges.len() {
                 let d_pu = if sym {
-                    d_up
+                    f.row[i]
                 } else {
-                    self.d.d(stops[i] as usize, su)
+                    data.d(f.stops[i] as usize, su)
                 };
-                let c = d_pu + d_uq - edges[i];
-                d_up = d_uq;
+                let c = d_pu + f.row[i + 1] - f.edges[i];
                 if c < best[2].0 {
-                    let node = if i == 0 { rb.start } else { stops[i] };
+                    let node = if i == 0 { rb.start } else { f.stops[i] };
                     best[2] = (c, node);
                     if best[2].0 < best[1].0 {
                         best.swap(1, 2);
@@ -84,8 +134,7 @@ impl Ls<'_> {
             }
             u = nu.next;
         }
-        self.pb_stops = stops;
-        self.pb_edges = edges;
+        self.pb = f;
     }
 
     /// Cheapest insertion of `v` (of the other route) into `u`'s route once `u` is removed:

@@ -64,9 +64,8 @@ pub(crate) struct Ls<'a> {
     /// Cache of `ins` per (route, site), with the move count when computed (empty: no cache).
     pub(crate) cache: Vec<[(i64, u32); 3]>,
     pub(crate) cache_when: Vec<u64>,
-    /// SWAP* scratch: the stops and edge lengths of the route inserted into.
-    pub(crate) pb_stops: Vec<u32>,
-    pub(crate) pb_edges: Vec<i64>,
+    /// SWAP* scratch: the route inserted into as flat arrays.
+    pub(crate) pb: super::swapstar::Flat,
     /// With `Crossings::Avoid`: moves may not add crossings between routes.
     pub(crate) guard: Option<super::uncross::Guard>,
     /// Incremental runs: the move count when the last run ended, and the loop stamp of the
@@ -130,8 +129,7 @@ impl<'a> Ls<'a> {
             },
             guard: None,
             crossing_value: 0.0,
-            pb_stops: Vec::with_capacity(n),
-            pb_edges: Vec::with_capacity(n),
+            pb: Default::default(),
             settled: 0,
             stamp: vec![0; n],
             stamp_id: 0,
