@@ -24,6 +24,24 @@ pub(crate) struct Flat {
     ys: Vec<f64>,
     roots: Vec<f64>,
     row: Vec<i64>,
+    /// From coordinates without the insertion cache: the rows of every site of route `a`
+    /// (side 0: `preprocess(a, b)`) and of route `b` (side 1), `width[side]` entries each,
+    /// in route order; empty otherwise.
+    rows: [Vec<i64>; 2],
+    width: [usize; 2],
+    /// d(prev, next) around each site, from its last `preprocess`.
+    skip: Vec<i64>,
+}
+
+impl Flat {
+    /// Site `u`'s row of distances to the stops of the other route, when kept: `u` at route
+    /// position `pos` (from 1) on `side`.
+    #[inline]
+    fn row_of(&self, side: usize, pos: u32) -> Option<&[i64]> {
+        let w = self.width[side];
+        let at = (pos as usize - 1) * w;
+        self.rows[side].get(at..at + w)
+    }
 }
 
 /// The best move found for a pair of routes: exchange (u, v, where v goes in a, where u goes
@@ -39,7 +57,7 @@ struct Best {
 
 impl Ls<'_> {
     /// Removal gains of route `a`'s sites and their three best insertions into route `b`.
-    fn preprocess(&mut self, a: usize, b: usize) {
+    fn preprocess(&mut self, a: usize, b: usize, side: usize) {
         let (ra, rb) = (self.routes[a], self.routes[b]);
         let cached = !self.cache_when.is_empty();
         let data = self.d;
@@ -73,11 +91,19 @@ impl Ls<'_> {
             f.xs.extend(f.stops.iter().map(|&s| pos[s as usize].x));
             f.ys.extend(f.stops.iter().map(|&s| pos[s as usize].y));
         }
+        // Every row is computed (none comes from the cache): keep them for the scan of pairs.
+        let keep_rows = coords.is_some() && !cached;
+        f.rows[side].clear();
+        f.width[side] = f.stops.len();
+        if f.skip.len() < data.nodes {
+            f.skip.resize(data.nodes, 0);
+        }
         let mut u = self.nodes[ra.start as usize].next;
         while u != ra.end {
             let nu = self.nodes[u as usize];
-            self.nodes[u as usize].removal =
-                self.dd(nu.prev, nu.next) - self.dd(nu.prev, u) - self.dd(u, nu.next);
+            let skip = self.dd(nu.prev, nu.next);
+            f.skip[u as usize] = skip;
+            self.nodes[u as usize].removal = skip - self.dd(nu.prev, u) - self.dd(u, nu.next);
             let at = b * data.nodes + u as usize;
             if cached && self.cache_when[at] >= rb.modified {
                 self.ins[u as usize] = self.cache[at];
@@ -108,6 +134,9 @@ impl Ls<'_> {
                     .all(|(&q, &r)| r == data.d(su, q as usize)),
                 "SWAP*'s distances from coordinates differ from the search's"
             );
+            if keep_rows {
+                f.rows[side].extend_from_slice(&f.row);
+            }
             let mut best = [(i64::MAX, 0u32); 3];
             for i in 0..f.edges.len() {
                 let d_pu = if sym {
@@ -138,9 +167,10 @@ impl Ls<'_> {
     }
 
     /// Cheapest insertion of `v` (of the other route) into `u`'s route once `u` is removed:
-    /// (distance change, node to insert after).
+    /// (distance change, node to insert after). `row`: `v`'s distances to the stops of `u`'s
+    /// route when `preprocess` kept them, else the distances are computed.
     #[inline]
-    fn insert_without(&self, v: u32, u: u32) -> (i64, u32) {
+    fn insert_without(&self, v: u32, u: u32, row: Option<&[i64]>) -> (i64, u32) {
         let nu = self.nodes[u as usize];
         let mut best = (i64::MAX, 0);
         for &(c, p) in &self.ins[v as usize] {
@@ -149,7 +179,18 @@ impl Ls<'_> {
                 break;
             }
         }
-        let place = self.dd(nu.prev, v) + self.dd(v, nu.next) - self.dd(nu.prev, nu.next);
+        let place = match row {
+            Some(r) => {
+                let i = nu.pos as usize;
+                r[i - 1] + r[i + 1] - self.pb.skip[u as usize]
+            }
+            None => self.dd(nu.prev, v) + self.dd(v, nu.next) - self.dd(nu.prev, nu.next),
+        };
+        debug_assert_eq!(
+            place,
+            self.dd(nu.prev, v) + self.dd(v, nu.next) - self.dd(nu.prev, nu.next),
+            "a kept row of distances differs from the distances"
+        );
         if place < best.0 {
             best = (place, nu.prev);
         }
@@ -158,8 +199,8 @@ impl Ls<'_> {
 
     /// Applies the best SWAP* (or relocation) between routes `a` and `b`; true when one was.
     pub(crate) fn swap_star(&mut self, a: usize, b: usize) -> bool {
-        self.preprocess(a, b);
-        self.preprocess(b, a);
+        self.preprocess(a, b, 0);
+        self.preprocess(b, a, 1);
         let (ra, rb) = (self.routes[a], self.routes[b]);
         let mut best = Best {
             delta: -self.eps,
@@ -182,8 +223,9 @@ impl Ls<'_> {
                     (rb.dist + nv.removal, tb, rb.sites),
                 );
                 if lb < best.delta {
-                    let (cv, pv) = self.insert_without(v, u);
-                    let (cu, pu) = self.insert_without(u, v);
+                    let (row_u, row_v) = (self.pb.row_of(0, nu.pos), self.pb.row_of(1, nv.pos));
+                    let (cv, pv) = self.insert_without(v, u, row_v);
+                    let (cu, pu) = self.insert_without(u, v, row_u);
                     let delta = self.delta2(
                         a,
                         (ra.dist + nu.removal + cv, ta, ra.sites),
