@@ -2,7 +2,8 @@
 //! on a one-way network (numbers replaced by extreme ones, lines dropped, doubled or swapped,
 //! characters changed) either fail to load with an error or are planned by every method into a
 //! plan that the checker accepts, without a panic. Each kind of edit here once found a panic
-//! (a site at 4294967297, a node 1e20 away, a site too heavy for any robot on the network).
+//! (a site at 4294967297, a node 1e20 away, a site too heavy for any robot on the network) or a
+//! plan the checker refused (a robot listed twice).
 
 use super::*;
 use crate::formats::{Overrides, load_text, plan_json};
@@ -148,6 +149,16 @@ fn the_edits_that_once_panicked_plan_cleanly() {
         );
         plan_every_way(&text, name).unwrap();
     }
+    // A robot listed twice: the paper's method planned a route for each copy, and the checker
+    // refused the robot used twice. Two robots may not share an id now.
+    let twin = AISLES.replacen(
+        r#"{"id": "r1", "capacity": 400},"#,
+        r#"{"id": "r1", "capacity": 400}, {"id": "r1", "capacity": 400},"#,
+        1,
+    );
+    assert_ne!(twin, AISLES, "no twin");
+    let e = load_text(&twin, "twin.json", None, &Overrides::default()).unwrap_err();
+    assert!(e.to_string().contains("is also robots[0]"), "{e}");
     // A negative edge weight made a route's length negative, and the search's excess over the
     // distance limit overflowed: it is refused at load now.
     let negative = edit(EXPLICIT, (7123, 0, 16));

@@ -15,6 +15,8 @@ use std::collections::HashMap;
 use std::sync::Arc as Shared;
 
 mod network;
+#[cfg(test)]
+mod tests;
 use network::build_network;
 pub use network::on_network;
 
@@ -188,6 +190,9 @@ impl Mission {
             ));
         }
         let mut robots = Vec::new();
+        // Plans and the checker name robots by id, so two robots may not share one (given, or
+        // made for a `count` or a robot without an id).
+        let mut ids: HashMap<Id, usize> = HashMap::new();
         for (k, r) in self.robots.iter().enumerate() {
             let at = |f: &str| format!("robots[{k}].{f}");
             let count = r.count.unwrap_or(1);
@@ -197,6 +202,12 @@ impl Mission {
                     (Some(id), _) => Id::Name(format!("{}-{}", Id::from(id), c + 1)),
                     (None, _) => Id::Num(robots.len() as u64 + 1),
                 };
+                if let Some(first) = ids.insert(id.clone(), k) {
+                    return Err(Error::input(
+                        file,
+                        format!("{}: robot `{id}` is also robots[{first}]", at("id")),
+                    ));
+                }
                 let mut robot = Robot {
                     id,
                     capacity: nonneg(file, at("capacity"), r.capacity)?,
