@@ -190,23 +190,56 @@ proptest! {
         let inst = mission(&sites, capacity, 0.0, None, None);
         for crossings in [Crossings::Allow, Crossings::Avoid] {
             let out = solve(&inst, &Settings::new(crossings)).unwrap();
-            prop_assert_eq!(out.proof, Proof::Optimal);
-            prop_assert!(checked(&inst, &out.plan));
-            let params = search::Params {
-                seed: 7,
-                time_limit: None,
-                iterations: Some(300),
-                crossings,
-                objective: Objective::Energy,
-                stop: None,
-            };
-            let searched = search::run(&inst, &params, None, &mut |_| {});
-            let r = Report::new(&inst, &searched);
-            if crossings == Crossings::Allow || r.crossings == Some(0) {
-                prop_assert!(r.total_distance >= length(&inst, &out.plan) - 1e-7);
+            let r = Report::new(&inst, &searched(&inst, crossings));
+            match out.proof {
+                Proof::Optimal => {
+                    prop_assert!(checked(&inst, &out.plan));
+                    if crossings == Crossings::Allow || r.crossings == Some(0) {
+                        prop_assert!(r.total_distance >= length(&inst, &out.plan) - 1e-7);
+                    }
+                }
+                // No crossing-free plan (two sites on one spot that no robot serves together
+                // meet there from two routes): the search finds none either.
+                Proof::NoPlan if crossings == Crossings::Avoid => {
+                    prop_assert!(r.crossings.is_some_and(|n| n > 0), "{:?}", r.crossings);
+                }
+                p => prop_assert!(false, "{crossings:?}: {p:?}"),
             }
         }
     }
+}
+
+/// The search's plan of `inst`: seed 7, 300 iterations.
+fn searched(inst: &Instance, crossings: Crossings) -> crate::plan::Plan {
+    let params = search::Params {
+        seed: 7,
+        time_limit: None,
+        iterations: Some(300),
+        crossings,
+        objective: Objective::Energy,
+        stop: None,
+    };
+    search::run(inst, &params, None, &mut |_| {})
+}
+
+/// Two sites of 27 on one spot with robots of 40 (the case that property test found): every
+/// plan has two routes through that spot, which meet there, so no plan is crossing free, and
+/// the method says so rather than claim an optimum.
+#[test]
+fn two_heavy_sites_on_one_spot_leave_no_crossing_free_plan() {
+    let sites = [(73, 42, 27), (73, 42, 27), (0, 0, 1), (0, 0, 1), (10, 0, 1)];
+    let inst = mission(&sites, 40, 0.0, None, None);
+    assert_eq!(
+        solve(&inst, &Settings::new(Crossings::Avoid))
+            .unwrap()
+            .proof,
+        Proof::NoPlan
+    );
+    let allowed = solve(&inst, &Settings::new(Crossings::Allow)).unwrap();
+    assert_eq!(allowed.proof, Proof::Optimal);
+    assert!(checked(&inst, &allowed.plan));
+    let r = Report::new(&inst, &searched(&inst, Crossings::Avoid));
+    assert!(r.crossings.is_some_and(|n| n > 0) && r.unassigned.is_empty());
 }
 
 /// Five sites, two robots of three: the best plan crosses, the best crossing-free one is 14%
