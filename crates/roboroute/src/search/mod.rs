@@ -262,7 +262,6 @@ pub fn run(
         }
         if let Some(e) = keep.elite.as_mut() {
             e.budget_from(&clock);
-            e.stop = params.stop.clone();
         }
     }
     // Beyond `SPARSE_MAX_SITES` sites an iteration-limited crossing-free run uses nothing the
@@ -270,14 +269,14 @@ pub fn run(
     // does not untangle its best one. So the run goes to the crossing-free search at once, with
     // every iteration: on Ghent1 (`--iterations 12000`) the search with crossings took 12 s of
     // 29 s for its 5% of the iterations.
-    let crossfree_only = avoid && limit.is_none() && n > uncross::SPARSE_MAX_SITES;
-    if large && !crossfree_only {
+    let crossfree_only = large && avoid && limit.is_none() && n > uncross::SPARSE_MAX_SITES;
+    if !large {
+        hgs::run(&data, &settings, &seeds, &mut clock, &mut keep, params.seed);
+    } else if !crossfree_only {
         if let Some(e) = keep.elite.as_mut() {
             e.sparse = true;
         }
         ils::run(&data, &seeds, &mut clock, &mut keep, params.seed, !avoid);
-    } else if !large {
-        hgs::run(&data, &settings, &seeds, &mut clock, &mut keep, params.seed);
     }
     clock.limit = limit;
     clock.iterations = params.iterations;

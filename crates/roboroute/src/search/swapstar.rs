@@ -114,26 +114,28 @@ impl Ls<'_> {
             // `row[i]`: d(u, stop i), all at once from coordinates (symmetric), else read one
             // by one from the matrix.
             match coords {
-                Some((pos, scale, rounded)) => coord_row(
-                    pos[su],
-                    (&f.xs, &f.ys),
-                    (scale, rounded),
-                    &mut f.roots,
-                    &mut f.row,
-                ),
+                Some((pos, scale, rounded)) => {
+                    coord_row(
+                        pos[su],
+                        (&f.xs, &f.ys),
+                        (scale, rounded),
+                        &mut f.roots,
+                        &mut f.row,
+                    );
+                    debug_assert!(
+                        f.stops
+                            .iter()
+                            .zip(&f.row)
+                            .all(|(&q, &r)| r == data.d(su, q as usize)),
+                        "SWAP*'s distances from coordinates differ from the search's"
+                    );
+                }
                 None => {
                     f.row.clear();
                     f.row
                         .extend(f.stops.iter().map(|&q| data.d(su, q as usize)));
                 }
             }
-            debug_assert!(
-                f.stops
-                    .iter()
-                    .zip(&f.row)
-                    .all(|(&q, &r)| r == data.d(su, q as usize)),
-                "SWAP*'s distances from coordinates differ from the search's"
-            );
             if keep_rows {
                 f.rows[side].extend_from_slice(&f.row);
             }
@@ -179,18 +181,16 @@ impl Ls<'_> {
                 break;
             }
         }
+        let computed = || self.dd(nu.prev, v) + self.dd(v, nu.next) - self.dd(nu.prev, nu.next);
         let place = match row {
             Some(r) => {
                 let i = nu.pos as usize;
-                r[i - 1] + r[i + 1] - self.pb.skip[u as usize]
+                let kept = r[i - 1] + r[i + 1] - self.pb.skip[u as usize];
+                debug_assert_eq!(kept, computed(), "a kept row differs from the distances");
+                kept
             }
-            None => self.dd(nu.prev, v) + self.dd(v, nu.next) - self.dd(nu.prev, nu.next),
+            None => computed(),
         };
-        debug_assert_eq!(
-            place,
-            self.dd(nu.prev, v) + self.dd(v, nu.next) - self.dd(nu.prev, nu.next),
-            "a kept row of distances differs from the distances"
-        );
         if place < best.0 {
             best = (place, nu.prev);
         }
