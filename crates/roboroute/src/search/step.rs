@@ -2,14 +2,17 @@
 //! removal (Christiaens and Vanden Berghe 2020, Section 3.1) around a random site, and greedy
 //! reinsertion at the cheapest granular position with blinks (Section 3.2). With positions
 //! (the crossing-free search) an insertion whose two new segments cross no other route is
-//! preferred. The step keeps the current solution so that a rejected step can be undone.
+//! preferred; on large instances a string is removed only where the route's shortcut over it
+//! crosses no other route, and a site with no crossing-free insertion waits for the others.
+//! The step keeps the current solution so that a rejected step can be undone.
 
 use super::data::Data;
 use super::ls::Ls;
 use super::rng::Rng;
 use super::uncross::{Cone, ConeIndex, Geo};
-use crate::geometry::segments_cross;
-use crate::model::Point;
+
+#[path = "step_cross.rs"]
+mod cross;
 
 /// Mean number of sites a ruin removes (SISR's c-bar).
 const MEAN_REMOVED: f64 = 10.0;
@@ -17,35 +20,16 @@ const MEAN_REMOVED: f64 = 10.0;
 const MAX_STRING: usize = 10;
 /// Probability of skipping an insertion position (SISR's blink rate).
 const BLINK: usize = 100;
-/// Least number of routes for which the crossing-free recreate finds the routes an insertion
-/// may cross from an index of their cones rather than by testing every route's box: on Ghent1
-/// (600 routes) 38266 steps in 55 s against 37213, on X-n401-k29 (29 routes) 1-2% slower.
-const INDEX_FROM: usize = 64;
-
-/// An insertion's two new segments a-s-b: their points, box and cone.
-struct Insertion {
-    points: [Point; 3],
-    bbox: [f64; 4],
-    cone: Cone,
-}
-
-impl Insertion {
-    /// The insertion of `s` between the sites (or depot) `a` and `b`; `scratch` for the cone.
-    fn new(geo: &Geo, [a, s, b]: [u32; 3], scratch: &mut Vec<f64>) -> Self {
-        let (pa, ps, pb) = (geo.p(a), geo.p(s), geo.p(b));
-        let cone = geo.cone_of([a, s, b].into_iter(), scratch);
-        Insertion {
-            points: [pa, ps, pb],
-            bbox: [
-                pa.x.min(ps.x).min(pb.x),
-                pa.y.min(ps.y).min(pb.y),
-                pa.x.max(ps.x).max(pb.x),
-                pa.y.max(ps.y).max(pb.y),
-            ],
-            cone,
-        }
-    }
-}
+/// Least number of sites for which the crossing-free ruin removes a string only where the
+/// route's shortcut over it (the segment that joins the string's two neighbours) crosses no
+/// other route, in at most `RUIN_TRIES` draws before it leaves the route alone, and the
+/// recreate lets a site with no crossing-free insertion wait (see `recreate`). Steps that leave
+/// crossings are undone before their local search: on Ghent1 54% of all steps, 25% with the
+/// two. The ten XXL instances gain (17.16% above the best-known costs at 60 s against 18.05%);
+/// smaller ones, whose recreate mends many such shortcuts, do not (the A set at 2 s 2.54%
+/// against 2.43%; docs/performance.md).
+pub(super) const CLEAN_RUIN_FROM: usize = 2000;
+const RUIN_TRIES: usize = 4;
 
 /// The current solution and the scratch of one ruin-and-recreate step.
 pub(super) struct Step<'l, 'a> {
@@ -76,6 +60,8 @@ pub(super) struct Step<'l, 'a> {
     angles: Vec<f64>,
     /// Insertion candidates (cost, route, node before, node after).
     cands: Vec<(f64, usize, u32, u32)>,
+    /// Removed sites that found no crossing-free insertion at their turn (see `recreate`).
+    waiting: Vec<u32>,
 }
 
 impl<'l, 'a> Step<'l, 'a> {
@@ -100,6 +86,7 @@ impl<'l, 'a> Step<'l, 'a> {
             meeting: Vec::new(),
             angles: Vec::new(),
             cands: Vec::new(),
+            waiting: Vec::new(),
         }
     }
 
@@ -136,7 +123,9 @@ impl<'l, 'a> Step<'l, 'a> {
             // A string of `l` sites containing position `at`.
             let lo = at.saturating_sub(l - 1);
             let hi = at.min(len - l);
-            let from = lo + rng.below(hi - lo + 1);
+            let Some(from) = self.string_start(k, (lo, hi), l, rng) else {
+                continue;
+            };
             for &s in &self.buf[from..from + l] {
                 self.gone[s as usize] = true;
                 self.removed.push(s);
@@ -148,8 +137,43 @@ impl<'l, 'a> Step<'l, 'a> {
         }
     }
 
+    /// The first position of a string of `l` sites of route `k` (in `self.buf`) that starts from
+    /// `lo..=hi`, drawn at random; with positions and `CLEAN_RUIN_FROM` sites, one whose
+    /// shortcut crosses no other route, in at most `RUIN_TRIES` draws, or `None`.
+    fn string_start(
+        &mut self,
+        k: usize,
+        (lo, hi): (usize, usize),
+        l: usize,
+        rng: &mut Rng,
+    ) -> Option<usize> {
+        let check = self.geo.is_some() && self.ls.d.sites() >= CLEAN_RUIN_FROM;
+        for _ in 0..if check { RUIN_TRIES } else { 1 } {
+            let from = lo + rng.below(hi - lo + 1);
+            if !check {
+                return Some(from);
+            }
+            let r = &self.ls.routes[k];
+            let a = if from == 0 {
+                r.start
+            } else {
+                self.buf[from - 1]
+            };
+            let b = self.buf.get(from + l).copied().unwrap_or(r.end);
+            // The shortcut a-b is the insertion of `a` itself between a and b, whose first
+            // segment is a point.
+            if !self.insertion_crosses(self.ls.site(a) as u32, k, a, b) {
+                return Some(from);
+            }
+        }
+        None
+    }
+
     /// Reinserts the removed sites, each at its cheapest position next to a granular neighbour
-    /// (or in an empty route), in one of SISR's orders.
+    /// (or in an empty route), in one of SISR's orders. With positions and `CLEAN_RUIN_FROM`
+    /// sites, a site with no crossing-free insertion at its turn waits until the others are in,
+    /// whose new segments may give it one (on Ghent1, with the ruin's check, 25% of the steps
+    /// are undone for crossings left against 30% without the wait).
     pub(super) fn recreate(&mut self, rng: &mut Rng) {
         let d = self.ls.d;
         let mut removed = std::mem::take(&mut self.removed);
@@ -159,27 +183,47 @@ impl<'l, 'a> Step<'l, 'a> {
             8..=9 => removed.sort_by_key(|&s| std::cmp::Reverse(d.d(0, s as usize))),
             _ => removed.sort_by_key(|&s| d.d(0, s as usize)),
         }
+        let mut waiting = std::mem::take(&mut self.waiting);
+        let may_wait = d.sites() >= CLEAN_RUIN_FROM;
         for &s in &removed {
-            let (k, after) = self.best_position(s, rng);
-            self.ls.collect(k, &mut self.buf);
-            let at = if self.ls.is_depot(after) {
-                0
-            } else {
-                self.ls.nodes[after as usize].pos as usize
-            };
-            self.buf.insert(at, s);
-            self.gone[s as usize] = false;
-            let buf = std::mem::take(&mut self.buf);
-            self.rewrite(k, &buf);
-            self.buf = buf;
+            if !self.insert(s, rng, may_wait) {
+                waiting.push(s);
+            }
         }
+        for &s in &waiting {
+            self.insert(s, rng, false);
+        }
+        waiting.clear();
+        self.waiting = waiting;
         removed.clear();
         self.removed = removed;
     }
 
+    /// Inserts `s` at its best position (see `best_position`), unless `may_wait` and it has no
+    /// crossing-free one; whether it inserted `s`.
+    fn insert(&mut self, s: u32, rng: &mut Rng, may_wait: bool) -> bool {
+        let (k, after, clean) = self.best_position(s, rng);
+        if may_wait && !clean {
+            return false;
+        }
+        self.ls.collect(k, &mut self.buf);
+        let at = if self.ls.is_depot(after) {
+            0
+        } else {
+            self.ls.nodes[after as usize].pos as usize
+        };
+        self.buf.insert(at, s);
+        self.gone[s as usize] = false;
+        let buf = std::mem::take(&mut self.buf);
+        self.rewrite(k, &buf);
+        self.buf = buf;
+        true
+    }
+
     /// The route and the node after which `s` is cheapest to insert; with positions, the
-    /// cheapest insertion whose two new segments cross no other route, if any.
-    fn best_position(&mut self, s: u32, rng: &mut Rng) -> (usize, u32) {
+    /// cheapest insertion whose two new segments cross no other route, if any. The flag tells
+    /// whether the insertion crosses no route (always, without positions).
+    fn best_position(&mut self, s: u32, rng: &mut Rng) -> (usize, u32, bool) {
         let mut cands = std::mem::take(&mut self.cands);
         cands.clear();
         let empty = self.ls.first_empty();
@@ -227,111 +271,17 @@ impl<'l, 'a> Step<'l, 'a> {
                 })
         };
         let mut pick = cheapest(&cands);
+        let mut clean = true;
         if self.geo.is_some() {
             cands.sort_by(|x, y| x.0.total_cmp(&y.0));
-            if let Some(&c) = cands
+            let free = cands
                 .iter()
-                .find(|c| !self.insertion_crosses(s, c.1, c.2, c.3))
-            {
-                pick = Some(c);
-            }
+                .find(|c| !self.insertion_crosses(s, c.1, c.2, c.3));
+            clean = free.is_some();
+            pick = free.copied().or(pick);
         }
         self.cands = cands;
-        pick.map_or((0, self.ls.routes[0].start), |c| (c.1, c.2))
-    }
-
-    /// Whether the segments a-s and s-b (in route `k`) cross a route other than `k`. With many
-    /// routes (`INDEX_FROM`), tested only against those whose cones meet the insertion's (debug
-    /// builds also test every other route and check that none is crossed).
-    fn insertion_crosses(&mut self, s: u32, k: usize, a: u32, b: u32) -> bool {
-        let Some(geo) = self.geo.as_ref() else {
-            return false;
-        };
-        let ls = &*self.ls;
-        // Boxes and cones (and, with many routes, the index) of the routes changed since the
-        // last test.
-        let indexed = ls.routes.len() >= INDEX_FROM;
-        for j in ls.changed_since(self.seen) {
-            let r = &ls.routes[j];
-            if self.boxes[j].0 == r.modified {
-                continue;
-            }
-            let depot = geo.p(0);
-            let mut bx = [depot.x, depot.y, depot.x, depot.y];
-            let sites = std::iter::successors(Some(ls.nodes[r.start as usize].next), |&v| {
-                Some(ls.nodes[v as usize].next)
-            })
-            .take_while(|&v| v != r.end)
-            .inspect(|&v| {
-                let p = geo.p(v);
-                bx = [
-                    bx[0].min(p.x),
-                    bx[1].min(p.y),
-                    bx[2].max(p.x),
-                    bx[3].max(p.y),
-                ];
-            });
-            let own = geo.cone_of(sites, &mut self.angles);
-            self.boxes[j] = (r.modified, bx, own);
-            if indexed {
-                self.index.set(j, own);
-            }
-        }
-        self.seen = ls.moves;
-        let ends = [ls.site(a) as u32, s, ls.site(b) as u32];
-        let ins = Insertion::new(geo, ends, &mut self.angles);
-        let mut meeting = std::mem::take(&mut self.meeting);
-        let every = |step: &Self| (0..ls.routes.len()).any(|j| step.route_crossed(j, k, &ins));
-        let crosses = if indexed && self.index.candidates(&ins.cone, &mut meeting) {
-            let hit = meeting
-                .iter()
-                .any(|&j| self.route_crossed(j as usize, k, &ins));
-            debug_assert!(
-                hit || !every(self),
-                "an insertion crosses a route whose cone it misses"
-            );
-            hit
-        } else {
-            every(self)
-        };
-        self.meeting = meeting;
-        crosses
-    }
-
-    /// Whether insertion `ins` into route `k` crosses route `j` (another route, non-empty).
-    fn route_crossed(&self, j: usize, k: usize, ins: &Insertion) -> bool {
-        let ls = &*self.ls;
-        let r = &ls.routes[j];
-        if j == k || r.sites == 0 {
-            return false;
-        }
-        let (stamp, bx, cone) = &self.boxes[j];
-        debug_assert_eq!(*stamp, r.modified, "a stale box");
-        let sb = &ins.bbox;
-        if bx[0] > sb[2] || sb[0] > bx[2] || bx[1] > sb[3] || sb[1] > bx[3] {
-            return false;
-        }
-        // Disjoint cones meet only at the depot (see `uncross::cone`); debug builds check it.
-        let apart = !ins.cone.meets(cone);
-        if apart && !cfg!(debug_assertions) {
-            return false;
-        }
-        let Some(geo) = self.geo.as_ref() else {
-            return false;
-        };
-        let [pa, ps, pb] = ins.points;
-        let depot = geo.p(0);
-        let mut u = r.start;
-        while u != r.end {
-            let w = ls.nodes[u as usize].next;
-            let (pu, pw) = (geo.p(ls.site(u) as u32), geo.p(ls.site(w) as u32));
-            if segments_cross(pa, ps, pu, pw, depot) || segments_cross(ps, pb, pu, pw, depot) {
-                debug_assert!(!apart, "an insertion crosses a route whose cone it misses");
-                return true;
-            }
-            u = w;
-        }
-        false
+        pick.map_or((0, self.ls.routes[0].start, clean), |c| (c.1, c.2, clean))
     }
 
     /// Rewrites route `k` under a fresh move count, so that no cached SWAP* insertion of the

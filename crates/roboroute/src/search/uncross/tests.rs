@@ -8,6 +8,7 @@
 use super::super::data::Data;
 use super::super::ls::Ls;
 use super::super::rng::Rng;
+use super::super::step::{CLEAN_RUIN_FROM, Step};
 use super::super::{Crossings, Objective, Params, polar_tour, run, split};
 use super::{Geo, Guard, count, ruin};
 use crate::model::{Convention, Distances, Fleet, Id, Instance, Node, Point, Robot};
@@ -94,6 +95,44 @@ fn ruin_and_recreate_keeps_plans_crossing_free_and_complete() {
         assert_eq!(sites, (1..=60).collect::<Vec<u32>>());
     }
     assert!(done > 30, "ruin and recreate rarely succeeds: {done}");
+}
+
+#[test]
+fn the_crossing_free_ruin_of_a_large_instance_leaves_no_crossing() {
+    // Without local search the recreate bends the sectors of the start, so that shortcuts over
+    // strings can cross other routes; the ruin must leave those strings in.
+    let n = CLEAN_RUIN_FROM;
+    let inst = random_instance(n, 40.0, 4);
+    let data = Data::new(&inst, 20, 10);
+    let tour = polar_tour(&inst);
+    let start = split::split(&data, &data.initial_penalty().times(1e6), &tour, 20);
+    let mut ls = Ls::new(&data, false);
+    let mut step = Step::new(&data, &mut ls, start);
+    step.geo = Some(Geo::new(&inst).unwrap());
+    let mut rng = Rng::new(9);
+    let mut kept = 0;
+    for i in 0..300 {
+        step.ruin(&mut rng);
+        let ruined = step.ls.export();
+        assert_eq!(
+            count(&inst, &ruined),
+            0,
+            "step {i}: the ruin left a crossing"
+        );
+        step.recreate(&mut rng);
+        let routes = step.ls.export();
+        let mut sites = routes.concat();
+        sites.sort_unstable();
+        assert_eq!(sites.len(), n, "step {i}: a site is missing");
+        if count(&inst, &routes) == 0 {
+            kept += 1;
+            let total = step.ls.total();
+            step.accept(total);
+        } else {
+            step.reject();
+        }
+    }
+    assert!(kept > 100, "{kept} steps kept");
 }
 
 #[test]
