@@ -147,12 +147,12 @@ impl<'l, 'a> Step<'l, 'a> {
         l: usize,
         rng: &mut Rng,
     ) -> Option<usize> {
-        let check = self.geo.is_some() && self.ls.d.sites() >= CLEAN_RUIN_FROM;
-        for _ in 0..if check { RUIN_TRIES } else { 1 } {
-            let from = lo + rng.below(hi - lo + 1);
-            if !check {
-                return Some(from);
-            }
+        let mut draw = || lo + rng.below(hi - lo + 1);
+        if self.geo.is_none() || self.ls.d.sites() < CLEAN_RUIN_FROM {
+            return Some(draw());
+        }
+        for _ in 0..RUIN_TRIES {
+            let from = draw();
             let r = &self.ls.routes[k];
             let a = if from == 0 {
                 r.start

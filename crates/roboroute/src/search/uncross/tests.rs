@@ -123,7 +123,11 @@ fn the_crossing_free_ruin_of_a_large_instance_leaves_no_crossing() {
         let routes = step.ls.export();
         let mut sites = routes.concat();
         sites.sort_unstable();
-        assert_eq!(sites.len(), n, "step {i}: a site is missing");
+        assert_eq!(
+            sites,
+            (1..=n as u32).collect::<Vec<u32>>(),
+            "step {i}: a site is missing or twice in the plan"
+        );
         if count(&inst, &routes) == 0 {
             kept += 1;
             let total = step.ls.total();
