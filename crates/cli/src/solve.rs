@@ -18,6 +18,8 @@ pub enum MethodArg {
     Sweep,
     /// Clarke-Wright parallel savings.
     Savings,
+    /// Crossing-free nested routes for many robots (the sweep where they cannot be made).
+    Nested,
     /// The improvement search (the best plans).
     Best,
     /// A proven optimal plan (at most 18 sites, 22 with short routes; identical robots).
@@ -30,6 +32,7 @@ impl MethodArg {
             MethodArg::Paper => Method::Paper,
             MethodArg::Sweep => Method::Sweep,
             MethodArg::Savings => Method::Savings,
+            MethodArg::Nested => Method::Nested,
             MethodArg::Best => Method::Best,
             MethodArg::Exact => Method::Exact,
         }
@@ -40,6 +43,7 @@ impl MethodArg {
             MethodArg::Paper => "paper",
             MethodArg::Sweep => "sweep",
             MethodArg::Savings => "savings",
+            MethodArg::Nested => "nested",
             MethodArg::Best => "best",
             MethodArg::Exact => "exact",
         }

@@ -25,6 +25,9 @@ pub enum Method {
     Sweep,
     /// Clarke-Wright parallel savings (`construct::savings`).
     Savings,
+    /// Crossing-free nested routes for many robots (`construct::nested_cheapest`); the
+    /// Gillett-Miller sweep where they cannot be made (robots that differ, a fleet too small).
+    Nested,
     /// The improvement search (`search`), started from the best construction.
     Best,
     /// A proven optimal plan for at most `exact::MAX_SITES` sites and identical robots
@@ -83,7 +86,9 @@ pub fn solve_observed(
     opts: &Options,
     observer: &mut dyn FnMut(&Status),
 ) -> crate::Result<Plan> {
-    if matches!(opts.method, Method::Paper | Method::Sweep) && !inst.has_positions() {
+    if matches!(opts.method, Method::Paper | Method::Sweep | Method::Nested)
+        && !inst.has_positions()
+    {
         return Err(crate::Error::Invalid(format!(
             "method {:?} sweeps around the depot and needs site coordinates; {} has none (use savings or best)",
             opts.method, inst.name
@@ -104,6 +109,9 @@ pub fn solve_observed(
             Method::Paper => construct::paper(&sub),
             Method::Sweep => construct::sweep(&sub),
             Method::Savings => construct::savings(&sub),
+            Method::Nested => {
+                construct::nested_cheapest(&sub).unwrap_or_else(|| construct::sweep(&sub))
+            }
             Method::Exact => exact(&sub, opts, initial, observer)?,
             Method::Best => {
                 // On a network the search's crossings (of straight chords between stops) say
@@ -346,7 +354,7 @@ mod tests {
         ) {
             let text = mission(&sites, &robots);
             let inst = load_text(&text, "random.json", None, &Overrides::default()).unwrap();
-            for m in [Method::Paper, Method::Sweep, Method::Savings, Method::Best] {
+            for m in [Method::Paper, Method::Sweep, Method::Savings, Method::Nested, Method::Best] {
                 let mut o = Options::method(m);
                 o.iterations = Some(50);
                 let plan = solve(&inst, &o).unwrap();

@@ -92,7 +92,13 @@ fn plan_every_way(text: &str, name: &str) -> Result<(), TestCaseError> {
     let Ok(inst) = load_text(text, name, None, &Overrides::default()) else {
         return Ok(());
     };
-    for m in [Method::Paper, Method::Sweep, Method::Savings, Method::Best] {
+    for m in [
+        Method::Paper,
+        Method::Sweep,
+        Method::Savings,
+        Method::Nested,
+        Method::Best,
+    ] {
         let mut o = Options::method(m);
         o.iterations = Some(10);
         let Ok(plan) = solve(&inst, &o) else {

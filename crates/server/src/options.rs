@@ -17,6 +17,7 @@ pub enum MethodName {
     Paper,
     Sweep,
     Savings,
+    Nested,
     Best,
     Exact,
 }
@@ -28,6 +29,7 @@ impl MethodName {
             MethodName::Paper => "paper",
             MethodName::Sweep => "sweep",
             MethodName::Savings => "savings",
+            MethodName::Nested => "nested",
             MethodName::Best => "best",
             MethodName::Exact => "exact",
         }
@@ -38,6 +40,7 @@ impl MethodName {
             MethodName::Paper => Method::Paper,
             MethodName::Sweep => Method::Sweep,
             MethodName::Savings => Method::Savings,
+            MethodName::Nested => Method::Nested,
             MethodName::Best => Method::Best,
             MethodName::Exact => Method::Exact,
         }

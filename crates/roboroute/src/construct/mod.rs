@@ -1,13 +1,16 @@
-//! Construction methods: the seed paper's sweep + Ballou insertion savings, and the classical
-//! baselines (Gillett-Miller sweep, Clarke-Wright savings).
+//! Construction methods: the seed paper's sweep + Ballou insertion savings, the classical
+//! baselines (Gillett-Miller sweep, Clarke-Wright savings), and nested crossing-free routes for
+//! many robots (`nested`).
 
 mod ballou;
+mod nested;
 mod paper;
 mod savings;
 mod sweep;
 mod tour;
 
 pub use ballou::{ballou, ballou_reference};
+pub use nested::{NESTED_BANDS, nested, nested_cheapest};
 pub use paper::paper;
 pub use savings::savings;
 pub use sweep::sweep;

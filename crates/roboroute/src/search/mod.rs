@@ -13,11 +13,11 @@
 //! returned whenever one was found (see `uncross`).
 //!
 //! Modules: `data` (neighbours, slots, penalties) over `fixed` (fixed-point distances), `start`
-//! (polar tour, slots' robots, plan conversions), `split`, `individual`, `ls` with `moves` and
-//! `swapstar` (the local search), `population`, `hgs` (the genetic loop), `ils` with `step`
-//! (ruin and recreate), `uncross` (crossing-free plans), `keeper` (the best solutions found),
-//! `repair` (limits on exact measures), `clock` (budget and status), `bench` (the local search
-//! alone, for benchmarks).
+//! (polar tour, nested routes as a start, slots' robots, plan conversions), `split`,
+//! `individual`, `ls` with `moves` and `swapstar` (the local search), `population`, `hgs` (the
+//! genetic loop), `ils` with `step` (ruin and recreate), `uncross` (crossing-free plans),
+//! `keeper` (the best solutions found), `repair` (limits on exact measures), `clock` (budget and
+//! status), `bench` (the local search alone, for benchmarks).
 //!
 //! Budget: `time_limit` and/or `iterations` (offspring after the initial population, or ruin and
 //! recreate steps of `ils`); with both, the iterations shape the run and the time limit only
@@ -52,7 +52,7 @@ use crate::plan::Plan;
 pub use bench::{LocalSearchBench, LocalSearchStats};
 use individual::Indiv;
 use keeper::Keeper;
-use start::{from_plan, polar_tour, slot_robots, to_plan};
+use start::{from_plan, nested_start, polar_tour, slot_robots, to_plan};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
@@ -152,6 +152,17 @@ pub fn default_time_limit(sites: usize) -> Duration {
     Duration::from_secs_f64((sites as f64 / 50.0).clamp(1.0, 60.0))
 }
 
+/// The Gillett-Miller sweep's plan as route slots, untangled beyond `SAVINGS_MAX` sites.
+fn sweep_start(inst: &Instance, data: &data::Data, clock: &mut clock::Clock) -> Vec<Vec<u32>> {
+    let mut routes = from_plan(data, &crate::construct::sweep(inst));
+    if inst.n_sites() > SAVINGS_MAX
+        && let Some(geo) = uncross::Geo::new(inst)
+    {
+        uncross::untangle(&geo, data, &mut routes, &mut || clock.reported_out());
+    }
+    routes
+}
+
 /// Runs the search on `inst`, from `initial` when given.
 ///
 /// ```
@@ -226,18 +237,24 @@ pub fn run(
     }
     // Gillett-Miller sweep: crossing-free on the plane when its clusters span less than half a
     // turn (no cluster ends inside a ray of sites at one angle), the fallback of
-    // `Crossings::Avoid`. Beyond `SAVINGS_MAX` sites it is the crossing-free search's
-    // start (untangled) when the budget allows it, not a seed of the search: on Flanders1
-    // (20,000 sites) it costs 0.56 s and 10.79 M against 12.5 M for the untangled polar split,
-    // which a local search under the guard takes 10 s to bring there.
+    // `Crossings::Avoid`; a seed up to `SAVINGS_MAX` sites. Beyond, when the budget allows it,
+    // it is only a crossing-free start; there, where nested routes are made (`nested_start`),
+    // they are the search's first seed and a crossing-free start, and the sweep is made after
+    // the repair of the search's best plans (see below): Flanders1's nested routes (8512817) are
+    // cheaper than what the crossing-free search made of the sweep in a minute (8955713), and
+    // the search with crossings, seeded with them, leaves the repair a plan near a
+    // crossing-free one.
     let sweep_fits = limit.is_none_or(|l| l.as_secs_f64() >= n as f64 * SWEEP_SECONDS_PER_SITE);
-    if avoid && (n <= SAVINGS_MAX || sweep_fits) {
-        let mut routes = from_plan(&data, &crate::construct::sweep(inst));
-        if n > SAVINGS_MAX
-            && let Some(geo) = uncross::Geo::new(inst)
-        {
-            uncross::untangle(&geo, &data, &mut routes, &mut || clock.reported_out());
-        }
+    let nested = (avoid && n > SAVINGS_MAX && sweep_fits)
+        .then(|| nested_start(inst, &data, makespan))
+        .flatten();
+    let sweep_late = nested.is_some();
+    if let Some(routes) = nested {
+        keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
+        seeds.insert(0, routes);
+    }
+    if avoid && !sweep_late && (n <= SAVINGS_MAX || sweep_fits) {
+        let routes = sweep_start(inst, &data, &mut clock);
         keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
         if n <= SAVINGS_MAX {
             seeds.push(routes);
@@ -296,6 +313,13 @@ pub fn run(
         let finish_iterations = if large { None } else { params.iterations };
         let mut chosen = uncross::finish(&data, &mut keep, &mut clock, finish_iterations);
         clock.limit = limit;
+        if sweep_late {
+            // The sweep may still be the cheaper start (Ghent2: 316675 against 320761 for
+            // nested routes); made after the repair, whose time it would take.
+            let routes = sweep_start(inst, &data, &mut clock);
+            keep.offer(&Indiv::new(&data, &pen, routes, makespan));
+            chosen = keep.crossfree.clone().or(chosen);
+        }
         if !makespan
             && (large || limit.is_some())
             && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), keep.crossfree.clone())

@@ -1,0 +1,480 @@
+//! Nested routes: a crossing-free construction for many robots around a depot, built so that
+//! most robots drive out to the part of the plane they serve instead of along a whole sector.
+//!
+//! The sweep's clusters (Gillett & Miller 1974) are thin sectors: with hundreds of routes each
+//! reaches from the depot to the edge of the plane and back, and crossing-free plans grown from
+//! it keep that shape (on Leuven1 their routes drive 91364 between sites against 52339 in the
+//! search's plan with crossings). Here the sites, in polar order around the depot, are cut into
+//! wedges of `bands` robots' task energy, and in each wedge the routes are peeled from the
+//! outside in:
+//!
+//! - A route first takes the vertices of the convex hull of the wedge's sites left and the
+//!   depot, so that its polygon (the route closed at the depot) holds every site left.
+//! - It then takes the farthest vertices of the hull of the sites left that still fit, each
+//!   only where the dent it makes in the route holds no site left.
+//! - It visits its sites in polar order; the next route is peeled from the sites left, inside it.
+//!
+//! A wedge whose routes cross (the dents are checked one at a time, not against the routes
+//! still to come) or break a limit is cut into sectors instead, as by the sweep. Each tour is
+//! then improved by 2-opt and Or-opt moves whose new segments cross no other route of its
+//! wedge. Wedges span disjoint ranges of polar angle of less than half a turn, and a route
+//! stays inside the cone of its wedge, so routes of different wedges do not cross; a wedge is
+//! never cut between sites on one ray from the depot. `nested_cheapest` tries several wedge
+//! sizes (`NESTED_BANDS`) and keeps the shortest plan: on Flanders1 (20,000 sites, 8 robots to
+//! a wedge) 8512817 against 10.8 M for the sweep; `solve --method nested` takes 1.8 s there.
+
+use crate::geometry::{crosses, polar_angle, segments_cross};
+use crate::model::{Instance, Point, Robot};
+use crate::plan::Plan;
+use std::f64::consts::PI;
+
+/// Share of `bands` robots' usable energy that the sites of one wedge take: the slack lets the
+/// peeling fill its routes.
+const FILL: f64 = 0.97;
+
+/// Most passes of 2-opt and Or-opt over one tour.
+const IMPROVE_ROUNDS: usize = 100;
+
+/// Least gain of a move.
+const EPS: f64 = 1e-9;
+
+/// The sites of `inst` in nested routes, `bands` robots' task energy to a wedge (see the module
+/// header), or `None` when the instance has no positions, the robots differ, a site fits no
+/// robot alone, or a fixed fleet is too small for the routes built.
+///
+/// ```
+/// use roboroute::{construct, formats, geometry};
+/// let sites: Vec<String> = (0..400)
+///     .map(|k| {
+///         let (x, y) = ((k * 37) % 101 - 50, (k * 61) % 103 - 51);
+///         format!(r#"{{"id": {}, "x": {x}, "y": {y}, "task_energy": 1}}"#, k + 1)
+///     })
+///     .collect();
+/// let text = format!(
+///     r#"{{"depot": {{"id": 0, "x": 0, "y": 0}}, "sites": [{}],
+///         "robots": [{{"count": 60, "capacity": 10}}]}}"#,
+///     sites.join(", ")
+/// );
+/// let inst = formats::load_text(&text, "m.json", None, &Default::default()).unwrap();
+/// let plan = construct::nested(&inst, 4).unwrap();
+/// assert!(roboroute::plan::Report::new(&inst, &plan).feasible);
+/// let pos = |i: usize| inst.nodes[i].pos.unwrap();
+/// let routes: Vec<Vec<_>> = plan.routes.iter()
+///     .map(|r| std::iter::once(0).chain(r.sites.iter().copied()).chain([0]).map(pos).collect())
+///     .collect();
+/// assert_eq!(geometry::count_crossings(pos(0), &routes), 0);
+/// ```
+pub fn nested(inst: &Instance, bands: usize) -> Option<Plan> {
+    if !inst.has_positions() || !inst.fleet.is_uniform() || bands == 0 {
+        return None;
+    }
+    let robot = inst.fleet.robot(0)?;
+    let polar = Polar::new(inst);
+    let limit = bands as f64 * robot.usable() * FILL;
+    let mut routes = Vec::new();
+    let mut from = 0;
+    while from < polar.order.len() {
+        let to = polar.wedge_end(inst, from, limit);
+        let wedge = &polar.order[from..to];
+        let spans = polar.angle[wedge[wedge.len() - 1]] - polar.angle[wedge[0]];
+        let peeled = if spans < PI {
+            polar.peel(inst, &robot, wedge)
+        } else {
+            None
+        };
+        let mut rs = match peeled.filter(|rs| !polar.cross(rs)) {
+            Some(rs) => rs,
+            None => polar.sectors(inst, &robot, wedge)?,
+        };
+        polar.improve(inst, &mut rs);
+        routes.extend(rs);
+        from = to;
+    }
+    if inst.fleet.size().is_some_and(|m| routes.len() > m) {
+        return None;
+    }
+    Some(Plan::from_routes(routes))
+}
+
+/// Numbers of robots' task energy to a wedge that `nested_cheapest` tries. On the XXL instances
+/// the cheapest plan comes from 3 (Brussels1, Ghent2, Flanders2), 4 (Leuven1, Ghent1), 8
+/// (Antwerp1, Flanders1) or 16 (Leuven2).
+pub const NESTED_BANDS: [usize; 6] = [3, 4, 6, 8, 12, 16];
+
+/// The shortest crossing-free plan of `nested` over `NESTED_BANDS` (the robots are alike, so
+/// the shortest spends the least energy), or `None` when there is none.
+pub fn nested_cheapest(inst: &Instance) -> Option<Plan> {
+    let polar = Polar::new(inst);
+    let mut best: Option<(f64, Plan)> = None;
+    for bands in NESTED_BANDS {
+        let Some(plan) = nested(inst, bands) else {
+            continue;
+        };
+        let length: f64 = plan
+            .routes
+            .iter()
+            .map(|r| inst.route_distance(&r.sites))
+            .sum();
+        let routes: Vec<Vec<usize>> = plan.routes.iter().map(|r| r.sites.clone()).collect();
+        if best.as_ref().is_none_or(|b| length < b.0) && !polar.cross(&routes) {
+            best = Some((length, plan));
+        }
+    }
+    best.map(|b| b.1)
+}
+
+/// Positions and polar angles around the depot, and the sites in polar order from the widest
+/// gap between two angles (so that no wedge wraps around it).
+struct Polar {
+    pos: Vec<Point>,
+    /// Angle of each node, unwrapped from the start of `order` (in `[a0, a0 + 2 pi)`).
+    angle: Vec<f64>,
+    radius: Vec<f64>,
+    /// Rank of each site in `order`.
+    rank: Vec<usize>,
+    order: Vec<usize>,
+}
+
+impl Polar {
+    fn new(inst: &Instance) -> Polar {
+        let pos: Vec<Point> = inst
+            .nodes
+            .iter()
+            .map(|n| n.pos.unwrap_or(Point::new(0.0, 0.0)))
+            .collect();
+        let mut angle: Vec<f64> = pos.iter().map(|&p| polar_angle(pos[0], p)).collect();
+        let radius: Vec<f64> = pos.iter().map(|p| pos[0].dist(p)).collect();
+        let mut order: Vec<usize> = (1..pos.len()).collect();
+        order.sort_by(|&a, &b| {
+            angle[a]
+                .total_cmp(&angle[b])
+                .then(radius[a].total_cmp(&radius[b]))
+                .then(a.cmp(&b))
+        });
+        let n = order.len();
+        let gap = |k: usize| (angle[order[(k + 1) % n]] - angle[order[k]]).rem_euclid(2.0 * PI);
+        let widest = (0..n).max_by(|&a, &b| gap(a).total_cmp(&gap(b)).then(b.cmp(&a)));
+        if let Some(w) = widest {
+            order.rotate_left((w + 1) % n);
+        }
+        if let Some(&first) = order.first() {
+            let a0 = angle[first];
+            for &s in &order {
+                angle[s] = a0 + (angle[s] - a0).rem_euclid(2.0 * PI);
+            }
+        }
+        let mut rank = vec![0; pos.len()];
+        for (k, &s) in order.iter().enumerate() {
+            rank[s] = k;
+        }
+        Polar {
+            pos,
+            angle,
+            radius,
+            rank,
+            order,
+        }
+    }
+
+    /// End (exclusive) of the wedge that starts at `order[from]`: sites up to `limit` task
+    /// energy, never ending inside a ray of sites at one angle unless the ray is all it has.
+    fn wedge_end(&self, inst: &Instance, from: usize, limit: f64) -> usize {
+        let (mut to, mut task) = (from, 0.0);
+        while to < self.order.len() && (to == from || task + inst.task(self.order[to]) <= limit) {
+            task += inst.task(self.order[to]);
+            to += 1;
+        }
+        let ray = |k: usize| self.angle[self.order[k]];
+        let n = self.order.len();
+        let mut end = to;
+        while end > from && end < n && ray(end) == ray(end - 1) {
+            end -= 1;
+        }
+        if end > from {
+            return end;
+        }
+        // The wedge is one ray: it takes the whole ray.
+        while to < n && ray(to) == ray(to - 1) {
+            to += 1;
+        }
+        to
+    }
+
+    /// The wedge's routes, peeled from the outside in (see the module header), or `None` where
+    /// a hull takes more than a robot may or a route breaks a limit.
+    fn peel(&self, inst: &Instance, robot: &Robot, wedge: &[usize]) -> Option<Vec<Vec<usize>>> {
+        let mut rest: Vec<usize> = wedge.to_vec();
+        let mut routes = Vec::new();
+        let mut hull = Vec::new();
+        let mut tried = Vec::new();
+        let task = |r: &[usize]| r.iter().map(|&s| inst.task(s)).sum::<f64>();
+        let fits = |r: &[usize]| robot.fits(r.len(), task(r), inst.route_distance(r));
+        while !rest.is_empty() {
+            if fits(&rest) {
+                routes.push(rest);
+                break;
+            }
+            self.hull(&rest, &mut hull);
+            let mut chain: Vec<usize> = hull.clone();
+            chain.sort_by_key(|&s| self.rank[s]);
+            let mut load = task(&chain);
+            if load > robot.usable() {
+                return None;
+            }
+            rest.retain(|s| {
+                chain
+                    .binary_search_by_key(&self.rank[*s], |&c| self.rank[c])
+                    .is_err()
+            });
+            tried.clear();
+            loop {
+                self.hull(&rest, &mut hull);
+                hull.retain(|s| !tried.contains(s) && load + inst.task(*s) <= robot.usable());
+                let Some(&q) = hull
+                    .iter()
+                    .max_by(|&&a, &&b| self.radius[a].total_cmp(&self.radius[b]).then(b.cmp(&a)))
+                else {
+                    break;
+                };
+                tried.push(q);
+                let k = chain.partition_point(|&c| self.rank[c] < self.rank[q]);
+                let u = if k == 0 { 0 } else { chain[k - 1] };
+                let v = chain.get(k).copied().unwrap_or(0);
+                let dent = |x: usize| x != q && self.in_triangle(x, u, q, v);
+                if rest.iter().any(|&x| dent(x)) {
+                    continue;
+                }
+                chain.insert(k, q);
+                load += inst.task(q);
+                rest.retain(|&x| x != q);
+                tried.clear();
+            }
+            if !fits(&chain) {
+                return None;
+            }
+            routes.push(chain);
+        }
+        Some(routes)
+    }
+
+    /// The wedge cut in polar order into routes as full as the robot allows, never between two
+    /// sites of one ray while the route has others; `None` when a site fits no robot alone.
+    fn sectors(&self, inst: &Instance, robot: &Robot, wedge: &[usize]) -> Option<Vec<Vec<usize>>> {
+        let mut routes: Vec<Vec<usize>> = Vec::new();
+        let mut cur: Vec<usize> = Vec::new();
+        let fits = |r: &[usize]| {
+            let task = r.iter().map(|&s| inst.task(s)).sum::<f64>();
+            robot.fits(r.len(), task, inst.route_distance(r))
+        };
+        for &s in wedge {
+            cur.push(s);
+            if fits(&cur) {
+                continue;
+            }
+            cur.pop();
+            if cur.is_empty() {
+                return None;
+            }
+            let on_ray = cur
+                .iter()
+                .rev()
+                .take_while(|&&c| self.angle[c] == self.angle[s])
+                .count();
+            let mut next = if on_ray < cur.len() {
+                cur.split_off(cur.len() - on_ray)
+            } else {
+                Vec::new()
+            };
+            routes.push(std::mem::take(&mut cur));
+            next.push(s);
+            if !fits(&next) {
+                // The ray does not fit one robot: it is cut.
+                let s = next.pop()?;
+                if !next.is_empty() {
+                    routes.push(next);
+                }
+                next = vec![s];
+                if !fits(&next) {
+                    return None;
+                }
+            }
+            cur = next;
+        }
+        if !cur.is_empty() {
+            routes.push(cur);
+        }
+        Some(routes)
+    }
+
+    /// Improves each tour of `routes` by 2-opt (symmetric distances only) and Or-opt (chains of
+    /// 1-3 sites, direction kept), first improvement, taking only moves whose new segments cross
+    /// no other route of `routes`. Written here rather than with `improve_tour`, which knows
+    /// nothing of other routes: a peeled route's polar order zig-zags, and an improved tour
+    /// taken whole most often crosses the routes nested inside it.
+    fn improve(&self, inst: &Instance, routes: &mut [Vec<usize>]) {
+        let symmetric = inst.dist.is_symmetric();
+        let d = |a: usize, b: usize| inst.d(a, b);
+        let mut others: Vec<(Point, Point)> = Vec::new();
+        for k in 0..routes.len() {
+            others.clear();
+            for (j, r) in routes.iter().enumerate() {
+                if j != k {
+                    let ext: Vec<usize> = std::iter::once(0)
+                        .chain(r.iter().copied())
+                        .chain([0])
+                        .collect();
+                    others.extend(ext.windows(2).map(|w| (self.pos[w[0]], self.pos[w[1]])));
+                }
+            }
+            let depot = self.pos[0];
+            let clear = |a: usize, b: usize| {
+                let (p, q) = (self.pos[a], self.pos[b]);
+                others
+                    .iter()
+                    .all(|&(c, e)| !segments_cross(p, q, c, e, depot))
+            };
+            let mut t: Vec<usize> = std::iter::once(0)
+                .chain(routes[k].iter().copied())
+                .chain([0])
+                .collect();
+            for _ in 0..IMPROVE_ROUNDS {
+                let reversed = symmetric && two_opt(&mut t, &d, &clear);
+                if !or_opt(&mut t, &d, &clear) && !reversed {
+                    break;
+                }
+            }
+            routes[k] = t[1..t.len() - 1].to_vec();
+        }
+    }
+
+    /// Whether two of `routes` cross.
+    fn cross(&self, routes: &[Vec<usize>]) -> bool {
+        let lines: Vec<Vec<Point>> = routes
+            .iter()
+            .map(|r| {
+                let mut l = Vec::with_capacity(r.len() + 2);
+                l.push(self.pos[0]);
+                l.extend(r.iter().map(|&s| self.pos[s]));
+                l.push(self.pos[0]);
+                l
+            })
+            .collect();
+        crosses(self.pos[0], &lines)
+    }
+
+    /// The vertices of the convex hull of `sites` and the depot, the depot excepted, with the
+    /// sites on its edges (Andrew's monotone chain, collinear points kept).
+    fn hull(&self, sites: &[usize], out: &mut Vec<usize>) {
+        let mut pts: Vec<usize> = sites.iter().copied().chain([0]).collect();
+        pts.sort_by(|&a, &b| {
+            let (p, q) = (self.pos[a], self.pos[b]);
+            p.x.total_cmp(&q.x)
+                .then(p.y.total_cmp(&q.y))
+                .then(a.cmp(&b))
+        });
+        out.clear();
+        if pts.len() <= 3 {
+            out.extend(pts.iter().copied().filter(|&s| s != 0));
+            return;
+        }
+        // The lower chain left to right, then the upper chain right to left.
+        let mut chain: Vec<usize> = Vec::with_capacity(2 * pts.len());
+        let push = |chain: &mut Vec<usize>, base: usize, p: usize| {
+            while chain.len() >= base + 2
+                && self.orient(chain[chain.len() - 2], chain[chain.len() - 1], p) < 0.0
+            {
+                chain.pop();
+            }
+            chain.push(p);
+        };
+        for &p in &pts {
+            push(&mut chain, 0, p);
+        }
+        let base = chain.len();
+        for &p in pts.iter().rev() {
+            push(&mut chain, base, p);
+        }
+        chain.sort_unstable();
+        chain.dedup();
+        out.extend(chain.into_iter().filter(|&s| s != 0));
+    }
+
+    fn orient(&self, a: usize, b: usize, c: usize) -> f64 {
+        let (a, b, c) = (self.pos[a], self.pos[b], self.pos[c]);
+        (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)
+    }
+
+    /// Whether site `x` lies in the closed triangle `a b c`.
+    fn in_triangle(&self, x: usize, a: usize, b: usize, c: usize) -> bool {
+        let (d1, d2, d3) = (
+            self.orient(a, b, x),
+            self.orient(b, c, x),
+            self.orient(c, a, x),
+        );
+        let neg = d1 < 0.0 || d2 < 0.0 || d3 < 0.0;
+        let pos = d1 > 0.0 || d2 > 0.0 || d3 > 0.0;
+        !(neg && pos)
+    }
+}
+
+/// One pass of 2-opt over `t` (the depot at both ends), first improvement, under `clear` for
+/// the two new segments; whether it gained.
+fn two_opt(
+    t: &mut [usize],
+    d: &impl Fn(usize, usize) -> f64,
+    clear: &impl Fn(usize, usize) -> bool,
+) -> bool {
+    let mut gained = false;
+    let m = t.len();
+    for i in 0..m.saturating_sub(3) {
+        for j in i + 2..m - 1 {
+            let delta =
+                d(t[i], t[j]) + d(t[i + 1], t[j + 1]) - d(t[i], t[i + 1]) - d(t[j], t[j + 1]);
+            if delta < -EPS && clear(t[i], t[j]) && clear(t[i + 1], t[j + 1]) {
+                t[i + 1..=j].reverse();
+                gained = true;
+            }
+        }
+    }
+    gained
+}
+
+/// One pass of Or-opt over `t` (the depot at both ends): chains of 1-3 sites moved elsewhere,
+/// direction kept, first improvement, under `clear` for the three new segments; whether it
+/// gained.
+fn or_opt(
+    t: &mut Vec<usize>,
+    d: &impl Fn(usize, usize) -> f64,
+    clear: &impl Fn(usize, usize) -> bool,
+) -> bool {
+    let mut gained = false;
+    for len in 1..=3 {
+        let mut i = 1;
+        while i + len < t.len() {
+            let (a, f, l, b) = (t[i - 1], t[i], t[i + len - 1], t[i + len]);
+            let cut = d(a, f) + d(l, b) - d(a, b);
+            // One try per chain position and pass: with rounding at extreme coordinates two
+            // moves could each seem to gain and undo each other.
+            for p in 0..t.len() - 1 {
+                if p + 1 >= i && p < i + len {
+                    continue;
+                }
+                let (x, y) = (t[p], t[p + 1]);
+                let delta = d(x, f) + d(l, y) - d(x, y) - cut;
+                if delta < -EPS && clear(a, b) && clear(x, f) && clear(l, y) {
+                    let chain: Vec<usize> = t.drain(i..i + len).collect();
+                    let at = if p < i { p + 1 } else { p + 1 - len };
+                    t.splice(at..at, chain);
+                    gained = true;
+                    break;
+                }
+            }
+            i += 1;
+        }
+    }
+    gained
+}
+
+#[cfg(test)]
+#[path = "nested_tests.rs"]
+mod tests;
