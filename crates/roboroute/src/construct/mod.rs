@@ -11,7 +11,7 @@ mod tour;
 
 pub use ballou::{ballou, ballou_reference};
 pub use nested::{NESTED_BANDS, nested, nested_cheapest};
-pub use paper::paper;
+pub use paper::{paper, polar_order};
 pub use savings::savings;
 pub use sweep::sweep;
 pub use tour::improve_tour;

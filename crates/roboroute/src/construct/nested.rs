@@ -23,6 +23,7 @@
 //! sizes (`NESTED_BANDS`) and keeps the shortest plan: on Flanders1 (20,000 sites, 8 robots to
 //! a wedge) 8512817 against 10.8 M for the sweep; `solve --method nested` takes 1.8 s there.
 
+use super::polar_order;
 use crate::geometry::{crosses, polar_angle, segments_cross};
 use crate::model::{Instance, Point, Robot};
 use crate::plan::Plan;
@@ -65,35 +66,8 @@ const EPS: f64 = 1e-9;
 /// assert_eq!(geometry::count_crossings(pos(0), &routes), 0);
 /// ```
 pub fn nested(inst: &Instance, bands: usize) -> Option<Plan> {
-    if !inst.has_positions() || !inst.fleet.is_uniform() || bands == 0 {
-        return None;
-    }
-    let robot = inst.fleet.robot(0)?;
-    let polar = Polar::new(inst);
-    let limit = bands as f64 * robot.usable() * FILL;
-    let mut routes = Vec::new();
-    let mut from = 0;
-    while from < polar.order.len() {
-        let to = polar.wedge_end(inst, from, limit);
-        let wedge = &polar.order[from..to];
-        let spans = polar.angle[wedge[wedge.len() - 1]] - polar.angle[wedge[0]];
-        let peeled = if spans < PI {
-            polar.peel(inst, &robot, wedge)
-        } else {
-            None
-        };
-        let mut rs = match peeled.filter(|rs| !polar.cross(rs)) {
-            Some(rs) => rs,
-            None => polar.sectors(inst, &robot, wedge)?,
-        };
-        polar.improve(inst, &mut rs);
-        routes.extend(rs);
-        from = to;
-    }
-    if inst.fleet.size().is_some_and(|m| routes.len() > m) {
-        return None;
-    }
-    Some(Plan::from_routes(routes))
+    let robot = usable_robot(inst)?;
+    nested_with(inst, &Polar::new(inst), &robot, bands)
 }
 
 /// Numbers of robots' task energy to a wedge that `nested_cheapest` tries. On the XXL instances
@@ -104,10 +78,11 @@ pub const NESTED_BANDS: [usize; 6] = [3, 4, 6, 8, 12, 16];
 /// The shortest crossing-free plan of `nested` over `NESTED_BANDS` (the robots are alike, so
 /// the shortest spends the least energy), or `None` when there is none.
 pub fn nested_cheapest(inst: &Instance) -> Option<Plan> {
+    let robot = usable_robot(inst)?;
     let polar = Polar::new(inst);
     let mut best: Option<(f64, Plan)> = None;
     for bands in NESTED_BANDS {
-        let Some(plan) = nested(inst, bands) else {
+        let Some(plan) = nested_with(inst, &polar, &robot, bands) else {
             continue;
         };
         let length: f64 = plan
@@ -121,6 +96,45 @@ pub fn nested_cheapest(inst: &Instance) -> Option<Plan> {
         }
     }
     best.map(|b| b.1)
+}
+
+/// The robot every route gets, when the instance has positions and its robots are alike.
+fn usable_robot(inst: &Instance) -> Option<Robot> {
+    if !inst.has_positions() || !inst.fleet.is_uniform() {
+        return None;
+    }
+    inst.fleet.robot(0)
+}
+
+/// `nested` on the instance's `polar` order, every route for `robot`.
+fn nested_with(inst: &Instance, polar: &Polar, robot: &Robot, bands: usize) -> Option<Plan> {
+    if bands == 0 {
+        return None;
+    }
+    let limit = bands as f64 * robot.usable() * FILL;
+    let mut routes = Vec::new();
+    let mut from = 0;
+    while from < polar.order.len() {
+        let to = polar.wedge_end(inst, from, limit);
+        let wedge = &polar.order[from..to];
+        let spans = polar.angle[wedge[wedge.len() - 1]] - polar.angle[wedge[0]];
+        let peeled = if spans < PI {
+            polar.peel(inst, robot, wedge)
+        } else {
+            None
+        };
+        let mut rs = match peeled.filter(|rs| !polar.cross(rs)) {
+            Some(rs) => rs,
+            None => polar.sectors(inst, robot, wedge)?,
+        };
+        polar.improve(inst, &mut rs);
+        routes.extend(rs);
+        from = to;
+    }
+    if inst.fleet.size().is_some_and(|m| routes.len() > m) {
+        return None;
+    }
+    Some(Plan::from_routes(routes))
 }
 
 /// Positions and polar angles around the depot, and the sites in polar order from the widest
@@ -144,19 +158,7 @@ impl Polar {
             .collect();
         let mut angle: Vec<f64> = pos.iter().map(|&p| polar_angle(pos[0], p)).collect();
         let radius: Vec<f64> = pos.iter().map(|p| pos[0].dist(p)).collect();
-        let mut order: Vec<usize> = (1..pos.len()).collect();
-        order.sort_by(|&a, &b| {
-            angle[a]
-                .total_cmp(&angle[b])
-                .then(radius[a].total_cmp(&radius[b]))
-                .then(a.cmp(&b))
-        });
-        let n = order.len();
-        let gap = |k: usize| (angle[order[(k + 1) % n]] - angle[order[k]]).rem_euclid(2.0 * PI);
-        let widest = (0..n).max_by(|&a, &b| gap(a).total_cmp(&gap(b)).then(b.cmp(&a)));
-        if let Some(w) = widest {
-            order.rotate_left((w + 1) % n);
-        }
+        let order = polar_order(inst);
         if let Some(&first) = order.first() {
             let a0 = angle[first];
             for &s in &order {

@@ -32,6 +32,31 @@ pub fn sweep_order(inst: &Instance) -> Vec<usize> {
     order.into_iter().map(|o| o.2).collect()
 }
 
+/// `sweep_order` rotated to start after the widest empty angle between two sites that follow
+/// each other (the first of equal ones, counting the angle that closes the turn first), so that
+/// no cut of the order into consecutive runs wraps around it. The search's polar tour and the
+/// nested routes' wedges follow it.
+pub fn polar_order(inst: &Instance) -> Vec<usize> {
+    let mut order = sweep_order(inst);
+    let n = order.len();
+    let pos = |i: usize| inst.nodes[i].pos.unwrap_or(Point::new(0.0, 0.0));
+    let angle = |i: usize| polar_angle(pos(0), pos(i));
+    let (mut start, mut widest) = (0, -1.0);
+    for k in 0..n {
+        let prev = if k == 0 {
+            angle(order[n - 1]) - std::f64::consts::TAU
+        } else {
+            angle(order[k - 1])
+        };
+        if angle(order[k]) - prev > widest {
+            widest = angle(order[k]) - prev;
+            start = k;
+        }
+    }
+    order.rotate_left(start);
+    order
+}
+
 /// Whether a route with these measures may be taken by `robot` under the paper's rule: energy
 /// strictly below the usable capacity, the other limits as usual.
 fn paper_fits(robot: &Robot, sites: usize, task: f64, distance: f64) -> bool {

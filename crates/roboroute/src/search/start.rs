@@ -5,7 +5,7 @@
 use super::data;
 use super::individual::Indiv;
 use super::{repair, split};
-use crate::model::{Instance, Point};
+use crate::model::Instance;
 use crate::plan::{Plan, Route};
 
 /// Sites in polar order around the depot, starting after the widest empty angle (index order
@@ -15,33 +15,10 @@ pub(super) fn polar_tour(inst: &Instance) -> Vec<u32> {
     if !inst.has_positions() {
         return (1..=n as u32).collect();
     }
-    let o = inst.nodes[0].pos.unwrap_or(Point::new(0.0, 0.0));
-    let mut a: Vec<(f64, f64, u32)> = (1..=n)
-        .map(|i| {
-            let p = inst.nodes[i].pos.unwrap_or(o);
-            (crate::geometry::polar_angle(o, p), o.dist(&p), i as u32)
-        })
-        .collect();
-    a.sort_by(|x, y| {
-        x.0.total_cmp(&y.0)
-            .then(x.1.total_cmp(&y.1))
-            .then(x.2.cmp(&y.2))
-    });
-    let mut start = 0;
-    let mut widest = -1.0;
-    for i in 0..n {
-        let prev = if i == 0 {
-            a[n - 1].0 - std::f64::consts::TAU
-        } else {
-            a[i - 1].0
-        };
-        if a[i].0 - prev > widest {
-            widest = a[i].0 - prev;
-            start = i;
-        }
-    }
-    a.rotate_left(start);
-    a.into_iter().map(|x| x.2).collect()
+    crate::construct::polar_order(inst)
+        .into_iter()
+        .map(|s| s as u32)
+        .collect()
 }
 
 /// Least number of robots that the sites' task energy needs for `nested_start`: nested routes
