@@ -21,6 +21,9 @@ pub(crate) struct Keeper<'a> {
     avoid: bool,
     /// Times `best` or `crossfree` changed (see `Sink::changes`).
     changes: u64,
+    /// `plan_cost` of `best` and of `crossfree`, computed when they change: the status and the
+    /// search ask for it at every step (an O(n) sum, 2% of a crossing-free run on Ghent1).
+    costs: (Option<f64>, Option<f64>),
 }
 
 impl<'a> Keeper<'a> {
@@ -34,6 +37,7 @@ impl<'a> Keeper<'a> {
             elite: None,
             avoid,
             changes: 0,
+            costs: (None, None),
         }
     }
 
@@ -106,6 +110,7 @@ impl Keeper<'_> {
             .as_ref()
             .is_none_or(|b| indiv.cost.objective < b.cost.objective)
         {
+            self.costs.0 = Some(self.plan_cost(indiv));
             self.best = Some(indiv.clone());
             self.changes += 1;
             return true;
@@ -115,6 +120,7 @@ impl Keeper<'_> {
 
     /// Makes `indiv` the cheapest crossing-free solution.
     pub(crate) fn set_crossfree(&mut self, indiv: Indiv) {
+        self.costs.1 = Some(self.plan_cost(&indiv));
         self.crossfree = Some(indiv);
         self.changes += 1;
     }
@@ -139,11 +145,20 @@ impl hgs::Sink for Keeper<'_> {
     }
 
     fn best_cost(&self) -> Option<f64> {
-        let chosen = match (&self.crossfree, &self.best) {
-            (Some(c), _) if self.avoid => c,
-            (_, Some(b)) => b,
+        let cost = match self.costs {
+            (_, Some(c)) if self.avoid => c,
+            (Some(b), _) => b,
             _ => return None,
         };
-        Some(self.plan_cost(chosen))
+        debug_assert_eq!(
+            Some(cost),
+            match (&self.crossfree, &self.best) {
+                (Some(c), _) if self.avoid => Some(self.plan_cost(c)),
+                (_, Some(b)) => Some(self.plan_cost(b)),
+                _ => None,
+            },
+            "the cached cost is the plan's"
+        );
+        Some(cost)
     }
 }

@@ -73,6 +73,8 @@ pub(crate) struct Ls<'a> {
     settled: u64,
     stamp: Vec<u64>,
     stamp_id: u64,
+    /// The sites stamped by the last `mark_changed`.
+    active: Vec<u32>,
     /// Under the guard, what removing a crossing is worth (0: nothing; see `Route::credit`).
     pub(crate) crossing_value: f64,
     /// Applied moves (for tests and benchmarks).
@@ -133,6 +135,7 @@ impl<'a> Ls<'a> {
             settled: 0,
             stamp: vec![0; n],
             stamp_id: 0,
+            active: Vec::with_capacity(n),
             applied: 0,
             evaluated: 0,
             eps: EPS,

@@ -7,6 +7,13 @@ use super::super::data::Penalty;
 use super::super::rng::Rng;
 use super::{Ls, MAX_LOOPS};
 
+/// Number of sites from which an incremental run of the local search (after a ruin and
+/// recreate) visits only the sites it must test instead of scanning all of them in a new
+/// random order, whose cost grows with the sites while a step changes a few routes: `solve
+/// Ghent1.vrp --iterations 8000` (10,000 sites) takes 13.0 s against 14.9 s. Below, the order
+/// of every run is HGS-CVRP's.
+const SPARSE_FROM: usize = 2000;
+
 impl Ls<'_> {
     /// Runs the local search to a local optimum (or until `stop` says so) under `pen`.
     pub(crate) fn run(&mut self, rng: &mut Rng, pen: Penalty, stop: &mut dyn FnMut() -> bool) {
@@ -42,17 +49,19 @@ impl Ls<'_> {
         stop: &mut dyn FnMut() -> bool,
     ) {
         self.set_penalty(pen);
-        rng.shuffle(&mut self.order);
+        // On large instances an incremental run visits only the stamped sites, in an order
+        // shuffled per loop, instead of shuffling and scanning every site (see `SPARSE_FROM`).
+        let sparse = !full && self.order.len() >= SPARSE_FROM;
+        if !sparse {
+            rng.shuffle(&mut self.order);
+        }
         rng.shuffle(&mut self.route_order);
         for (i, &k) in self.route_order.iter().enumerate() {
             self.route_pos[k as usize] = i as u32;
         }
-        let k = self.near.len();
-        for i in 1..k {
-            if rng.below(20) == 0 {
-                let mut l = std::mem::take(&mut self.near[i]);
-                rng.shuffle(&mut l);
-                self.near[i] = l;
+        if !sparse {
+            for i in 1..self.near.len() {
+                self.shuffle_near(rng, i);
             }
         }
         let mut loop_id = if full { 0 } else { 1 };
@@ -71,14 +80,40 @@ impl Ls<'_> {
                 self.mark_changed(since);
                 since = self.moves;
             }
-            for oi in 0..self.order.len() {
+            if sparse {
+                let mut active = std::mem::take(&mut self.active);
+                rng.shuffle(&mut active);
+                // Every visited site's neighbours in a new order. The scan of every site
+                // shuffles one list in twenty at each run (above), which renews a list between
+                // two visits of its site almost always; one in twenty of the visited sites'
+                // lists would keep most of them as they were (XXL at 60 s, seeds 1 and 2:
+                // 14.45% and 14.23% above the best-known costs, against 13.95% and 14.29%).
+                if loop_id == 1 {
+                    for &u in &active {
+                        let mut l = std::mem::take(&mut self.near[u as usize]);
+                        rng.shuffle(&mut l);
+                        self.near[u as usize] = l;
+                    }
+                }
+                self.active = active;
+            }
+            let visits = if sparse {
+                self.active.len()
+            } else {
+                self.order.len()
+            };
+            for oi in 0..visits {
+                let u = if sparse {
+                    self.active[oi]
+                } else {
+                    self.order[oi]
+                };
+                if !full && self.stamp[u as usize] != self.stamp_id {
+                    continue;
+                }
                 ticks += 1;
                 if ticks.is_multiple_of(64) && stop() {
                     return;
-                }
-                let u = self.order[oi];
-                if !full && self.stamp[u as usize] != self.stamp_id {
-                    continue;
                 }
                 let last = self.nodes[u as usize].tested;
                 self.nodes[u as usize].tested = self.moves;
@@ -113,7 +148,7 @@ impl Ls<'_> {
             }
             if self.swap_star {
                 for ri in 0..self.route_order.len() {
-                    if stop() {
+                    if ri.is_multiple_of(16) && stop() {
                         return;
                     }
                     let a = self.route_order[ri] as usize;
@@ -182,18 +217,32 @@ impl Ls<'_> {
         }
     }
 
-    /// Stamps the sites of routes modified after move count `since` and their neighbours.
+    /// Stamps the sites of routes modified after move count `since` and their neighbours, and
+    /// lists them in `active`.
     pub(super) fn mark_changed(&mut self, since: u64) {
         self.stamp_id += 1;
+        self.active.clear();
         for k in self.recent.since(&self.routes, since) {
             let mut v = self.nodes[self.routes[k].start as usize].next;
             while v != self.routes[k].end {
-                self.stamp[v as usize] = self.stamp_id;
-                for &w in &self.near[v as usize] {
-                    self.stamp[w as usize] = self.stamp_id;
+                for w in std::iter::once(v).chain(self.near[v as usize].iter().copied()) {
+                    if self.stamp[w as usize] != self.stamp_id {
+                        self.stamp[w as usize] = self.stamp_id;
+                        self.active.push(w);
+                    }
                 }
                 v = self.nodes[v as usize].next;
             }
+        }
+    }
+
+    /// Shuffles site `u`'s neighbour list with probability 1/20 (HGS-CVRP's variety of move
+    /// order from run to run).
+    fn shuffle_near(&mut self, rng: &mut Rng, u: usize) {
+        if rng.below(20) == 0 {
+            let mut l = std::mem::take(&mut self.near[u]);
+            rng.shuffle(&mut l);
+            self.near[u] = l;
         }
     }
 }

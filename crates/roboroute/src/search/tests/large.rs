@@ -32,3 +32,48 @@ fn an_iteration_limited_avoid_run_beyond_the_sparse_threshold_is_crossing_free_a
     assert_eq!(crate::plan::Report::new(&inst, &a).crossings, Some(0));
     assert_eq!(a, run(&inst, &p, None, &mut |_| {}));
 }
+
+/// After ruins and recreates of a local optimum, the incremental local search (which beyond
+/// 2000 sites visits only the sites near changed routes) ends at a local optimum: a full run
+/// from its routes applies no move. Below the threshold the same holds of the scan of every site.
+#[test]
+fn an_incremental_local_search_ends_where_a_full_one_finds_no_move() {
+    for n in [300, 2100] {
+        let pts: Vec<(f64, f64, f64)> = (0..n as u64)
+            .map(|i| {
+                let h = (i + 1).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+                (
+                    (h % 10_000) as f64 / 100.0,
+                    (h / 10_000 % 10_000) as f64 / 100.0,
+                    1.0 + (h / 100_000_000 % 3) as f64,
+                )
+            })
+            .collect();
+        let inst = instance(
+            &pts,
+            vec![Robot::new(Id::Num(1), 40.0, 0.0)],
+            true,
+            Convention::Rounded,
+        );
+        let data = data::Data::new(&inst, 20, 10);
+        let pen = data.initial_penalty();
+        let tour = polar_tour(&inst);
+        let routes = split::split(&data, &pen.times(1e6), &tour, data.slots.len());
+        let mut ls = ls::Ls::new(&data, false);
+        let mut rng = rng::Rng::new(5);
+        let mut step = step::Step::new(&data, &mut ls, routes);
+        step.ls.run(&mut rng, pen, &mut || false);
+        for _ in 0..30 {
+            step.ruin(&mut rng);
+            step.recreate(&mut rng);
+            step.ls.run_from(&mut rng, pen, false, &mut || false);
+            step.ls.check();
+            let applied = step.ls.applied;
+            step.ls.run(&mut rng, pen, &mut || false);
+            assert_eq!(
+                step.ls.applied, applied,
+                "{n} sites: a full run found a move"
+            );
+        }
+    }
+}
