@@ -1,14 +1,13 @@
-//! An iteration-limited crossing-free run beyond `uncross::SPARSE_MAX_SITES` sites, which goes
-//! to the crossing-free search at once: its plan serves every site, crosses nothing and is the
-//! same for the same seed.
+//! Beyond 2000 sites: an iteration-limited crossing-free run, which goes to the crossing-free
+//! search at once (its plan serves every site, crosses nothing and is the same for the same
+//! seed), and the incremental local search, which visits only the sites it must test.
 
 use super::*;
 use crate::model::{Convention, Id, Robot};
 
-#[test]
-fn an_iteration_limited_avoid_run_beyond_the_sparse_threshold_is_crossing_free_and_repeatable() {
-    let n = uncross::SPARSE_MAX_SITES + 50;
-    let pts: Vec<(f64, f64, f64)> = (0..n as u64)
+/// `n` sites scattered pseudo-randomly over [0, 100]^2, with task energies of 1 to 3.
+fn scattered(n: usize) -> Vec<(f64, f64, f64)> {
+    (0..n as u64)
         .map(|i| {
             let h = (i + 1).wrapping_mul(0x9e37_79b9_7f4a_7c15);
             (
@@ -17,9 +16,14 @@ fn an_iteration_limited_avoid_run_beyond_the_sparse_threshold_is_crossing_free_a
                 1.0 + (h / 100_000_000 % 3) as f64,
             )
         })
-        .collect();
+        .collect()
+}
+
+#[test]
+fn an_iteration_limited_avoid_run_beyond_the_sparse_threshold_is_crossing_free_and_repeatable() {
+    let n = uncross::SPARSE_MAX_SITES + 50;
     let inst = instance(
-        &pts,
+        &scattered(n),
         vec![Robot::new(Id::Num(1), 40.0, 0.0)],
         true,
         Convention::Rounded,
@@ -39,18 +43,8 @@ fn an_iteration_limited_avoid_run_beyond_the_sparse_threshold_is_crossing_free_a
 #[test]
 fn an_incremental_local_search_ends_where_a_full_one_finds_no_move() {
     for n in [300, 2100] {
-        let pts: Vec<(f64, f64, f64)> = (0..n as u64)
-            .map(|i| {
-                let h = (i + 1).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-                (
-                    (h % 10_000) as f64 / 100.0,
-                    (h / 10_000 % 10_000) as f64 / 100.0,
-                    1.0 + (h / 100_000_000 % 3) as f64,
-                )
-            })
-            .collect();
         let inst = instance(
-            &pts,
+            &scattered(n),
             vec![Robot::new(Id::Num(1), 40.0, 0.0)],
             true,
             Convention::Rounded,
