@@ -1,7 +1,8 @@
 //! The loop of the local search (HGS-CVRP, Vidal 2022, Section 4): sites in random order, each
 //! with its granular neighbours, every move tried in turn with first improvement, SWAP* between
 //! routes of overlapping sectors, until a pass applies no move; after a ruin and recreate only
-//! the pairs in changed routes are tested.
+//! the pairs in changed routes are tested (and beyond 2000 sites only the sites near them are
+//! visited, see `SPARSE_FROM`).
 
 use super::super::data::Penalty;
 use super::super::rng::Rng;
