@@ -209,17 +209,15 @@ impl Polar {
         let mut routes = Vec::new();
         let mut hull = Vec::new();
         let mut tried = Vec::new();
-        let task = |r: &[usize]| r.iter().map(|&s| inst.task(s)).sum::<f64>();
-        let fits = |r: &[usize]| robot.fits(r.len(), task(r), inst.route_distance(r));
         while !rest.is_empty() {
-            if fits(&rest) {
+            if fits(inst, robot, &rest) {
                 routes.push(rest);
                 break;
             }
             self.hull(&rest, &mut hull);
             let mut chain: Vec<usize> = hull.clone();
             chain.sort_by_key(|&s| self.rank[s]);
-            let mut load = task(&chain);
+            let mut load = task(inst, &chain);
             if load > robot.usable() {
                 return None;
             }
@@ -251,7 +249,7 @@ impl Polar {
                 rest.retain(|&x| x != q);
                 tried.clear();
             }
-            if !fits(&chain) {
+            if !fits(inst, robot, &chain) {
                 return None;
             }
             routes.push(chain);
@@ -264,13 +262,9 @@ impl Polar {
     fn sectors(&self, inst: &Instance, robot: &Robot, wedge: &[usize]) -> Option<Vec<Vec<usize>>> {
         let mut routes: Vec<Vec<usize>> = Vec::new();
         let mut cur: Vec<usize> = Vec::new();
-        let fits = |r: &[usize]| {
-            let task = r.iter().map(|&s| inst.task(s)).sum::<f64>();
-            robot.fits(r.len(), task, inst.route_distance(r))
-        };
         for &s in wedge {
             cur.push(s);
-            if fits(&cur) {
+            if fits(inst, robot, &cur) {
                 continue;
             }
             cur.pop();
@@ -289,14 +283,14 @@ impl Polar {
             };
             routes.push(std::mem::take(&mut cur));
             next.push(s);
-            if !fits(&next) {
+            if !fits(inst, robot, &next) {
                 // The ray does not fit one robot: it is cut.
                 let s = next.pop()?;
                 if !next.is_empty() {
                     routes.push(next);
                 }
                 next = vec![s];
-                if !fits(&next) {
+                if !fits(inst, robot, &next) {
                     return None;
                 }
             }
@@ -321,10 +315,7 @@ impl Polar {
             others.clear();
             for (j, r) in routes.iter().enumerate() {
                 if j != k {
-                    let ext: Vec<usize> = std::iter::once(0)
-                        .chain(r.iter().copied())
-                        .chain([0])
-                        .collect();
+                    let ext = closed(r);
                     others.extend(ext.windows(2).map(|w| (self.pos[w[0]], self.pos[w[1]])));
                 }
             }
@@ -335,10 +326,7 @@ impl Polar {
                     .iter()
                     .all(|&(c, e)| !segments_cross(p, q, c, e, depot))
             };
-            let mut t: Vec<usize> = std::iter::once(0)
-                .chain(routes[k].iter().copied())
-                .chain([0])
-                .collect();
+            let mut t = closed(&routes[k]);
             for _ in 0..IMPROVE_ROUNDS {
                 let reversed = symmetric && two_opt(&mut t, &d, &clear);
                 if !or_opt(&mut t, &d, &clear) && !reversed {
@@ -353,13 +341,7 @@ impl Polar {
     fn cross(&self, routes: &[Vec<usize>]) -> bool {
         let lines: Vec<Vec<Point>> = routes
             .iter()
-            .map(|r| {
-                let mut l = Vec::with_capacity(r.len() + 2);
-                l.push(self.pos[0]);
-                l.extend(r.iter().map(|&s| self.pos[s]));
-                l.push(self.pos[0]);
-                l
-            })
+            .map(|r| closed(r).into_iter().map(|s| self.pos[s]).collect())
             .collect();
         crosses(self.pos[0], &lines)
     }
@@ -417,6 +399,24 @@ impl Polar {
         let pos = d1 > 0.0 || d2 > 0.0 || d3 > 0.0;
         !(neg && pos)
     }
+}
+
+/// Task energy of the sites of `r`.
+fn task(inst: &Instance, r: &[usize]) -> f64 {
+    r.iter().map(|&s| inst.task(s)).sum()
+}
+
+/// Whether `robot` may take the route of sites `r`.
+fn fits(inst: &Instance, robot: &Robot, r: &[usize]) -> bool {
+    robot.fits(r.len(), task(inst, r), inst.route_distance(r))
+}
+
+/// Route `r` closed at the depot: the depot, its sites, the depot.
+fn closed(r: &[usize]) -> Vec<usize> {
+    std::iter::once(0)
+        .chain(r.iter().copied())
+        .chain([0])
+        .collect()
 }
 
 /// One pass of 2-opt over `t` (the depot at both ends), first improvement, under `clear` for

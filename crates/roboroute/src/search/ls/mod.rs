@@ -19,6 +19,8 @@ mod run;
 
 pub(crate) use removal::Removal;
 pub(crate) use route::{ByChange, Node, Route, Sector};
+#[cfg(test)]
+pub(crate) use run::SPARSE_FROM;
 
 /// Largest slots times nodes for which SWAP*'s insertion positions are cached.
 pub(crate) const CACHE_MAX: usize = 1 << 22;

@@ -13,7 +13,7 @@ use super::{Ls, MAX_LOOPS};
 /// random order, whose cost grows with the sites while a step changes a few routes: `solve
 /// Ghent1.vrp --iterations 8000` (10,000 sites) takes 13.0 s against 14.9 s. Below, the order
 /// of every run is HGS-CVRP's.
-const SPARSE_FROM: usize = 2000;
+pub(crate) const SPARSE_FROM: usize = 2000;
 
 impl Ls<'_> {
     /// Runs the local search to a local optimum (or until `stop` says so) under `pen`.
@@ -62,7 +62,9 @@ impl Ls<'_> {
         }
         if !sparse {
             for i in 1..self.near.len() {
-                self.shuffle_near(rng, i);
+                if rng.below(20) == 0 {
+                    self.shuffle_near(rng, i);
+                }
             }
         }
         let mut loop_id = if full { 0 } else { 1 };
@@ -91,9 +93,7 @@ impl Ls<'_> {
                 // 14.45% and 14.23% above the best-known costs, against 13.95% and 14.29%).
                 if loop_id == 1 {
                     for &u in &active {
-                        let mut l = std::mem::take(&mut self.near[u as usize]);
-                        rng.shuffle(&mut l);
-                        self.near[u as usize] = l;
+                        self.shuffle_near(rng, u as usize);
                     }
                 }
                 self.active = active;
@@ -237,13 +237,10 @@ impl Ls<'_> {
         }
     }
 
-    /// Shuffles site `u`'s neighbour list with probability 1/20 (HGS-CVRP's variety of move
-    /// order from run to run).
+    /// Shuffles site `u`'s neighbour list (HGS-CVRP's variety of move order from run to run).
     fn shuffle_near(&mut self, rng: &mut Rng, u: usize) {
-        if rng.below(20) == 0 {
-            let mut l = std::mem::take(&mut self.near[u]);
-            rng.shuffle(&mut l);
-            self.near[u] = l;
-        }
+        let mut l = std::mem::take(&mut self.near[u]);
+        rng.shuffle(&mut l);
+        self.near[u] = l;
     }
 }

@@ -37,12 +37,12 @@ fn an_iteration_limited_avoid_run_beyond_the_sparse_threshold_is_crossing_free_a
     assert_eq!(a, run(&inst, &p, None, &mut |_| {}));
 }
 
-/// After ruins and recreates of a local optimum, the incremental local search (which beyond
-/// 2000 sites visits only the sites near changed routes) ends at a local optimum: a full run
+/// After ruins and recreates of a local optimum, the incremental local search (which from
+/// `ls::SPARSE_FROM` sites visits only the sites near changed routes) ends at a local optimum: a full run
 /// from its routes applies no move. Below the threshold the same holds of the scan of every site.
 #[test]
 fn an_incremental_local_search_ends_where_a_full_one_finds_no_move() {
-    for n in [300, 2100] {
+    for n in [300, ls::SPARSE_FROM + 100] {
         let inst = instance(
             &scattered(n),
             vec![Robot::new(Id::Num(1), 40.0, 0.0)],
