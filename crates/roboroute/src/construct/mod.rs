@@ -3,6 +3,7 @@
 //! many robots (`nested`).
 
 mod ballou;
+mod fenced_tour;
 mod nested;
 mod paper;
 mod savings;

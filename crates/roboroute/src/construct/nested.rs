@@ -23,8 +23,9 @@
 //! sizes (`NESTED_BANDS`) and keeps the shortest plan: on Flanders1 (20,000 sites, 8 robots to
 //! a wedge) 8512817 against 10.8 M for the sweep; `solve --method nested` takes 1.8 s there.
 
+use super::fenced_tour::{closed, improve};
 use super::polar_order;
-use crate::geometry::{crosses, polar_angle, segments_cross};
+use crate::geometry::{crosses, polar_angle};
 use crate::model::{Instance, Point, Robot};
 use crate::plan::Plan;
 use std::f64::consts::PI;
@@ -32,12 +33,6 @@ use std::f64::consts::PI;
 /// Share of `bands` robots' usable energy that the sites of one wedge take: the slack lets the
 /// peeling fill its routes.
 const FILL: f64 = 0.97;
-
-/// Most passes of 2-opt and Or-opt over one tour.
-const IMPROVE_ROUNDS: usize = 100;
-
-/// Least gain of a move.
-const EPS: f64 = 1e-9;
 
 /// The sites of `inst` in nested routes, `bands` robots' task energy to a wedge (see the module
 /// header), or `None` when the instance has no positions, the robots differ, a site fits no
@@ -127,7 +122,7 @@ fn nested_with(inst: &Instance, polar: &Polar, robot: &Robot, bands: usize) -> O
             Some(rs) => rs,
             None => polar.sectors(inst, robot, wedge)?,
         };
-        polar.improve(inst, &mut rs);
+        improve(&polar.pos, inst, &mut rs);
         routes.extend(rs);
         from = to;
     }
@@ -302,41 +297,6 @@ impl Polar {
         Some(routes)
     }
 
-    /// Improves each tour of `routes` by 2-opt (symmetric distances only) and Or-opt (chains of
-    /// 1-3 sites, direction kept), first improvement, taking only moves whose new segments cross
-    /// no other route of `routes`. Written here rather than with `improve_tour`, which knows
-    /// nothing of other routes: a peeled route's polar order zig-zags, and an improved tour
-    /// taken whole most often crosses the routes nested inside it.
-    fn improve(&self, inst: &Instance, routes: &mut [Vec<usize>]) {
-        let symmetric = inst.dist.is_symmetric();
-        let d = |a: usize, b: usize| inst.d(a, b);
-        let mut others: Vec<(Point, Point)> = Vec::new();
-        for k in 0..routes.len() {
-            others.clear();
-            for (j, r) in routes.iter().enumerate() {
-                if j != k {
-                    let ext = closed(r);
-                    others.extend(ext.windows(2).map(|w| (self.pos[w[0]], self.pos[w[1]])));
-                }
-            }
-            let depot = self.pos[0];
-            let clear = |a: usize, b: usize| {
-                let (p, q) = (self.pos[a], self.pos[b]);
-                others
-                    .iter()
-                    .all(|&(c, e)| !segments_cross(p, q, c, e, depot))
-            };
-            let mut t = closed(&routes[k]);
-            for _ in 0..IMPROVE_ROUNDS {
-                let reversed = symmetric && two_opt(&mut t, &d, &clear);
-                if !or_opt(&mut t, &d, &clear) && !reversed {
-                    break;
-                }
-            }
-            routes[k] = t[1..t.len() - 1].to_vec();
-        }
-    }
-
     /// Whether two of `routes` cross.
     fn cross(&self, routes: &[Vec<usize>]) -> bool {
         let lines: Vec<Vec<Point>> = routes
@@ -409,72 +369,6 @@ fn task(inst: &Instance, r: &[usize]) -> f64 {
 /// Whether `robot` may take the route of sites `r`.
 fn fits(inst: &Instance, robot: &Robot, r: &[usize]) -> bool {
     robot.fits(r.len(), task(inst, r), inst.route_distance(r))
-}
-
-/// Route `r` closed at the depot: the depot, its sites, the depot.
-fn closed(r: &[usize]) -> Vec<usize> {
-    std::iter::once(0)
-        .chain(r.iter().copied())
-        .chain([0])
-        .collect()
-}
-
-/// One pass of 2-opt over `t` (the depot at both ends), first improvement, under `clear` for
-/// the two new segments; whether it gained.
-fn two_opt(
-    t: &mut [usize],
-    d: &impl Fn(usize, usize) -> f64,
-    clear: &impl Fn(usize, usize) -> bool,
-) -> bool {
-    let mut gained = false;
-    let m = t.len();
-    for i in 0..m.saturating_sub(3) {
-        for j in i + 2..m - 1 {
-            let delta =
-                d(t[i], t[j]) + d(t[i + 1], t[j + 1]) - d(t[i], t[i + 1]) - d(t[j], t[j + 1]);
-            if delta < -EPS && clear(t[i], t[j]) && clear(t[i + 1], t[j + 1]) {
-                t[i + 1..=j].reverse();
-                gained = true;
-            }
-        }
-    }
-    gained
-}
-
-/// One pass of Or-opt over `t` (the depot at both ends): chains of 1-3 sites moved elsewhere,
-/// direction kept, first improvement, under `clear` for the three new segments; whether it
-/// gained.
-fn or_opt(
-    t: &mut Vec<usize>,
-    d: &impl Fn(usize, usize) -> f64,
-    clear: &impl Fn(usize, usize) -> bool,
-) -> bool {
-    let mut gained = false;
-    for len in 1..=3 {
-        let mut i = 1;
-        while i + len < t.len() {
-            let (a, f, l, b) = (t[i - 1], t[i], t[i + len - 1], t[i + len]);
-            let cut = d(a, f) + d(l, b) - d(a, b);
-            // One try per chain position and pass: with rounding at extreme coordinates two
-            // moves could each seem to gain and undo each other.
-            for p in 0..t.len() - 1 {
-                if p + 1 >= i && p < i + len {
-                    continue;
-                }
-                let (x, y) = (t[p], t[p + 1]);
-                let delta = d(x, f) + d(l, y) - d(x, y) - cut;
-                if delta < -EPS && clear(a, b) && clear(x, f) && clear(l, y) {
-                    let chain: Vec<usize> = t.drain(i..i + len).collect();
-                    let at = if p < i { p + 1 } else { p + 1 - len };
-                    t.splice(at..at, chain);
-                    gained = true;
-                    break;
-                }
-            }
-            i += 1;
-        }
-    }
-    gained
 }
 
 #[cfg(test)]
