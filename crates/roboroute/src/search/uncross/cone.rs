@@ -40,6 +40,37 @@ impl Cone {
         if scratch.iter().any(|a| a.is_nan()) {
             return Cone::All;
         }
+        // Most sets (a route or a move's window in a fan of thin sectors) lie within a half turn
+        // of their first angle: their cone is from the least to the greatest offset from it,
+        // found without sorting (the sort took about 3% of the crossing-free search on Ghent1).
+        let a0 = scratch[0];
+        let (mut lo, mut hi, mut start) = (0.0f64, 0.0f64, a0);
+        for &a in scratch.iter() {
+            let d = a - a0;
+            let d = if d > PI {
+                d - TAU
+            } else if d <= -PI {
+                d + TAU
+            } else {
+                d
+            };
+            if d < lo {
+                (lo, start) = (d, a);
+            }
+            hi = hi.max(d);
+        }
+        if hi - lo + 2.0 * SLACK < PI {
+            return Cone::Range {
+                start: start - SLACK,
+                span: hi - lo + 2.0 * SLACK,
+            };
+        }
+        Self::of_sorted(scratch)
+    }
+
+    /// `of` by sorting the angles (`scratch`, not empty, no NaN): the turn less the largest gap
+    /// between neighbouring angles, whatever their spread.
+    fn of_sorted(scratch: &mut [f64]) -> Cone {
         scratch.sort_unstable_by(f64::total_cmp);
         // The cone is the turn less its largest gap between neighbouring angles.
         let n = scratch.len();
@@ -230,6 +261,41 @@ mod tests {
         assert!(wide.meets(&north) && north.meets(&wide));
         assert!(cone(&[f64::NAN, 0.1]).meets(&north));
         assert!(!cone(&[]).meets(&north) && !wide.meets(&cone(&[])));
+    }
+
+    #[test]
+    fn the_cone_without_sorting_is_the_cone_by_sorting() {
+        let mut h = 11u64;
+        let mut next = || {
+            h = h
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (h >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut fast = 0;
+        for round in 0..2000 {
+            // Spreads from a hair to a whole turn, some across angle 0.
+            let k = 1 + round % 7;
+            let a = next() * TAU;
+            let spread = [1e-6, 0.3, 1.5, 3.0, 3.2, 6.0][round % 6];
+            let angles: Vec<f64> = (0..k)
+                .map(|_| (a + next() * spread).rem_euclid(TAU))
+                .collect();
+            let got = cone(&angles);
+            let want = Cone::of_sorted(&mut angles.clone());
+            match (got, want) {
+                (Cone::Range { start: s, span: a }, Cone::Range { start: t, span: b }) => {
+                    let ds = (s - t).rem_euclid(TAU);
+                    assert!(
+                        ds.min(TAU - ds) < 1e-12 && (a - b).abs() < 1e-12,
+                        "{angles:?}"
+                    );
+                    fast += 1;
+                }
+                _ => assert_eq!(got, want, "{angles:?}"),
+            }
+        }
+        assert!(fast > 1000, "{fast} ranges");
     }
 
     #[test]
