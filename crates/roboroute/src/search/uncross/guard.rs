@@ -324,21 +324,27 @@ impl Ls<'_> {
             let clean = g.cross[a].is_empty() && g.cross[b].is_empty();
             let limit = clean.then_some(1);
             let (pair, changes) = g.geo.prepare_upto((&g.seqs[a], na), (ob, nb), limit);
-            let mut angles = std::mem::take(&mut g.angles);
-            let mut cones = [(Cone::Empty, Cone::Empty); 2];
-            for (cone, c) in cones.iter_mut().zip(&changes) {
-                if let Some((old, new, ro, rn, _, _)) = c {
-                    *cone = (
-                        g.geo.window_cone(old, *ro, &mut angles),
-                        g.geo.window_cone(new, *rn, &mut angles),
-                    );
+            if clean && pair > 0 {
+                // The move adds a crossing and removes none (`prepare_upto` left out the
+                // windows, whose cones would be computed for nothing).
+                (pair, None)
+            } else {
+                let mut angles = std::mem::take(&mut g.angles);
+                let mut cones = [(Cone::Empty, Cone::Empty); 2];
+                for (cone, c) in cones.iter_mut().zip(&changes) {
+                    if let Some((old, new, ro, rn, _, _)) = c {
+                        *cone = (
+                            g.geo.window_cone(old, *ro, &mut angles),
+                            g.geo.window_cone(new, *rn, &mut angles),
+                        );
+                    }
                 }
+                g.angles = angles;
+                (
+                    pair,
+                    g.count_change((a, b, pair), &changes, &cones, (&mut dk, &mut near)),
+                )
             }
-            g.angles = angles;
-            (
-                pair,
-                g.count_change((a, b, pair), &changes, &cones, (&mut dk, &mut near)),
-            )
         };
         g.dk = dk;
         g.near = near;

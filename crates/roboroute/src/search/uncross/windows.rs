@@ -228,7 +228,8 @@ impl Geo {
     }
 
     /// `prepare`; with `Some(limit)`, for routes `a` and `b` that cross nothing before the
-    /// move, their crossings after it are counted up to `limit` only.
+    /// move, their crossings after it are counted up to `limit` only, and when they reach it
+    /// the changes are left out (the move is refused for them: see `Ls::guard_allows`).
     pub(super) fn prepare_upto<'r>(
         &self,
         ca: (&'r [u32], &'r [u32]),
@@ -243,6 +244,9 @@ impl Geo {
             None => self.pair_delta(a, b),
         };
         let mut changes: [Option<Windowed>; 2] = [None, None];
+        if limit.is_some_and(|l| d >= l as i64) {
+            return (d, changes);
+        }
         for (c, (old, new, w)) in changes.iter_mut().zip([(ca.0, ca.1, wa), (cb.0, cb.1, wb)]) {
             if let Some(w) = w {
                 let (ro, rn) = ((w.0, w.1 + 1), (w.0, w.2 + 1));
