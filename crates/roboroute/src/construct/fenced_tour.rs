@@ -19,21 +19,33 @@ const EPS: f64 = 1e-9;
 pub(super) fn improve(pos: &[Point], inst: &Instance, routes: &mut [Vec<usize>]) {
     let symmetric = inst.dist.is_symmetric();
     let d = |a: usize, b: usize| inst.d(a, b);
-    let mut others: Vec<(Point, Point)> = Vec::new();
+    // The other routes' segments with their bounding boxes: a box test first spares most
+    // segment tests (on Flanders2, 110 sites to a route, they were a quarter of the
+    // construction).
+    let bbox = |p: Point, q: Point| [p.x.min(q.x), p.y.min(q.y), p.x.max(q.x), p.y.max(q.y)];
+    let mut others: Vec<(Point, Point, [f64; 4])> = Vec::new();
     for k in 0..routes.len() {
         others.clear();
         for (j, r) in routes.iter().enumerate() {
             if j != k {
                 let ext = closed(r);
-                others.extend(ext.windows(2).map(|w| (pos[w[0]], pos[w[1]])));
+                others.extend(ext.windows(2).map(|w| {
+                    let (p, q) = (pos[w[0]], pos[w[1]]);
+                    (p, q, bbox(p, q))
+                }));
             }
         }
         let depot = pos[0];
         let clear = |a: usize, b: usize| {
             let (p, q) = (pos[a], pos[b]);
-            others
-                .iter()
-                .all(|&(c, e)| !segments_cross(p, q, c, e, depot))
+            let s = bbox(p, q);
+            others.iter().all(|&(c, e, o)| {
+                o[0] > s[2]
+                    || o[2] < s[0]
+                    || o[1] > s[3]
+                    || o[3] < s[1]
+                    || !segments_cross(p, q, c, e, depot)
+            })
         };
         let mut t = closed(&routes[k]);
         for _ in 0..IMPROVE_ROUNDS {
@@ -63,17 +75,25 @@ fn two_opt(
 ) -> bool {
     let mut gained = false;
     let m = t.len();
+    // The tour's edge lengths, renewed after each move (distances may come from coordinates,
+    // a square root each).
+    let mut edge = edges(t, d);
     for i in 0..m.saturating_sub(3) {
         for j in i + 2..m - 1 {
-            let delta =
-                d(t[i], t[j]) + d(t[i + 1], t[j + 1]) - d(t[i], t[i + 1]) - d(t[j], t[j + 1]);
+            let delta = d(t[i], t[j]) + d(t[i + 1], t[j + 1]) - edge[i] - edge[j];
             if delta < -EPS && clear(t[i], t[j]) && clear(t[i + 1], t[j + 1]) {
                 t[i + 1..=j].reverse();
+                edge = edges(t, d);
                 gained = true;
             }
         }
     }
     gained
+}
+
+/// The lengths of the edges of tour `t`, from each stop to the next.
+fn edges(t: &[usize], d: &impl Fn(usize, usize) -> f64) -> Vec<f64> {
+    t.windows(2).map(|w| d(w[0], w[1])).collect()
 }
 
 /// One pass of Or-opt over `t` (the depot at both ends): chains of 1-3 sites moved elsewhere,
@@ -85,11 +105,12 @@ fn or_opt(
     clear: &impl Fn(usize, usize) -> bool,
 ) -> bool {
     let mut gained = false;
+    let mut edge = edges(t, d);
     for len in 1..=3 {
         let mut i = 1;
         while i + len < t.len() {
             let (a, f, l, b) = (t[i - 1], t[i], t[i + len - 1], t[i + len]);
-            let cut = d(a, f) + d(l, b) - d(a, b);
+            let cut = edge[i - 1] + edge[i + len - 1] - d(a, b);
             // One try per chain position and pass: with rounding at extreme coordinates two
             // moves could each seem to gain and undo each other.
             for p in 0..t.len() - 1 {
@@ -97,11 +118,12 @@ fn or_opt(
                     continue;
                 }
                 let (x, y) = (t[p], t[p + 1]);
-                let delta = d(x, f) + d(l, y) - d(x, y) - cut;
+                let delta = d(x, f) + d(l, y) - edge[p] - cut;
                 if delta < -EPS && clear(a, b) && clear(x, f) && clear(l, y) {
                     let chain: Vec<usize> = t.drain(i..i + len).collect();
                     let at = if p < i { p + 1 } else { p + 1 - len };
                     t.splice(at..at, chain);
+                    edge = edges(t, d);
                     gained = true;
                     break;
                 }

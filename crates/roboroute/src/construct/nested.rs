@@ -201,30 +201,45 @@ impl Polar {
     /// a hull takes more than a robot may or a route breaks a limit.
     fn peel(&self, inst: &Instance, robot: &Robot, wedge: &[usize]) -> Option<Vec<Vec<usize>>> {
         let mut rest: Vec<usize> = wedge.to_vec();
+        // The sites left and the depot in the hull's order, kept sorted as sites leave (a sort
+        // for every hull took a quarter of the construction on Flanders2), and the hull of the
+        // sites left, renewed only when a site leaves.
+        let mut xy = self.by_xy(&rest);
         let mut routes = Vec::new();
-        let mut hull = Vec::new();
+        let (mut hull, mut full) = (Vec::new(), Vec::new());
         let mut tried = Vec::new();
         while !rest.is_empty() {
             if fits(inst, robot, &rest) {
                 routes.push(rest);
                 break;
             }
-            self.hull(&rest, &mut hull);
+            self.hull(&xy, &mut hull);
             let mut chain: Vec<usize> = hull.clone();
             chain.sort_by_key(|&s| self.rank[s]);
             let mut load = task(inst, &chain);
             if load > robot.usable() {
                 return None;
             }
-            rest.retain(|s| {
+            let taken = |s: usize| {
                 chain
-                    .binary_search_by_key(&self.rank[*s], |&c| self.rank[c])
-                    .is_err()
-            });
+                    .binary_search_by_key(&self.rank[s], |&c| self.rank[c])
+                    .is_ok()
+            };
+            rest.retain(|&s| !taken(s));
+            xy.retain(|&s| s == 0 || !taken(s));
             tried.clear();
+            let mut renew = true;
             loop {
-                self.hull(&rest, &mut hull);
-                hull.retain(|s| !tried.contains(s) && load + inst.task(*s) <= robot.usable());
+                if renew {
+                    self.hull(&xy, &mut full);
+                    renew = false;
+                }
+                hull.clear();
+                hull.extend(
+                    full.iter()
+                        .copied()
+                        .filter(|s| !tried.contains(s) && load + inst.task(*s) <= robot.usable()),
+                );
                 let Some(&q) = hull
                     .iter()
                     .max_by(|&&a, &&b| self.radius[a].total_cmp(&self.radius[b]).then(b.cmp(&a)))
@@ -242,7 +257,9 @@ impl Polar {
                 chain.insert(k, q);
                 load += inst.task(q);
                 rest.retain(|&x| x != q);
+                xy.retain(|&x| x != q);
                 tried.clear();
+                renew = true;
             }
             if !fits(inst, robot, &chain) {
                 return None;
@@ -306,9 +323,8 @@ impl Polar {
         crosses(self.pos[0], &lines)
     }
 
-    /// The vertices of the convex hull of `sites` and the depot, the depot excepted, with the
-    /// sites on its edges (Andrew's monotone chain, collinear points kept).
-    fn hull(&self, sites: &[usize], out: &mut Vec<usize>) {
+    /// `sites` and the depot (0) in the order of `hull`: by x, then y, then index.
+    fn by_xy(&self, sites: &[usize]) -> Vec<usize> {
         let mut pts: Vec<usize> = sites.iter().copied().chain([0]).collect();
         pts.sort_by(|&a, &b| {
             let (p, q) = (self.pos[a], self.pos[b]);
@@ -316,6 +332,13 @@ impl Polar {
                 .then(p.y.total_cmp(&q.y))
                 .then(a.cmp(&b))
         });
+        pts
+    }
+
+    /// The vertices of the convex hull of `pts` (sites and the depot in the order of `by_xy`),
+    /// the depot excepted, with the sites on its edges (Andrew's monotone chain, collinear
+    /// points kept).
+    fn hull(&self, pts: &[usize], out: &mut Vec<usize>) {
         out.clear();
         if pts.len() <= 3 {
             out.extend(pts.iter().copied().filter(|&s| s != 0));
@@ -331,7 +354,7 @@ impl Polar {
             }
             chain.push(p);
         };
-        for &p in &pts {
+        for &p in pts {
             push(&mut chain, 0, p);
         }
         let base = chain.len();
