@@ -111,6 +111,8 @@ fn or_opt(
         while i + len < t.len() {
             let (a, f, l, b) = (t[i - 1], t[i], t[i + len - 1], t[i + len]);
             let cut = edge[i - 1] + edge[i + len - 1] - d(a, b);
+            // Whether the chain's shortcut a-b crosses nothing, asked once per chain.
+            let mut shortcut: Option<bool> = None;
             // One try per chain position and pass: with rounding at extreme coordinates two
             // moves could each seem to gain and undo each other.
             for p in 0..t.len() - 1 {
@@ -119,7 +121,11 @@ fn or_opt(
                 }
                 let (x, y) = (t[p], t[p + 1]);
                 let delta = d(x, f) + d(l, y) - edge[p] - cut;
-                if delta < -EPS && clear(a, b) && clear(x, f) && clear(l, y) {
+                if delta < -EPS
+                    && *shortcut.get_or_insert_with(|| clear(a, b))
+                    && clear(x, f)
+                    && clear(l, y)
+                {
                     let chain: Vec<usize> = t.drain(i..i + len).collect();
                     let at = if p < i { p + 1 } else { p + 1 - len };
                     t.splice(at..at, chain);
