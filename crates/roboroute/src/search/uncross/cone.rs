@@ -242,6 +242,17 @@ impl ConeIndex {
 mod tests {
     use super::*;
 
+    /// Uniform draws in [0, 1) from `seed` (a linear congruential generator).
+    fn draws(seed: u64) -> impl FnMut() -> f64 {
+        let mut h = seed;
+        move || {
+            h = h
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (h >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
     fn cone(angles: &[f64]) -> Cone {
         Cone::of(angles.iter().copied(), &mut Vec::new())
     }
@@ -265,13 +276,7 @@ mod tests {
 
     #[test]
     fn the_cone_without_sorting_is_the_cone_by_sorting() {
-        let mut h = 11u64;
-        let mut next = || {
-            h = h
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (h >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = draws(11);
         let mut fast = 0;
         for round in 0..2000 {
             // Spreads from a hair to a whole turn, some across angle 0.
@@ -301,13 +306,7 @@ mod tests {
     #[test]
     fn the_index_finds_every_route_whose_cone_meets_a_query() {
         // Pseudo-random cones (some wide, some empty, some across angle 0), moved around.
-        let mut h = 7u64;
-        let mut next = || {
-            h = h
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (h >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = draws(7);
         let random_cone = |next: &mut dyn FnMut() -> f64| {
             let k = (next() * 5.0) as usize;
             let a = next() * TAU;
