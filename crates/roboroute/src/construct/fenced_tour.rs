@@ -1,6 +1,8 @@
 //! The tour improvement of the nested routes (`nested`): 2-opt and Or-opt moves within each
 //! route of a wedge, first improvement, taking only moves whose new segments cross no other
-//! route of the wedge. `improve_tour` improves a tour alone; here the other routes fence it in.
+//! route of the wedge. `improve_tour` improves a tour alone; here the other routes fence it in
+//! (`Fence`: their segments by the polar angles they cover, so that a new segment is tested
+//! only against those that share a direction from the depot with it).
 
 use crate::geometry::segments_cross;
 use crate::model::{Instance, Point};
@@ -16,37 +18,13 @@ const EPS: f64 = 1e-9;
 /// no other route of `routes`. Written here rather than with `improve_tour`, which knows
 /// nothing of other routes: a peeled route's polar order zig-zags, and an improved tour
 /// taken whole most often crosses the routes nested inside it.
-pub(super) fn improve(pos: &[Point], inst: &Instance, routes: &mut [Vec<usize>]) {
+pub(super) fn improve(pos: &[Point], angle: &[f64], inst: &Instance, routes: &mut [Vec<usize>]) {
     let symmetric = inst.dist.is_symmetric();
     let d = |a: usize, b: usize| inst.d(a, b);
-    // The other routes' segments with their bounding boxes: a box test first spares most
-    // segment tests (on Flanders2, 110 sites to a route, they were a quarter of the
-    // construction).
-    let bbox = |p: Point, q: Point| [p.x.min(q.x), p.y.min(q.y), p.x.max(q.x), p.y.max(q.y)];
-    let mut others: Vec<(Point, Point, [f64; 4])> = Vec::new();
+    let mut fence = Fence::new(pos, angle, routes);
     for k in 0..routes.len() {
-        others.clear();
-        for (j, r) in routes.iter().enumerate() {
-            if j != k {
-                let ext = closed(r);
-                others.extend(ext.windows(2).map(|w| {
-                    let (p, q) = (pos[w[0]], pos[w[1]]);
-                    (p, q, bbox(p, q))
-                }));
-            }
-        }
-        let depot = pos[0];
-        let clear = |a: usize, b: usize| {
-            let (p, q) = (pos[a], pos[b]);
-            let s = bbox(p, q);
-            others.iter().all(|&(c, e, o)| {
-                o[0] > s[2]
-                    || o[2] < s[0]
-                    || o[1] > s[3]
-                    || o[3] < s[1]
-                    || !segments_cross(p, q, c, e, depot)
-            })
-        };
+        fence.around(routes, k);
+        let clear = |a: usize, b: usize| fence.clear(a, b);
         let mut t = closed(&routes[k]);
         for _ in 0..IMPROVE_ROUNDS {
             let reversed = symmetric && two_opt(&mut t, &d, &clear);
@@ -55,6 +33,131 @@ pub(super) fn improve(pos: &[Point], inst: &Instance, routes: &mut [Vec<usize>])
             }
         }
         routes[k] = t[1..t.len() - 1].to_vec();
+    }
+}
+
+/// Slack on polar angles, so that rounding never hides a segment that touches on one ray.
+const ANGLE_SLACK: f64 = 1e-9;
+
+/// A segment of another route: its ends, its bounding box and the polar angles it covers.
+#[derive(Clone, Copy)]
+struct Seg {
+    p: Point,
+    q: Point,
+    bbox: [f64; 4],
+    lo: f64,
+    hi: f64,
+}
+
+/// The segments of the routes of a wedge other than the one improved. Two segments that cross
+/// away from the depot share a direction from it, so in a wedge of less than half a turn the
+/// segments a new segment may cross are those whose polar angles meet its own: ordered by
+/// their least angle, they are found by a search instead of a scan (on Flanders2, 113 sites to
+/// a route and up to 16 routes to a wedge, the scan was most of the construction). Wider
+/// wedges, or a site at the depot's position, test every segment.
+struct Fence<'a> {
+    pos: &'a [Point],
+    angle: &'a [f64],
+    segs: Vec<Seg>,
+    /// The widest range of angles of a segment.
+    width: f64,
+    angular: bool,
+}
+
+fn bbox(p: Point, q: Point) -> [f64; 4] {
+    [p.x.min(q.x), p.y.min(q.y), p.x.max(q.x), p.y.max(q.y)]
+}
+
+impl<'a> Fence<'a> {
+    fn new(pos: &'a [Point], angle: &'a [f64], routes: &[Vec<usize>]) -> Self {
+        let sites = || routes.iter().flatten().map(|&s| angle[s]);
+        let span =
+            sites().fold(f64::NEG_INFINITY, f64::max) - sites().fold(f64::INFINITY, f64::min);
+        let at_depot = routes.iter().flatten().any(|&s| pos[s] == pos[0]);
+        Fence {
+            pos,
+            angle,
+            segs: Vec::new(),
+            width: 0.0,
+            angular: span + 2.0 * ANGLE_SLACK < std::f64::consts::PI && !at_depot,
+        }
+    }
+
+    /// The polar angles segment `a`-`b` covers (a leg covers its site's; `None` for the depot
+    /// alone).
+    fn range(&self, a: usize, b: usize) -> Option<(f64, f64)> {
+        match (a == 0, b == 0) {
+            (true, true) => None,
+            (true, false) => Some((self.angle[b], self.angle[b])),
+            (false, true) => Some((self.angle[a], self.angle[a])),
+            _ => Some((
+                self.angle[a].min(self.angle[b]),
+                self.angle[a].max(self.angle[b]),
+            )),
+        }
+    }
+
+    /// The segments of every route of `routes` but route `k`.
+    fn around(&mut self, routes: &[Vec<usize>], k: usize) {
+        self.segs.clear();
+        for (j, r) in routes.iter().enumerate() {
+            if j == k {
+                continue;
+            }
+            for w in closed(r).windows(2) {
+                let (p, q) = (self.pos[w[0]], self.pos[w[1]]);
+                // The depot alone crosses nothing (crossings at the depot do not count).
+                let Some((lo, hi)) = self.range(w[0], w[1]) else {
+                    continue;
+                };
+                self.segs.push(Seg {
+                    p,
+                    q,
+                    bbox: bbox(p, q),
+                    lo,
+                    hi,
+                });
+            }
+        }
+        self.segs.sort_by(|x, y| x.lo.total_cmp(&y.lo));
+        self.width = self.segs.iter().map(|g| g.hi - g.lo).fold(0.0, f64::max);
+    }
+
+    /// Whether segment `a`-`b` crosses none of the segments.
+    fn clear(&self, a: usize, b: usize) -> bool {
+        let (p, q) = (self.pos[a], self.pos[b]);
+        let s = bbox(p, q);
+        let depot = self.pos[0];
+        let meets = |g: &Seg| {
+            g.bbox[0] <= s[2]
+                && g.bbox[2] >= s[0]
+                && g.bbox[1] <= s[3]
+                && g.bbox[3] >= s[1]
+                && segments_cross(p, q, g.p, g.q, depot)
+        };
+        if !self.angular {
+            return !self.segs.iter().any(meets);
+        }
+        let Some((lo, hi)) = self.range(a, b) else {
+            return true;
+        };
+        let from = self
+            .segs
+            .partition_point(|g| g.lo < lo - self.width - ANGLE_SLACK);
+        !self.segs[from..]
+            .iter()
+            .take_while(|g| g.lo <= hi + ANGLE_SLACK)
+            .any(|g| g.hi >= lo - ANGLE_SLACK && meets(g))
+    }
+
+    /// `clear` by testing every segment (for the tests).
+    #[cfg(test)]
+    fn clear_scan(&self, a: usize, b: usize) -> bool {
+        let (p, q) = (self.pos[a], self.pos[b]);
+        !self
+            .segs
+            .iter()
+            .any(|g| segments_cross(p, q, g.p, g.q, self.pos[0]))
     }
 }
 
@@ -150,6 +253,54 @@ mod tests {
     fn d(a: usize, b: usize) -> f64 {
         let (p, q) = (SQUARE[a], SQUARE[b]);
         (p.0 - q.0).hypot(p.1 - q.1)
+    }
+
+    #[test]
+    fn the_fence_by_angles_answers_as_a_scan_of_every_segment() {
+        // Sites in a wedge of 2.5 radians around a depot at (5, 5), some on one ray, cut into
+        // routes of three to seven sites.
+        let mut h = 3u64;
+        let mut next = || {
+            h = h
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (h >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let depot = Point::new(5.0, 5.0);
+        let mut pos = vec![depot];
+        for k in 0..60 {
+            let a = if k % 10 == 0 { 0.7 } else { 0.3 + 2.5 * next() };
+            let r = 1.0 + 20.0 * next();
+            pos.push(Point::new(depot.x + r * a.cos(), depot.y + r * a.sin()));
+        }
+        let angle: Vec<f64> = pos
+            .iter()
+            .map(|&p| crate::geometry::polar_angle(depot, p))
+            .collect();
+        let mut routes = Vec::new();
+        let mut s = 1;
+        while s < pos.len() {
+            let len = (3 + (next() * 5.0) as usize).min(pos.len() - s);
+            routes.push((s..s + len).collect::<Vec<usize>>());
+            s += len;
+        }
+        let mut fence = Fence::new(&pos, &angle, &routes);
+        assert!(fence.angular);
+        let (mut crossing, mut free) = (0, 0);
+        for k in 0..routes.len() {
+            fence.around(&routes, k);
+            for a in 0..pos.len() {
+                for b in 0..pos.len() {
+                    let want = fence.clear_scan(a, b);
+                    assert_eq!(fence.clear(a, b), want, "route {k}, segment {a}-{b}");
+                    if want { free += 1 } else { crossing += 1 }
+                }
+            }
+        }
+        assert!(
+            crossing > 1000 && free > 40,
+            "{crossing} crossing, {free} free"
+        );
     }
 
     #[test]

@@ -122,7 +122,7 @@ fn nested_with(inst: &Instance, polar: &Polar, robot: &Robot, bands: usize) -> O
             Some(rs) => rs,
             None => polar.sectors(inst, robot, wedge)?,
         };
-        improve(&polar.pos, inst, &mut rs);
+        improve(&polar.pos, &polar.angle, inst, &mut rs);
         routes.extend(rs);
         from = to;
     }
