@@ -1,6 +1,6 @@
 //! Test support: where the CVRPLIB data lives (`shared/data/cvrplib`, in the first ancestor of
 //! the crate directory that has it; CI lays `shared/` beside the repository), and the sites of
-//! random JSON missions.
+//! random JSON missions; seeded uniform draws.
 
 use std::path::PathBuf;
 
@@ -58,4 +58,16 @@ fn every_cvrplib_instance_loads() {
         }
     }
     assert_eq!(n, 27 + 23 + 13 + 24 + 100 + 10);
+}
+
+/// Uniform draws in [0, 1) from `seed` (a linear congruential generator: the same draws on
+/// every machine).
+pub fn draws(seed: u64) -> impl FnMut() -> f64 {
+    let mut h = seed;
+    move || {
+        h = h
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (h >> 11) as f64 / (1u64 << 53) as f64
+    }
 }

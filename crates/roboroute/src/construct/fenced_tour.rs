@@ -4,7 +4,7 @@
 //! (`Fence`: their segments by the polar angles they cover, so that a new segment is tested
 //! only against those that share a direction from the depot with it).
 
-use crate::geometry::segments_cross;
+use crate::geometry::{Bbox, overlap, segment_box, segments_cross};
 use crate::model::{Instance, Point};
 
 /// Most passes of 2-opt and Or-opt over one tour.
@@ -44,7 +44,7 @@ const ANGLE_SLACK: f64 = 1e-9;
 struct Seg {
     p: Point,
     q: Point,
-    bbox: [f64; 4],
+    bbox: Bbox,
     lo: f64,
     hi: f64,
 }
@@ -62,10 +62,6 @@ struct Fence<'a> {
     /// The widest range of angles of a segment.
     width: f64,
     angular: bool,
-}
-
-fn bbox(p: Point, q: Point) -> [f64; 4] {
-    [p.x.min(q.x), p.y.min(q.y), p.x.max(q.x), p.y.max(q.y)]
 }
 
 impl<'a> Fence<'a> {
@@ -113,7 +109,7 @@ impl<'a> Fence<'a> {
                 self.segs.push(Seg {
                     p,
                     q,
-                    bbox: bbox(p, q),
+                    bbox: segment_box(p, q),
                     lo,
                     hi,
                 });
@@ -126,15 +122,9 @@ impl<'a> Fence<'a> {
     /// Whether segment `a`-`b` crosses none of the segments.
     fn clear(&self, a: usize, b: usize) -> bool {
         let (p, q) = (self.pos[a], self.pos[b]);
-        let s = bbox(p, q);
+        let s = segment_box(p, q);
         let depot = self.pos[0];
-        let meets = |g: &Seg| {
-            g.bbox[0] <= s[2]
-                && g.bbox[2] >= s[0]
-                && g.bbox[1] <= s[3]
-                && g.bbox[3] >= s[1]
-                && segments_cross(p, q, g.p, g.q, depot)
-        };
+        let meets = |g: &Seg| overlap(&g.bbox, &s) && segments_cross(p, q, g.p, g.q, depot);
         if !self.angular {
             return !self.segs.iter().any(meets);
         }
@@ -259,13 +249,7 @@ mod tests {
     fn the_fence_by_angles_answers_as_a_scan_of_every_segment() {
         // Sites in a wedge of 2.5 radians around a depot at (5, 5), some on one ray, cut into
         // routes of three to seven sites.
-        let mut h = 3u64;
-        let mut next = || {
-            h = h
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (h >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::testdata::draws(3);
         let depot = Point::new(5.0, 5.0);
         let mut pos = vec![depot];
         for k in 0..60 {

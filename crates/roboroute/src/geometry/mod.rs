@@ -7,6 +7,21 @@ pub use crossing::{count_crossings, crosses, for_each_crossing, segments_cross};
 
 use crate::model::Point;
 
+/// An axis-aligned bounding box `[min x, min y, max x, max y]`.
+pub(crate) type Bbox = [f64; 4];
+
+/// The bounding box of segment `p`-`q`.
+#[inline]
+pub(crate) fn segment_box(p: Point, q: Point) -> Bbox {
+    [p.x.min(q.x), p.y.min(q.y), p.x.max(q.x), p.y.max(q.y)]
+}
+
+/// Whether two closed boxes share a point.
+#[inline]
+pub(crate) fn overlap(a: &Bbox, b: &Bbox) -> bool {
+    a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
+}
+
 /// Polar angle of `p` around `origin`, counter-clockwise from the +x axis (y up), in `[0, 2 pi)`.
 pub fn polar_angle(origin: Point, p: Point) -> f64 {
     let a = (p.y - origin.y).atan2(p.x - origin.x);

@@ -241,17 +241,7 @@ impl ConeIndex {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Uniform draws in [0, 1) from `seed` (a linear congruential generator).
-    fn draws(seed: u64) -> impl FnMut() -> f64 {
-        let mut h = seed;
-        move || {
-            h = h
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (h >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
+    use crate::testdata::draws;
 
     fn cone(angles: &[f64]) -> Cone {
         Cone::of(angles.iter().copied(), &mut Vec::new())

@@ -66,11 +66,7 @@ fn polyline(pos: impl Fn(u32) -> Point, r: &[u32], out: &mut Vec<Point>) {
     );
 }
 
-pub(super) type Bbox = [f64; 4];
-
-pub(super) fn overlap(a: &Bbox, b: &Bbox) -> bool {
-    a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
-}
+pub(super) use crate::geometry::{Bbox, overlap};
 
 /// Positions of the nodes (depot first).
 #[derive(Clone, Debug)]

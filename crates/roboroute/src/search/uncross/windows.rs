@@ -5,7 +5,7 @@
 //! untangling moves and the crossing-free ruin and recreate.
 
 use super::{Bbox, Geo, overlap};
-use crate::geometry::segments_cross;
+use crate::geometry::{segment_box, segments_cross};
 use crate::model::Point;
 
 /// The changed segments of a route going from `old` to `new`: segments `lo..=hi_old` of `old`
@@ -120,7 +120,7 @@ impl Geo {
             if p == q {
                 continue;
             }
-            let sb = [p.x.min(q.x), p.y.min(q.y), p.x.max(q.x), p.y.max(q.y)];
+            let sb = segment_box(p, q);
             if !overlap(&sb, &ob) {
                 continue;
             }
@@ -157,13 +157,13 @@ impl Geo {
         let depot = self.pos[0];
         for j in 0..=other.len() {
             let (u, v) = self.seg(other, j);
-            let ob = [u.x.min(v.x), u.y.min(v.y), u.x.max(v.x), u.y.max(v.y)];
+            let ob = segment_box(u, v);
             if u == v || !overlap(&ob, &rb) {
                 continue;
             }
             for i in 0..=r.len() {
                 let (p, q) = self.seg(r, i);
-                let sb = [p.x.min(q.x), p.y.min(q.y), p.x.max(q.x), p.y.max(q.y)];
+                let sb = segment_box(p, q);
                 if p != q && overlap(&sb, &ob) && segments_cross(p, q, u, v, depot) {
                     f(i, j);
                 }
