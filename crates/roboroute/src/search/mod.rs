@@ -14,8 +14,9 @@
 //!
 //! Modules: `data` (neighbours, slots, penalties) over `fixed` (fixed-point distances), `start`
 //! (polar tour, nested routes as a start, slots' robots, plan conversions), `split`,
-//! `individual`, `ls` with `moves` and `swapstar` (the local search), `population`, `hgs` (the
-//! genetic loop), `ils` with `step` (ruin and recreate), `uncross` (crossing-free plans),
+//! `individual`, `ls` with `moves` and `swapstar` (the local search; `top`: SWAP*'s kept
+//! moves), `population`, `hgs` (the genetic loop), `ils` with `step` (ruin and recreate),
+//! `uncross` (crossing-free plans),
 //! `keeper` (the best solutions found), `repair` (limits on exact measures), `clock` (budget and
 //! status), `bench` (the local search alone, for benchmarks).
 //!
@@ -45,6 +46,7 @@ mod swapstar;
 #[cfg(test)]
 mod tests;
 mod threads;
+mod top;
 mod uncross;
 
 use crate::model::Instance;

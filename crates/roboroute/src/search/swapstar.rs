@@ -3,8 +3,9 @@
 //! Each site's three best insertion positions into the other route are computed once per pair of
 //! routes; the best position with the partner removed is then among those three or the partner's
 //! place (Vidal's Theorem 1). Relocations of one site between the two routes are evaluated on the
-//! way, as in HGS-CVRP. The insertion positions of a site into a route are cached until the
-//! route changes (when slots times nodes stays below `CACHE_MAX`).
+//! way, as in HGS-CVRP, and the best move is applied; under the crossing guard the best few are
+//! offered to the guard in turn (`GUARD_TRIES`). The insertion positions of a site into a route
+//! are cached until the route changes (when slots times nodes stays below `CACHE_MAX`).
 //! The scan reads the other route as flat arrays (`Flat`); from coordinates, the distances from
 //! a site to all its stops come in one vectorised pass (`fixed::coord_row`): on Brussels1
 //! (15,000 sites) `--iterations 1500 --crossings allow` takes 23.1 s of CPU against 25.3 s, the
@@ -12,6 +13,7 @@
 
 use super::fixed::{Dist, coord_row};
 use super::ls::Ls;
+use super::top::{Best, Top};
 
 /// A route as flat arrays for SWAP*'s scan: its stops with the depot at both ends, its edge
 /// lengths, the stops' coordinates (distances from coordinates), and the distances from the
@@ -44,16 +46,13 @@ impl Flat {
     }
 }
 
-/// The best move found for a pair of routes: exchange (u, v, where v goes in a, where u goes
-/// in b) or relocation (v or u = 0).
-#[derive(Clone, Copy)]
-struct Best {
-    delta: f64,
-    u: u32,
-    v: u32,
-    pos_v: u32,
-    pos_u: u32,
-}
+/// How many of a pair's best moves SWAP* offers the crossing guard, best first, until one is
+/// allowed. The guard refuses most moves: on Ghent1 at 60 s it allowed 4% of the pairs' best
+/// moves, so offering only the best wasted 96% of the scans that found a move. `bench
+/// XXL/Instances --time-limit 60` (seed 1, side by side): 12.05% above the best-known costs with
+/// 64, 12.52% with 32, 12.41% with 16, 14.05% with the best alone; seed 2: 12.31% with 64,
+/// 12.36% with 256.
+const GUARD_TRIES: usize = 64;
 
 impl Ls<'_> {
     /// Removal gains of route `a`'s sites and their three best insertions into route `b`.
@@ -198,17 +197,22 @@ impl Ls<'_> {
     }
 
     /// Applies the best SWAP* (or relocation) between routes `a` and `b`; true when one was.
+    /// Under the crossing guard the best `GUARD_TRIES` are tried in turn, best first, until
+    /// the guard allows one.
     pub(crate) fn swap_star(&mut self, a: usize, b: usize) -> bool {
+        if self.guard.is_some() {
+            self.swap_star_of::<GUARD_TRIES>(a, b)
+        } else {
+            self.swap_star_of::<1>(a, b)
+        }
+    }
+
+    /// SWAP* between routes `a` and `b`, trying the `N` best moves in turn.
+    fn swap_star_of<const N: usize>(&mut self, a: usize, b: usize) -> bool {
         self.preprocess(a, b, 0);
         self.preprocess(b, a, 1);
         let (ra, rb) = (self.routes[a], self.routes[b]);
-        let mut best = Best {
-            delta: -self.eps,
-            u: 0,
-            v: 0,
-            pos_v: 0,
-            pos_u: 0,
-        };
+        let mut top = Top::<N>::new(-self.eps);
         let mut u = self.nodes[ra.start as usize].next;
         while u != ra.end {
             let (nu, tu) = (self.nodes[u as usize], self.d.task[u as usize]);
@@ -222,7 +226,7 @@ impl Ls<'_> {
                     b,
                     (rb.dist + nv.removal, tb, rb.sites),
                 );
-                if lb < best.delta {
+                if lb < top.bar() {
                     let (row_u, row_v) = (self.pb.row_of(0, nu.pos), self.pb.row_of(1, nv.pos));
                     let (cv, pv) = self.insert_without(v, u, row_v);
                     let (cu, pu) = self.insert_without(u, v, row_u);
@@ -232,14 +236,14 @@ impl Ls<'_> {
                         b,
                         (rb.dist + nv.removal + cu, tb, rb.sites),
                     );
-                    if delta < best.delta {
-                        best = Best {
+                    if delta < top.bar() {
+                        top.offer(Best {
                             delta,
                             u,
                             v,
                             pos_v: pv,
                             pos_u: pu,
-                        };
+                        });
                     }
                 }
                 v = nv.next;
@@ -253,14 +257,14 @@ impl Ls<'_> {
                     b,
                     (rb.dist + c, rb.task + tu, rb.sites + 1),
                 );
-                if delta < best.delta {
-                    best = Best {
+                if delta < top.bar() {
+                    top.offer(Best {
                         delta,
                         u,
                         v: 0,
                         pos_v: 0,
                         pos_u: p,
-                    };
+                    });
                 }
             }
             u = nu.next;
@@ -277,27 +281,29 @@ impl Ls<'_> {
                     b,
                     (rb.dist + nv.removal, rb.task - tv, rb.sites - 1),
                 );
-                if delta < best.delta {
-                    best = Best {
+                if delta < top.bar() {
+                    top.offer(Best {
                         delta,
                         u: 0,
                         v,
                         pos_v: p,
                         pos_u: 0,
-                    };
+                    });
                 }
             }
             v = nv.next;
         }
-        if best.u == 0 && best.v == 0 {
-            return false;
+        for best in top.moves() {
+            let mut ba = std::mem::take(&mut self.ba);
+            let mut bb = std::mem::take(&mut self.bb);
+            self.splice(a, best.u, best.v, best.pos_v, &mut ba);
+            self.splice(b, best.v, best.u, best.pos_u, &mut bb);
+            (self.ba, self.bb) = (ba, bb);
+            if self.commit(a, b, best.delta, "swap_star") {
+                return true;
+            }
         }
-        let mut ba = std::mem::take(&mut self.ba);
-        let mut bb = std::mem::take(&mut self.bb);
-        self.splice(a, best.u, best.v, best.pos_v, &mut ba);
-        self.splice(b, best.v, best.u, best.pos_u, &mut bb);
-        (self.ba, self.bb) = (ba, bb);
-        self.commit(a, b, best.delta, "swap_star")
+        false
     }
 
     /// Route `r` without `out` (0: none) and with `add` (0: none) after node `after`.

@@ -80,7 +80,7 @@ async fn a_search_on_two_threads_gives_the_library_s_plan() {
         ..Limits::default()
     });
     let mut second_won = 0;
-    for seed in 1..=3 {
+    for seed in 1..=6 {
         // Under an iteration limit a time limit only stops a run (here a long one, which even a
         // debug build never reaches): the plan is the library's without one.
         let uri = format!("/plan?threads=2&iterations=30&seed={seed}&time_limit=60");
