@@ -47,8 +47,8 @@ impl Flat {
 }
 
 /// How many of a pair's best moves SWAP* offers the crossing guard, best first, until one is
-/// allowed. The guard refuses most moves: on Ghent1 at 60 s it allowed 4% of the pairs' best
-/// moves, so offering only the best wasted 96% of the scans that found a move. `bench
+/// allowed. The guard refuses most moves: on Ghent1 and Flanders2 it allowed 2% of the pairs'
+/// best moves, so offering only the best wasted 98% of the scans that found a move. `bench
 /// XXL/Instances --time-limit 60` (seed 1, side by side): 12.05% above the best-known costs with
 /// 64, 12.52% with 32, 12.41% with 16, 14.05% with the best alone; seed 2: 12.31% with 64,
 /// 12.36% with 256.
