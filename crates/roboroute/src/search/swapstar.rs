@@ -13,7 +13,7 @@
 
 use super::fixed::{Dist, coord_row};
 use super::ls::Ls;
-use super::top::{Best, Top};
+use super::top::{PairMove, Top};
 
 /// A route as flat arrays for SWAP*'s scan: its stops with the depot at both ends, its edge
 /// lengths, the stops' coordinates (distances from coordinates), and the distances from the
@@ -237,7 +237,7 @@ impl Ls<'_> {
                         (rb.dist + nv.removal + cu, tb, rb.sites),
                     );
                     if delta < top.bar() {
-                        top.offer(Best {
+                        top.offer(PairMove {
                             delta,
                             u,
                             v,
@@ -258,7 +258,7 @@ impl Ls<'_> {
                     (rb.dist + c, rb.task + tu, rb.sites + 1),
                 );
                 if delta < top.bar() {
-                    top.offer(Best {
+                    top.offer(PairMove {
                         delta,
                         u,
                         v: 0,
@@ -282,7 +282,7 @@ impl Ls<'_> {
                     (rb.dist + nv.removal, rb.task - tv, rb.sites - 1),
                 );
                 if delta < top.bar() {
-                    top.offer(Best {
+                    top.offer(PairMove {
                         delta,
                         u: 0,
                         v,

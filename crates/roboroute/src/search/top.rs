@@ -6,7 +6,7 @@
 /// A move found for a pair of routes `a` and `b`: exchange (`u` of `a`, `v` of `b`; `v` goes
 /// into `a` after `pos_v`, `u` into `b` after `pos_u`) or relocation (`v` or `u` is 0).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Best {
+pub(crate) struct PairMove {
     pub delta: f64,
     pub u: u32,
     pub v: u32,
@@ -17,7 +17,7 @@ pub(crate) struct Best {
 /// The best moves found so far, best first: at most `N` of those below `floor`, the earliest
 /// first among moves of equal delta, as a stable sort of every offered move would keep them.
 pub(crate) struct Top<const N: usize> {
-    list: [Best; N],
+    list: [PairMove; N],
     len: usize,
     floor: f64,
 }
@@ -26,7 +26,7 @@ impl<const N: usize> Top<N> {
     /// No moves yet (`N` must be at least 1).
     pub(crate) fn new(floor: f64) -> Self {
         const { assert!(N > 0, "Top keeps at least one move") };
-        let none = Best {
+        let none = PairMove {
             delta: 0.0,
             u: 0,
             v: 0,
@@ -53,7 +53,7 @@ impl<const N: usize> Top<N> {
 
     /// Keeps `m`, whose delta is below `bar()`, after the kept moves of equal delta (the worst
     /// kept move makes room when `N` are kept).
-    pub(crate) fn offer(&mut self, m: Best) {
+    pub(crate) fn offer(&mut self, m: PairMove) {
         debug_assert!(m.delta < self.bar(), "an offered move must beat the bar");
         let mut i = if self.len < N {
             self.len += 1;
@@ -69,14 +69,14 @@ impl<const N: usize> Top<N> {
     }
 
     /// The kept moves, best first.
-    pub(crate) fn moves(&self) -> impl Iterator<Item = Best> + '_ {
+    pub(crate) fn moves(&self) -> impl Iterator<Item = PairMove> + '_ {
         self.list[..self.len].iter().copied()
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::{Best, Top};
+    use super::{PairMove, Top};
     use crate::search::rng::Rng;
 
     /// `N` moves kept from random offers, against a stable sort of the offers below the floor
@@ -86,7 +86,7 @@ mod tests {
             let mut top = Top::<N>::new(-0.5);
             let mut all = Vec::new();
             for u in 0..rng.below(40) as u32 {
-                let m = Best {
+                let m = PairMove {
                     delta: rng.below(12) as f64 - 10.0,
                     u,
                     v: 0,
