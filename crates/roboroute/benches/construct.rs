@@ -1,5 +1,6 @@
-//! Speed of parsing and of the constructions (`paper`, `sweep`, `savings`) on X-n1001-k43 and
-//! on Leuven2 (XXL, 4000 sites). Run: `cargo bench -p roboroute --bench construct`.
+//! Speed of parsing and of the constructions (`paper`, `sweep`, `savings`, `nested`) on
+//! X-n1001-k43 and on Leuven2 (XXL, 4000 sites), and of `sweep` and `nested` on Flanders2 (XXL,
+//! 30,000 sites). Run: `cargo bench -p roboroute --bench construct`.
 //! Needs `shared/data/cvrplib` beside the repository (skips what is missing).
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -22,7 +23,19 @@ fn data(rel: &str) -> Option<PathBuf> {
 }
 
 fn benches(c: &mut Criterion) {
-    for rel in ["X/Instances/X-n1001-k43.vrp", "XXL/Instances/Leuven2.vrp"] {
+    let all = [
+        ("paper", Method::Paper),
+        ("sweep", Method::Sweep),
+        ("savings", Method::Savings),
+        ("nested", Method::Nested),
+    ];
+    // The paper's method and savings take tens of seconds on 30,000 sites.
+    let large = [all[1], all[3]];
+    for (rel, methods) in [
+        ("X/Instances/X-n1001-k43.vrp", &all[..]),
+        ("XXL/Instances/Leuven2.vrp", &all[..]),
+        ("XXL/Instances/Flanders2.vrp", &large[..]),
+    ] {
         let Some(path) = data(rel) else {
             eprintln!("skipping {rel}: shared/data not found");
             continue;
@@ -35,11 +48,7 @@ fn benches(c: &mut Criterion) {
             .measurement_time(Duration::from_secs(3));
         g.bench_function("parse", |b| b.iter(|| vrp::parse(&text, &name).unwrap()));
         let inst = formats::load(&path, &Overrides::default()).unwrap();
-        for (label, m) in [
-            ("paper", Method::Paper),
-            ("sweep", Method::Sweep),
-            ("savings", Method::Savings),
-        ] {
+        for &(label, m) in methods {
             g.bench_function(label, |b| {
                 b.iter(|| solve(&inst, &Options::method(m)).unwrap())
             });

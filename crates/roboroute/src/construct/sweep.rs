@@ -7,25 +7,53 @@
 //! then least energy, then least distance, then the earliest trial. Trials run in parallel; the
 //! winner does not depend on the number of threads.
 
-use super::improve_tour;
 use super::paper::sweep_order;
+use super::tour::improve_tour_bounded;
 use crate::geometry::polar_angle;
 use crate::model::{Instance, Point, Reason};
 use crate::plan::{Plan, Route};
 use rayon::prelude::*;
 
-/// Cheapest insertion of `c` into `tour`: (added length, position).
-fn cheapest(inst: &Instance, tour: &[usize], c: usize) -> (f64, usize) {
+/// Cheapest insertion of `c` into `tour`, whose edges (depot to depot) have lengths `edges`:
+/// (added length, position). A position whose bound (`Distances::lower_bound`) adds no less
+/// than the best so far is skipped unpriced, which picks the same position as pricing every one.
+/// With the same bound in the tours' improvement (`improve`), `solve Flanders2.vrp --method
+/// sweep` (30,000 sites, about 117 to a cluster) takes 2.6 s of CPU against 5.6 s, the same plan.
+fn cheapest(inst: &Instance, tour: &[usize], edges: &[f64], c: usize) -> (f64, usize) {
+    debug_assert_eq!(
+        edges.len(),
+        tour.len() + 1,
+        "edges out of step with the tour"
+    );
     let mut best = (f64::INFINITY, 0);
-    for pos in 0..=tour.len() {
+    for (pos, &e) in edges.iter().enumerate() {
         let a = if pos == 0 { 0 } else { tour[pos - 1] };
         let b = if pos == tour.len() { 0 } else { tour[pos] };
-        let add = inst.d(a, c) + inst.d(c, b) - inst.d(a, b);
+        if inst.dist.lower_bound(a, c) + inst.dist.lower_bound(c, b) - e >= best.0 {
+            continue;
+        }
+        let add = inst.d(a, c) + inst.d(c, b) - e;
         if add < best.0 {
             best = (add, pos);
         }
     }
     best
+}
+
+/// `tour` improved by 2-opt and Or-opt (`improve_tour`, with the distances' lower bound).
+fn improve(inst: &Instance, tour: &mut [usize], symmetric: bool) {
+    let lb = |i, j| inst.dist.lower_bound(i, j);
+    improve_tour_bounded(tour, |i, j| inst.d(i, j), lb, symmetric);
+}
+
+/// The lengths of the edges of the tour depot -> `tour` -> depot, into `out`.
+fn tour_edges(inst: &Instance, tour: &[usize], out: &mut Vec<f64>) {
+    out.clear();
+    let mut prev = 0;
+    for &s in tour.iter().chain([&0]) {
+        out.push(inst.d(prev, s));
+        prev = s;
+    }
 }
 
 /// One sweep trial over `order`; returns the plan and its (unassigned, energy, distance).
@@ -51,11 +79,12 @@ fn trial(
             break;
         };
         let mut tour: Vec<usize> = Vec::new();
+        let mut edges = vec![inst.d(0, 0)];
         let (mut task, mut len) = (0.0, 0.0);
         let distance_bound = robot.travel_energy_rate > 0.0 || robot.max_distance.is_some();
         while next < order.len() {
             let c = order[next];
-            let (add, pos) = cheapest(inst, &tour, c);
+            let (add, pos) = cheapest(inst, &tour, &edges, c);
             if !robot.fits(tour.len() + 1, task + inst.task(c), len + add) {
                 if !distance_bound {
                     break;
@@ -63,10 +92,11 @@ fn trial(
                 // The limit depends on the distance: try a better tour before giving up on `c`.
                 let mut t = tour.clone();
                 t.insert(pos, c);
-                improve_tour(&mut t, |i, j| inst.d(i, j), symmetric);
+                improve(inst, &mut t, symmetric);
                 let l = inst.route_distance(&t);
                 if robot.fits(t.len(), task + inst.task(c), l) {
                     tour = t;
+                    tour_edges(inst, &tour, &mut edges);
                     task += inst.task(c);
                     len = l;
                     next += 1;
@@ -74,6 +104,12 @@ fn trial(
                 }
                 break;
             }
+            let (a, b) = (
+                if pos == 0 { 0 } else { tour[pos - 1] },
+                tour.get(pos).copied().unwrap_or(0),
+            );
+            edges[pos] = inst.d(a, c);
+            edges.insert(pos + 1, inst.d(c, b));
             tour.insert(pos, c);
             task += inst.task(c);
             len += add;
@@ -209,7 +245,7 @@ fn improve_plan(inst: &Instance, plan: &Plan, symmetric: bool) -> (Plan, (usize,
     let mut plan = plan.clone();
     let (mut energy, mut distance) = (0.0, 0.0);
     for r in &mut plan.routes {
-        improve_tour(&mut r.sites, |i, j| inst.d(i, j), symmetric);
+        improve(inst, &mut r.sites, symmetric);
         let l = inst.route_distance(&r.sites);
         let alpha = inst
             .fleet

@@ -27,8 +27,28 @@ fn length(tour: &[usize], d: &impl Fn(usize, usize) -> f64) -> f64 {
 /// Improves `tour` (depot excluded, the depot at both ends implied) in place; returns the gain.
 /// With `symmetric = false`, 2-opt moves are evaluated on the reversed segment's real cost.
 pub fn improve_tour(tour: &mut [usize], d: impl Fn(usize, usize) -> f64, symmetric: bool) -> f64 {
+    improve_tour_bounded(tour, d, |_, _| f64::NEG_INFINITY, symmetric)
+}
+
+/// `improve_tour` with `lb`, a lower bound on `d` without a square root
+/// (`Distances::lower_bound`): a move whose bound cannot gain is skipped unpriced, so the moves
+/// are the same as `improve_tour`'s (the sweep's, see `sweep::cheapest`).
+pub(crate) fn improve_tour_bounded(
+    tour: &mut [usize],
+    d: impl Fn(usize, usize) -> f64,
+    lb: impl Fn(usize, usize) -> f64,
+    symmetric: bool,
+) -> f64 {
     let before = length(tour, &d);
     let node = |t: &[usize], k: usize| if k == 0 || k > t.len() { 0 } else { t[k - 1] };
+    // `edge[k]`: d(node k, node k + 1) of the extended tour (0, tour.., 0), renewed after each
+    // move.
+    let mut edge: Vec<f64> = Vec::with_capacity(tour.len() + 1);
+    let edges = |t: &[usize], edge: &mut Vec<f64>| {
+        edge.clear();
+        edge.extend((0..=t.len()).map(|k| d(node(t, k), node(t, k + 1))));
+    };
+    edges(tour, &mut edge);
     let mut improved = true;
     let mut rounds = 0;
     while improved && rounds < 1000 {
@@ -46,7 +66,10 @@ pub fn improve_tour(tour: &mut [usize], d: impl Fn(usize, usize) -> f64, symmetr
                     node(tour, j + 1),
                 );
                 let gain = if symmetric {
-                    d(a, b) + d(c, e) - d(a, c) - d(b, e)
+                    if edge[i - 1] + edge[j] - lb(a, c) - lb(b, e) <= EPS {
+                        continue;
+                    }
+                    edge[i - 1] + edge[j] - d(a, c) - d(b, e)
                 } else {
                     let old: f64 = d(a, b)
                         + d(c, e)
@@ -62,6 +85,7 @@ pub fn improve_tour(tour: &mut [usize], d: impl Fn(usize, usize) -> f64, symmetr
                 };
                 if gain > EPS {
                     tour[i - 1..j].reverse();
+                    edges(tour, &mut edge);
                     improved = true;
                 }
             }
@@ -83,13 +107,17 @@ pub fn improve_tour(tour: &mut [usize], d: impl Fn(usize, usize) -> f64, symmetr
                         continue;
                     }
                     let (a, b) = (node(tour, q), node(tour, q + 1));
-                    let gain = removal - (d(a, f) + d(l, b) - d(a, b));
+                    if removal - (lb(a, f) + lb(l, b) - edge[q]) <= EPS {
+                        continue;
+                    }
+                    let gain = removal - (d(a, f) + d(l, b) - edge[q]);
                     if gain > EPS {
                         if q < i {
                             tour[q..i + len].rotate_right(len);
                         } else {
                             tour[i..q].rotate_left(len);
                         }
+                        edges(tour, &mut edge);
                         improved = true;
                         continue 'chain;
                     }
@@ -119,6 +147,27 @@ mod tests {
             let mut s = t.clone();
             s.sort();
             prop_assert_eq!(s, (1..p.len()).collect::<Vec<_>>());
+        }
+
+        /// With the distances' lower bound the moves are those of pricing every one: the same
+        /// tour, on rounded and exact distances (ties and collinear points abound on the grid).
+        #[test]
+        fn the_bound_changes_no_move(
+            pts in prop::collection::vec((0i32..30, 0i32..30), 2..40),
+            rounded in any::<bool>(),
+        ) {
+            use crate::model::{Convention, Distances, Point};
+            let dist = Distances::Euclidean {
+                pos: pts.iter().map(|&(x, y)| Point::new(x as f64, y as f64)).collect(),
+                convention: if rounded { Convention::Rounded } else { Convention::Exact },
+            };
+            let d = |i: usize, j: usize| dist.get(i, j);
+            let start: Vec<usize> = (1..pts.len()).collect();
+            let (mut plain, mut bounded) = (start.clone(), start);
+            let g1 = improve_tour(&mut plain, d, true);
+            let g2 = improve_tour_bounded(&mut bounded, d, |i, j| dist.lower_bound(i, j), true);
+            prop_assert_eq!(&plain, &bounded);
+            prop_assert_eq!(g1, g2);
         }
     }
 }

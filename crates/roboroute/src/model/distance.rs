@@ -49,6 +49,25 @@ impl Distances {
         }
     }
 
+    /// A lower bound on `get(i, j)` without a square root, for loops that skip what cannot
+    /// gain: from coordinates the larger of the two coordinate differences (a relative 1e-12
+    /// below it for the rounding of the square root, and half a unit below when distances are
+    /// rounded); from a matrix the distance itself.
+    #[inline]
+    pub fn lower_bound(&self, i: usize, j: usize) -> f64 {
+        match self {
+            Distances::Euclidean { pos, convention } => {
+                let (p, q) = (pos[i], pos[j]);
+                let c = (p.x - q.x).abs().max((p.y - q.y).abs()) * (1.0 - 1e-12);
+                match convention {
+                    Convention::Exact => c,
+                    Convention::Rounded => c - 0.5,
+                }
+            }
+            Distances::Matrix { n, d } => d[i * n + j],
+        }
+    }
+
     /// Number of nodes.
     pub fn len(&self) -> usize {
         match self {
@@ -111,6 +130,45 @@ mod tests {
         assert_eq!(d.get(0, 1), 5.0);
         assert_eq!(d.get(0, 2), 1.0); // sqrt 2 = 1.414 -> 1
         assert_eq!(d.get(1, 2), 4.0); // sqrt 13 = 3.606 -> 4
+    }
+
+    #[test]
+    fn the_lower_bound_is_never_above_the_distance() {
+        let mut next = crate::testdata::draws(5);
+        // Coordinates from a unit to a billion, some on one axis, some repeated.
+        let mut pos: Vec<Point> = (0..200)
+            .map(|k| {
+                let scale = 10f64.powi((next() * 9.0) as i32);
+                let (x, y) = (next() * scale, next() * scale);
+                match k % 10 {
+                    0 => Point::new(x, 0.0),
+                    1 => Point::new(0.0, y),
+                    _ => Point::new(x, y),
+                }
+            })
+            .collect();
+        pos.push(pos[7]);
+        for convention in [Convention::Exact, Convention::Rounded] {
+            let d = Distances::Euclidean {
+                pos: pos.clone(),
+                convention,
+            };
+            let mut tight = 0;
+            for i in 0..pos.len() {
+                for j in 0..pos.len() {
+                    let (lb, dij) = (d.lower_bound(i, j), d.get(i, j));
+                    assert!(lb <= dij, "{convention:?} {i} {j}: {lb} above {dij}");
+                    tight += usize::from(lb >= 0.7 * dij);
+                }
+            }
+            // A bound worth having: within 30% of the distance for most pairs.
+            assert!(tight > pos.len() * pos.len() / 2, "{convention:?}: {tight}");
+        }
+        let m = Distances::Matrix {
+            n: 2,
+            d: vec![0., 3., 4., 0.],
+        };
+        assert_eq!((m.lower_bound(0, 1), m.lower_bound(1, 0)), (3.0, 4.0));
     }
 
     #[test]
