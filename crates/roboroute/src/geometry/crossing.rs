@@ -3,8 +3,9 @@
 //!
 //! Two segments cross when they share any point (a proper crossing, a site lying on another
 //! robot's segment, or collinear overlap), unless the only shared point is the depot. Candidate
-//! pairs come from a sweep over the segments' x-extents, which keeps the count near-linear for
-//! plans of thousands of sites.
+//! pairs come from a uniform grid over the plane (`cells`), which keeps the count near-linear
+//! for plans of tens of thousands of sites, or where the grid does not apply from a sweep over
+//! the segments' x-extents; both give the same pairs in the same order.
 //!
 //! ```
 //! use roboroute::geometry::count_crossings;
@@ -20,6 +21,7 @@
 //! assert_eq!(count_crossings(depot, &[a, c]), 2);
 //! ```
 
+use super::cells::{Seg, crossing_pairs};
 use crate::model::Point;
 use std::ops::ControlFlow;
 
@@ -75,7 +77,7 @@ pub fn count_crossings(depot: Point, routes: &[Vec<Point>]) -> usize {
 /// assert!(crosses(depot, &[a, c]));
 /// ```
 pub fn crosses(depot: Point, routes: &[Vec<Point>]) -> bool {
-    sweep(depot, routes, |_, _| ControlFlow::Break(())).is_break()
+    sweep(depot, routes, false, |_, _| ControlFlow::Break(())).is_break()
 }
 
 /// Calls `f` with `(route, segment)` of both sides of every pair of segments from different
@@ -86,26 +88,30 @@ pub fn for_each_crossing(
     routes: &[Vec<Point>],
     mut f: impl FnMut((usize, usize), (usize, usize)),
 ) {
-    let _ = sweep(depot, routes, |a, b| {
+    let _ = sweep(depot, routes, true, |a, b| {
         f(a, b);
         ControlFlow::<()>::Continue(())
     });
 }
 
-/// The sweep over the segments' x-extents behind `for_each_crossing`, until `f` breaks.
+/// The crossing pairs behind `for_each_crossing`, in its order (or, unless `ordered`, as found),
+/// until `f` breaks: from the grid of `cells`, or where it does not apply from `x_sweep`.
 fn sweep<B>(
     depot: Point,
     routes: &[Vec<Point>],
+    ordered: bool,
     mut f: impl FnMut((usize, usize), (usize, usize)) -> ControlFlow<B>,
 ) -> ControlFlow<B> {
-    struct Seg {
-        route: usize,
-        index: usize,
-        a: Point,
-        b: Point,
-        xmin: f64,
-        xmax: f64,
+    let segs = segments(routes);
+    match crossing_pairs(depot, &segs, ordered, &mut f) {
+        Some(flow) => flow,
+        None => x_sweep(depot, &segs, f),
     }
+}
+
+/// The segments of `routes` that are not a point, sorted by least x (stably): the order of the
+/// sweep.
+fn segments(routes: &[Vec<Point>]) -> Vec<Seg> {
     let mut segs: Vec<Seg> = Vec::new();
     for (r, pts) in routes.iter().enumerate() {
         for (i, w) in pts.windows(2).enumerate() {
@@ -123,6 +129,16 @@ fn sweep<B>(
         }
     }
     segs.sort_by(|s, t| s.xmin.total_cmp(&t.xmin));
+    segs
+}
+
+/// The sweep over the x-extents of `segs` (from `segments`): each segment against those before
+/// it whose x-extent reaches it, until `f` breaks.
+fn x_sweep<B>(
+    depot: Point,
+    segs: &[Seg],
+    mut f: impl FnMut((usize, usize), (usize, usize)) -> ControlFlow<B>,
+) -> ControlFlow<B> {
     let mut active: Vec<usize> = Vec::new();
     for i in 0..segs.len() {
         let s = &segs[i];
@@ -173,6 +189,84 @@ mod tests {
 
     fn p(x: f64, y: f64) -> Point {
         Point::new(x, y)
+    }
+
+    /// Every crossing pair in order, from the grid (where it applies) and from the x-sweep.
+    fn both(depot: Point, routes: &[Vec<Point>]) -> (Vec<[usize; 4]>, Vec<[usize; 4]>) {
+        let mut grid = Vec::new();
+        for_each_crossing(depot, routes, |(a, i), (b, j)| grid.push([a, i, b, j]));
+        let mut swept = Vec::new();
+        let _ = x_sweep(depot, &segments(routes), |(a, i), (b, j)| {
+            swept.push([a, i, b, j]);
+            ControlFlow::<()>::Continue(())
+        });
+        (grid, swept)
+    }
+
+    /// Routes from the depot through `pts` (cut into routes at each `None`) and back.
+    fn routes_of(depot: Point, pts: &[Option<Point>]) -> Vec<Vec<Point>> {
+        pts.split(|q| q.is_none())
+            .filter(|r| !r.is_empty())
+            .map(|r| {
+                std::iter::once(depot)
+                    .chain(r.iter().flatten().copied())
+                    .chain([depot])
+                    .collect()
+            })
+            .collect()
+    }
+
+    proptest! {
+        /// The grid finds the sweep's pairs in the sweep's order: on a small lattice (collinear,
+        /// touching and overlapping segments abound), far from the origin, and spread over many
+        /// scales (long legs beside short segments).
+        #[test]
+        fn the_grid_gives_the_sweep_s_pairs(
+            pts in prop::collection::vec(prop::option::weighted(0.8, (0u8..12, 0u8..12)), 1..160),
+            kind in 0..3u8,
+            depot_at in (0u8..12, 0u8..12),
+        ) {
+            let at = |(x, y): (u8, u8)| match kind {
+                0 => p(x as f64, y as f64),
+                1 => p(1e9 + x as f64 * 0.25, -3e8 + y as f64 * 0.25),
+                _ => p((x as f64).powi(3) * 7.0, (y as f64 * 1.7).exp()),
+            };
+            let depot = at(depot_at);
+            let routes = routes_of(depot, &pts.iter().map(|q| q.map(at)).collect::<Vec<_>>());
+            let (grid, swept) = both(depot, &routes);
+            prop_assert_eq!(&grid, &swept);
+            prop_assert_eq!(crosses(depot, &routes), !swept.is_empty());
+        }
+    }
+
+    #[test]
+    fn the_sweep_takes_over_where_the_grid_cannot_apply() {
+        // An extent beyond the floating-point range: the grid gives way to the x-sweep.
+        let o = p(0.0, 0.0);
+        let far = vec![
+            vec![o, p(1e308, 1.0), p(1e308, -1.0), o],
+            vec![o, p(-1e308, 0.0), p(9e307, 0.5), o],
+        ];
+        let segs = segments(&far);
+        assert!(
+            crossing_pairs(o, &segs, true, &mut |_, _| ControlFlow::<()>::Continue(())).is_none()
+        );
+        let (grid, swept) = both(o, &far);
+        assert_eq!(grid, swept);
+        // Two small routes: the second's vertical segment crosses two of the first's.
+        let two = vec![
+            vec![o, p(4.0, 4.0), p(5.0, 3.0), o],
+            vec![o, p(4.5, 2.0), p(4.5, 5.0), o],
+        ];
+        assert!(
+            crossing_pairs(o, &segments(&two), true, &mut |_, _| {
+                ControlFlow::<()>::Continue(())
+            })
+            .is_some()
+        );
+        let (grid, swept) = both(o, &two);
+        assert_eq!(grid, swept);
+        assert_eq!(grid.len(), 2);
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! Plane geometry for plans: polar angles around the depot (the sweep) and crossings between the
 //! routes of different robots (the seed paper's non-intersecting routes).
 
+mod cells;
 mod crossing;
 
 pub use crossing::{count_crossings, crosses, for_each_crossing, segments_cross};

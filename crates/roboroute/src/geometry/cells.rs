@@ -1,0 +1,186 @@
+//! The crossing pairs of `crossing`'s sweep found from a uniform grid instead: every segment is
+//! listed in the cells it passes through (a conservative walk column by column, widened by a
+//! margin far above rounding), two segments that share a point share a cell, and only pairs
+//! within a cell are tested. The x-sweep keeps every segment whose x-extent spans the current
+//! one in its active list; around a depot in the middle, the legs of hundreds of routes from the
+//! depot span most of the plane, and each segment was compared with all of them (a second per
+//! sweep on Flanders2's plans, 30,000 sites and 256 routes). A leg passes through a few hundred
+//! cells at most, and most cells hold a few segments.
+//!
+//! The pairs come out in the sweep's order, so that its callers see the same sequence: the later
+//! segment of a pair in the x-order (`rank`) first, by that segment, then by the other.
+
+use super::segments_cross;
+use crate::model::Point;
+use std::ops::ControlFlow;
+
+/// A segment of a route, with its rank in the sweep's order (by least x, stably).
+pub(super) struct Seg {
+    pub(super) route: usize,
+    pub(super) index: usize,
+    pub(super) a: Point,
+    pub(super) b: Point,
+    pub(super) xmin: f64,
+    pub(super) xmax: f64,
+}
+
+/// Most cells on a side of the grid.
+const MAX_SIDE: usize = 2048;
+
+/// Most cell entries per segment (and a floor) before the grid gives way to the sweep: a
+/// pathological plan (a few very long segments over very many short ones) costs no more than
+/// the sweep it replaces.
+const MAX_ENTRIES_PER_SEGMENT: usize = 64;
+
+/// The grid over the segments' end points.
+struct Grid {
+    x0: f64,
+    y0: f64,
+    w: f64,
+    side: usize,
+    /// Margin by which a segment's cells are widened: far above the rounding of the walk.
+    margin: f64,
+}
+
+impl Grid {
+    fn new(segs: &[Seg]) -> Option<Grid> {
+        let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+        for s in segs {
+            for p in [s.a, s.b] {
+                (x0, y0, x1, y1) = (x0.min(p.x), y0.min(p.y), x1.max(p.x), y1.max(p.y));
+            }
+        }
+        let extent = (x1 - x0).max(y1 - y0);
+        let side = ((segs.len() as f64).sqrt().ceil() as usize).clamp(1, MAX_SIDE);
+        let w = extent / side as f64;
+        let scale = x0.abs().max(x1.abs()).max(y0.abs()).max(y1.abs());
+        let margin = 1e-6 * w + 1e-12 * scale;
+        (extent.is_finite() && w > 0.0 && w.is_finite() && margin.is_finite()).then_some(Grid {
+            x0,
+            y0,
+            w,
+            side,
+            margin,
+        })
+    }
+
+    /// The column (or row, from `y0`) of coordinate `v`, clamped to the grid.
+    fn cell(&self, v: f64, origin: f64) -> usize {
+        (((v - origin) / self.w).floor().max(0.0) as usize).min(self.side - 1)
+    }
+
+    /// Calls `f` with every cell segment `s` passes through, and some next to them.
+    fn each_cell(&self, s: &Seg, mut f: impl FnMut(usize)) {
+        let (a, b) = (s.a, s.b);
+        let (ymin, ymax) = (a.y.min(b.y), a.y.max(b.y));
+        let m = self.margin;
+        let (c0, c1) = (
+            self.cell(s.xmin - m, self.x0),
+            self.cell(s.xmax + m, self.x0),
+        );
+        for cx in c0..=c1 {
+            // The segment's y-range over the column's x-range (widened), both clipped to it.
+            let left = (self.x0 + cx as f64 * self.w - m).max(s.xmin);
+            let right = (self.x0 + (cx + 1) as f64 * self.w + m).min(s.xmax);
+            let (lo, hi) = if b.x != a.x && left <= right {
+                let at = |x: f64| a.y + (x - a.x) * (b.y - a.y) / (b.x - a.x);
+                let (p, q) = (at(left), at(right));
+                (p.min(q).max(ymin), p.max(q).min(ymax))
+            } else {
+                (ymin, ymax)
+            };
+            let (r0, r1) = (self.cell(lo - m, self.y0), self.cell(hi + m, self.y0));
+            for cy in r0..=r1 {
+                f(cy * self.side + cx);
+            }
+        }
+    }
+}
+
+/// The crossing pairs of `segs` (sorted by least x, stably) as the sweep finds them, each pair
+/// once: in the sweep's order when `ordered`, else as found (for a caller that stops at the
+/// first). `None` when the grid does not apply (all points at one place, coordinates beyond
+/// the floating-point range, or too many cell entries), for the sweep to do it.
+pub(super) fn crossing_pairs<B>(
+    depot: Point,
+    segs: &[Seg],
+    ordered: bool,
+    f: &mut impl FnMut((usize, usize), (usize, usize)) -> ControlFlow<B>,
+) -> Option<ControlFlow<B>> {
+    let grid = Grid::new(segs)?;
+    let cells = grid.side * grid.side;
+    // The segments of each cell in rank order, as one flat array (counted, then filled).
+    let mut start = vec![0u32; cells + 1];
+    let limit = (MAX_ENTRIES_PER_SEGMENT * segs.len()).max(1 << 20);
+    let mut entries = 0usize;
+    for s in segs {
+        grid.each_cell(s, |c| {
+            start[c + 1] += 1;
+            entries += 1;
+        });
+        if entries > limit {
+            return None;
+        }
+    }
+    for c in 0..cells {
+        start[c + 1] += start[c];
+    }
+    // Each cell's segments grouped by route (filled route by route, in rank order within a
+    // route), so that a segment meets only those of other routes: a route that zig-zags
+    // through a cell would otherwise be compared with itself there.
+    let mut by_route: Vec<u32> = (0..segs.len() as u32).collect();
+    by_route.sort_by_key(|&r| (segs[r as usize].route, r));
+    let mut fill: Vec<u32> = start[..cells].to_vec();
+    let mut items = vec![0u32; entries];
+    for &rank in &by_route {
+        grid.each_cell(&segs[rank as usize], |c| {
+            items[fill[c] as usize] = rank;
+            fill[c] += 1;
+        });
+    }
+    let ends = |later: usize, earlier: usize| {
+        let (s, t) = (&segs[later], &segs[earlier]);
+        ((s.route, s.index), (t.route, t.index))
+    };
+    let mut found: Vec<u64> = Vec::new();
+    for c in 0..cells {
+        let list = &items[start[c] as usize..start[c + 1] as usize];
+        // `list[..group]`: the segments of the routes before the current one.
+        let mut group = 0;
+        for (k, &e) in list.iter().enumerate() {
+            if k > 0 && segs[list[k - 1] as usize].route != segs[e as usize].route {
+                group = k;
+            }
+            for &o in &list[..group] {
+                let (j, i) = (e.max(o), e.min(o));
+                let (s, t) = (&segs[j as usize], &segs[i as usize]);
+                // The sweep's tests, in its order of arguments (the later segment first).
+                if t.xmax < s.xmin
+                    || t.a.y.max(t.b.y) < s.a.y.min(s.b.y)
+                    || t.a.y.min(t.b.y) > s.a.y.max(s.b.y)
+                    || !segments_cross(s.a, s.b, t.a, t.b, depot)
+                {
+                    continue;
+                }
+                if ordered {
+                    found.push(((j as u64) << 32) | i as u64);
+                } else {
+                    let (x, y) = ends(j as usize, i as usize);
+                    if let ControlFlow::Break(b) = f(x, y) {
+                        return Some(ControlFlow::Break(b));
+                    }
+                }
+            }
+        }
+    }
+    // A pair that shares several cells was found in each.
+    found.sort_unstable();
+    found.dedup();
+    for key in found {
+        let (x, y) = ends((key >> 32) as usize, (key & 0xffff_ffff) as usize);
+        if let ControlFlow::Break(b) = f(x, y) {
+            return Some(ControlFlow::Break(b));
+        }
+    }
+    Some(ControlFlow::Continue(()))
+}
