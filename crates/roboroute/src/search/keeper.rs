@@ -84,20 +84,26 @@ impl Keeper<'_> {
             }
             return false;
         }
+        // Whether the routes cross nothing, when known: the elite need not ask again (on
+        // Flanders2's first plans each asking took 0.4 s).
+        let mut known = crossing_free.then_some(true);
         if self.avoid
             && self
                 .crossfree
                 .as_ref()
                 .is_none_or(|c| indiv.cost.objective < c.cost.objective)
-            && (crossing_free || uncross::crossing_free(self.inst, &indiv.routes))
         {
-            debug_assert_eq!(self.crossings(&indiv.routes), 0, "known crossing free");
-            self.set_crossfree(indiv.clone());
+            let free = crossing_free || uncross::crossing_free(self.inst, &indiv.routes);
+            known = Some(free);
+            if free {
+                debug_assert_eq!(self.crossings(&indiv.routes), 0, "known crossing free");
+                self.set_crossfree(indiv.clone());
+            }
         }
         if let Some(cf) = self
             .elite
             .as_mut()
-            .and_then(|e| e.offer_known(indiv, crossing_free))
+            .and_then(|e| e.offer_known(indiv, known))
             && self
                 .crossfree
                 .as_ref()

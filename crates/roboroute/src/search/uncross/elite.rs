@@ -142,14 +142,16 @@ impl<'a> Elite<'a> {
     }
 
     /// Offers a solution of the search: a feasible one that could join the elite is untangled
-    /// and improved under the guard; with `crossing_free` the routes are known to cross nothing
-    /// and are not counted again. Returns the cheapest member when it changed.
-    pub(crate) fn offer_known(&mut self, indiv: &Indiv, crossing_free: bool) -> Option<Indiv> {
+    /// and improved under the guard; `known`: whether the routes cross nothing, when the caller
+    /// has asked already (it is not asked again). Returns the cheapest member when it changed.
+    pub(crate) fn offer_known(&mut self, indiv: &Indiv, known: Option<bool>) -> Option<Indiv> {
         if !indiv.cost.feasible || !self.admits(indiv.cost.objective) {
             return None;
         }
         let before = self.best().map(|b| b.cost.objective);
-        if crossing_free || self.crossing_free(&indiv.routes) {
+        let free = known.unwrap_or_else(|| self.crossing_free(&indiv.routes));
+        debug_assert_eq!(free, self.crossing_free(&indiv.routes), "known wrongly");
+        if free {
             self.insert(indiv.clone());
         } else if !self.out_of_time() && self.repair_due() {
             let t = Instant::now();
