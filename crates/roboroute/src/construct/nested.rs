@@ -21,7 +21,7 @@
 //! stays inside the cone of its wedge, so routes of different wedges do not cross; a wedge is
 //! never cut between sites on one ray from the depot. `nested_cheapest` tries several wedge
 //! sizes (`NESTED_BANDS`) and keeps the shortest plan: on Flanders1 (20,000 sites, 8 robots to
-//! a wedge) 8512817 against 10.8 M for the sweep; `solve --method nested` takes 1.1 s there.
+//! a wedge) 8512817 against 10.8 M for the sweep; `solve --method nested` takes 0.9 s there.
 
 use super::fenced_tour::{closed, improve};
 use super::polar_order;
