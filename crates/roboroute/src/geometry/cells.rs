@@ -1,11 +1,13 @@
 //! The crossing pairs of `crossing`'s sweep found from a uniform grid instead: every segment is
 //! listed in the cells it passes through (a conservative walk column by column, widened by a
-//! margin far above rounding), two segments that share a point share a cell, and only pairs
-//! within a cell are tested. The x-sweep keeps every segment whose x-extent spans the current
-//! one in its active list; around a depot in the middle, the legs of hundreds of routes from the
-//! depot span most of the plane, and each segment was compared with all of them (a second per
-//! sweep on Flanders2's plans, 30,000 sites and 256 routes). A leg passes through a few hundred
-//! cells at most, and most cells hold a few segments.
+//! margin far above rounding), two segments that share a point share a cell, and only pairs of
+//! segments of different routes within a cell are tested. The x-sweep compares each segment
+//! with every earlier one whose x-extent reaches it, and long segments keep that list full: the
+//! first plan of the search on Flanders2 (30,000 sites, the polar tour split into 305 routes,
+//! each visiting its thin sector in polar order, in and out) has 30,265 segments, and each count
+//! took 1.0 s; from the grid (649,422 cell entries, at most 908 in a cell) 0.4 s. Plans with
+//! improved tours are quick either way (`roboroute check` of `allow` plans of Flanders1, Ghent1
+//! and Brussels1, 14,000-16,000 crossings each: 0.1-0.2 s with either).
 //!
 //! The pairs come out in the sweep's order, so that its callers see the same sequence: the later
 //! segment of a pair in the x-order (`rank`) first, by that segment, then by the other.
