@@ -29,6 +29,10 @@ const T_END: f64 = 0.005;
 const PENALTY_EVERY: u64 = 100;
 const TARGET_FEASIBLE: f64 = 0.5;
 
+/// Under the crossing guard, the current solution goes back to the last one that kept every
+/// limit once it has broken them for this many penalty updates in a row (see `anneal`).
+const STUCK_UPDATES: u64 = 20;
+
 /// Least number of sites for the route ceiling (see `anneal`). On the E instances of 100 sites
 /// it cost more than it gave at 1 s: `bench --time-limit 1 --crossings allow`, seeds 1-24,
 /// E-n101-k14 1070.2 on average (17 of 24 above the best-known 1067) against 1068.1 (14),
@@ -158,6 +162,9 @@ fn anneal(
     // accepted so far.
     let ceiling = ceiling && data.alike && data.sites() >= CEILING_MIN;
     let mut best = f64::INFINITY;
+    // Steps in a row after which the current solution has broken a limit; see `STUCK_UPDATES`.
+    let mut broken = 0u64;
+    let guarded = step.geo.is_some();
     while !clock.done() {
         clock.iteration += 1;
         steps += 1;
@@ -196,6 +203,21 @@ fn anneal(
         }
         if step.ls.feasible() {
             feasible += 1;
+            broken = 0;
+            if guarded {
+                step.keep_safe();
+            }
+        } else {
+            broken += 1;
+            // Under the guard a current solution beyond a limit may find no crossing-free way
+            // back: on Flanders1 (60 s) it stayed 1 unit over for thousands of steps, its
+            // penalties at their cap and its cost a million above the best, while the
+            // annealing accepted three steps in four. It goes back to the last solution within
+            // the limits instead.
+            if guarded && broken >= STUCK_UPDATES * every {
+                step.restore_safe();
+                broken = 0;
+            }
         }
         if steps.is_multiple_of(every) {
             let frac = feasible as f64 / every as f64;

@@ -62,6 +62,10 @@ pub(super) struct Step<'l, 'a> {
     cands: Vec<(f64, usize, u32, u32)>,
     /// Removed sites that found no crossing-free insertion at their turn (see `recreate`).
     waiting: Vec<u32>,
+    /// The last current solution that kept every limit, per slot, current for the routes
+    /// modified up to move count `safe_mark` (see `keep_safe`).
+    safe: Vec<Vec<u32>>,
+    safe_mark: u64,
 }
 
 impl<'l, 'a> Step<'l, 'a> {
@@ -69,8 +73,11 @@ impl<'l, 'a> Step<'l, 'a> {
         ls.load(&cur);
         let used = cur.iter().filter(|r| !r.is_empty()).count().max(1);
         let cur_total = ls.total();
+        let safe_mark = ls.moves;
         Step {
             ls,
+            safe: cur.clone(),
+            safe_mark,
             cur,
             cur_total,
             mark: 0,
@@ -299,6 +306,29 @@ impl<'l, 'a> Step<'l, 'a> {
                 self.ls.collect(k, &mut self.cur[k]);
             }
         }
+    }
+
+    /// Takes the current solution, which keeps every limit, as the one `restore_safe` returns to.
+    pub(super) fn keep_safe(&mut self) {
+        for k in 0..self.cur.len() {
+            if self.ls.routes[k].modified > self.safe_mark {
+                self.safe[k].clone_from(&self.cur[k]);
+            }
+        }
+        self.safe_mark = self.ls.moves;
+    }
+
+    /// Makes the solution of the last `keep_safe` the current one again.
+    pub(super) fn restore_safe(&mut self) {
+        for k in 0..self.cur.len() {
+            if self.cur[k] != self.safe[k] {
+                let r = self.safe[k].clone();
+                self.rewrite(k, &r);
+                self.cur[k] = r;
+            }
+        }
+        self.cur_total = self.ls.total();
+        self.safe_mark = self.ls.moves;
     }
 
     /// Restores the current solution's routes that the step changed.

@@ -1,6 +1,7 @@
 //! Beyond 2000 sites: an iteration-limited crossing-free run, which goes to the crossing-free
 //! search at once (its plan serves every site, crosses nothing and is the same for the same
-//! seed), and the incremental local search, which visits only the sites it must test.
+//! seed), and the incremental local search, which visits only the sites it must test; and the
+//! ruin and recreate's return to its last solution within the limits.
 
 use super::*;
 use crate::model::{Convention, Id, Robot};
@@ -69,5 +70,47 @@ fn an_incremental_local_search_ends_where_a_full_one_finds_no_move() {
                 "{n} sites: a full run found a move"
             );
         }
+    }
+}
+
+/// A step's solution goes back to the one of its last `keep_safe` (the start at first), however
+/// many steps were accepted since, with its cost.
+#[test]
+fn a_step_goes_back_to_its_last_safe_solution() {
+    let inst = instance(
+        &scattered(300),
+        vec![Robot::new(Id::Num(1), 40.0, 0.0)],
+        true,
+        Convention::Rounded,
+    );
+    let data = data::Data::new(&inst, 20, 10);
+    let pen = data.initial_penalty();
+    let routes = split::split(&data, &pen.times(1e6), &polar_tour(&inst), data.slots.len());
+    let mut ls = ls::Ls::new(&data, false);
+    let mut rng = rng::Rng::new(9);
+    let mut step = step::Step::new(&data, &mut ls, routes.clone());
+    let steps = |step: &mut step::Step, rng: &mut rng::Rng| {
+        for _ in 0..5 {
+            step.ruin(rng);
+            step.recreate(rng);
+            step.ls.run_from(rng, pen, false, &mut || false);
+            let total = step.ls.total();
+            step.accept(total);
+        }
+    };
+    for kept in [false, true] {
+        steps(&mut step, &mut rng);
+        let safe = if kept {
+            step.keep_safe();
+            step.ls.export()
+        } else {
+            routes.clone()
+        };
+        steps(&mut step, &mut rng);
+        assert_ne!(step.ls.export(), safe, "the steps changed nothing");
+        step.restore_safe();
+        step.ls.check();
+        assert_eq!(step.ls.export(), safe);
+        assert_eq!(step.cur_total, step.ls.total());
     }
 }
