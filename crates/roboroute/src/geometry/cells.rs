@@ -16,7 +16,7 @@ use super::segments_cross;
 use crate::model::Point;
 use std::ops::ControlFlow;
 
-/// A segment of a route, with its rank in the sweep's order (by least x, stably).
+/// A segment of a route; its index in the sweep's order (by least x, stably) is its rank.
 pub(super) struct Seg {
     pub(super) route: usize,
     pub(super) index: usize,
@@ -127,11 +127,11 @@ pub(super) fn crossing_pairs<B>(
     for c in 0..cells {
         start[c + 1] += start[c];
     }
-    // Each cell's segments grouped by route (filled route by route, in rank order within a
+    // Each cell's segments grouped by route (filled route by route by a stable sort, in rank order within a
     // route), so that a segment meets only those of other routes: a route that zig-zags
     // through a cell would otherwise be compared with itself there.
     let mut by_route: Vec<u32> = (0..segs.len() as u32).collect();
-    by_route.sort_by_key(|&r| (segs[r as usize].route, r));
+    by_route.sort_by_key(|&r| segs[r as usize].route);
     let mut fill: Vec<u32> = start[..cells].to_vec();
     let mut items = vec![0u32; entries];
     for &rank in &by_route {

@@ -251,8 +251,8 @@ mod tests {
         assert!(
             crossing_pairs(o, &segs, true, &mut |_, _| ControlFlow::<()>::Continue(())).is_none()
         );
-        let (grid, swept) = both(o, &far);
-        assert_eq!(grid, swept);
+        // The sweep's count there is that of every pair.
+        assert_eq!(count_crossings(o, &far), all_pairs(o, &far));
         // Two small routes: the second's vertical segment crosses two of the first's.
         let two = vec![
             vec![o, p(4.0, 4.0), p(5.0, 3.0), o],
@@ -297,17 +297,23 @@ mod tests {
             vec![o, p(4.0, 3.0), p(-1.0, 2.0), o],
             vec![o, p(-3.0, -1.0), p(2.0, -2.0), o],
         ];
-        let mut brute = 0;
+        let brute = all_pairs(o, &routes);
+        assert_eq!(count_crossings(o, &routes), brute);
+        assert!(brute > 0);
+    }
+
+    /// Crossings counted over every pair of segments of different routes.
+    fn all_pairs(depot: Point, routes: &[Vec<Point>]) -> usize {
+        let mut n = 0;
         for r in 0..routes.len() {
             for s in r + 1..routes.len() {
                 for a in routes[r].windows(2) {
                     for b in routes[s].windows(2) {
-                        brute += segments_cross(a[0], a[1], b[0], b[1], o) as usize;
+                        n += segments_cross(a[0], a[1], b[0], b[1], depot) as usize;
                     }
                 }
             }
         }
-        assert_eq!(count_crossings(o, &routes), brute);
-        assert!(brute > 0);
+        n
     }
 }

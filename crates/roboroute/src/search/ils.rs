@@ -162,7 +162,7 @@ fn anneal(
     // accepted so far.
     let ceiling = ceiling && data.alike && data.sites() >= CEILING_MIN;
     let mut best = f64::INFINITY;
-    // Steps in a row after which the current solution has broken a limit; see `STUCK_UPDATES`.
+    // Steps in a row whose current solution breaks a limit; see `STUCK_UPDATES`.
     let mut broken = 0u64;
     let guarded = step.geo.is_some();
     while !clock.done() {
