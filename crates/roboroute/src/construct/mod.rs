@@ -11,7 +11,7 @@ mod sweep;
 mod tour;
 
 pub use ballou::{ballou, ballou_reference};
-pub use nested::{NESTED_BANDS, nested, nested_cheapest};
+pub use nested::{NESTED_BANDS, nested, nested_cheapest, nested_cheapest_until};
 pub use paper::{paper, polar_order};
 pub use savings::savings;
 pub use sweep::sweep;

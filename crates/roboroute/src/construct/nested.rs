@@ -73,21 +73,52 @@ pub const NESTED_BANDS: [usize; 6] = [3, 4, 6, 8, 12, 16];
 /// The shortest crossing-free plan of `nested` over `NESTED_BANDS` (the robots are alike, so
 /// the shortest spends the least energy), or `None` when there is none.
 pub fn nested_cheapest(inst: &Instance) -> Option<Plan> {
+    nested_cheapest_until(inst, &mut || false)
+}
+
+/// `nested_cheapest`, asking `stop` after each number of `NESTED_BANDS`: when it answers true,
+/// the shortest crossing-free plan so far (a caller's deadline, or a chance to report progress:
+/// the six plans take seconds on 30,000 sites).
+///
+/// ```
+/// use roboroute::{construct, formats};
+/// let sites: Vec<String> = (0..200)
+///     .map(|k| format!(r#"{{"id": {}, "x": {}, "y": {}, "task_energy": 1}}"#,
+///                      k + 1, (k * 37) % 101 - 50, (k * 61) % 103 - 51))
+///     .collect();
+/// let text = format!(
+///     r#"{{"depot": {{"id": 0, "x": 0, "y": 0}}, "sites": [{}],
+///         "robots": [{{"count": 40, "capacity": 10}}]}}"#,
+///     sites.join(", ")
+/// );
+/// let inst = formats::load_text(&text, "m.json", None, &Default::default()).unwrap();
+/// let mut asked = 0;
+/// let first = construct::nested_cheapest_until(&inst, &mut || { asked += 1; true });
+/// assert_eq!(asked, 1, "stopped after the first number of bands");
+/// assert_eq!(first.unwrap().routes, construct::nested(&inst, 3).unwrap().routes);
+/// let mut asked = 0;
+/// let all = construct::nested_cheapest_until(&inst, &mut || { asked += 1; false });
+/// assert_eq!(asked, construct::NESTED_BANDS.len());
+/// assert_eq!(all.unwrap().routes, construct::nested_cheapest(&inst).unwrap().routes);
+/// ```
+pub fn nested_cheapest_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Option<Plan> {
     let robot = usable_robot(inst)?;
     let polar = Polar::new(inst);
     let mut best: Option<(f64, Plan)> = None;
     for bands in NESTED_BANDS {
-        let Some(plan) = nested_with(inst, &polar, &robot, bands) else {
-            continue;
-        };
-        let length: f64 = plan
-            .routes
-            .iter()
-            .map(|r| inst.route_distance(&r.sites))
-            .sum();
-        let routes: Vec<Vec<usize>> = plan.routes.iter().map(|r| r.sites.clone()).collect();
-        if best.as_ref().is_none_or(|b| length < b.0) && !polar.cross(&routes) {
-            best = Some((length, plan));
+        if let Some(plan) = nested_with(inst, &polar, &robot, bands) {
+            let length: f64 = plan
+                .routes
+                .iter()
+                .map(|r| inst.route_distance(&r.sites))
+                .sum();
+            let routes: Vec<Vec<usize>> = plan.routes.iter().map(|r| r.sites.clone()).collect();
+            if best.as_ref().is_none_or(|b| length < b.0) && !polar.cross(&routes) {
+                best = Some((length, plan));
+            }
+        }
+        if stop() {
+            break;
         }
     }
     best.map(|b| b.1)

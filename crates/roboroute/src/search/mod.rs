@@ -130,8 +130,8 @@ const AVOID_FINISH_UNTIL: f64 = 0.6;
 const SAVINGS_MAX: usize = 2000;
 
 /// Beyond `SAVINGS_MAX` sites, the least time limit per site for which `Crossings::Avoid` makes
-/// the Gillett-Miller sweep (it takes 2.7 s on Flanders2's 30,000 sites, whose limit must then
-/// be 15 s or more).
+/// the Gillett-Miller sweep (it takes about 3.5 s of the search's one thread on Flanders2's
+/// 30,000 sites, whose limit must then be 15 s or more).
 const SWEEP_SECONDS_PER_SITE: f64 = 0.0005;
 
 /// Number of sites from which the search is the iterated local search (`ils`) rather than the
@@ -248,7 +248,7 @@ pub fn run(
     // crossing-free one.
     let sweep_fits = limit.is_none_or(|l| l.as_secs_f64() >= n as f64 * SWEEP_SECONDS_PER_SITE);
     let nested = (avoid && n > SAVINGS_MAX && sweep_fits)
-        .then(|| nested_start(inst, &data, makespan))
+        .then(|| nested_start(inst, &data, makespan, &mut || clock.reported_out()))
         .flatten();
     let sweep_late = nested.is_some();
     if let Some(routes) = nested {
@@ -263,6 +263,7 @@ pub fn run(
         }
     }
     clock.follow(&keep);
+    clock.report(false);
     let settings = hgs::Settings {
         sizes: Default::default(),
         makespan,

@@ -32,18 +32,20 @@ pub(super) fn polar_tour(inst: &Instance) -> Vec<u32> {
 const NESTED_MIN_ROUTES: f64 = 200.0;
 
 /// The cheapest crossing-free plan of nested routes (`construct::nested_cheapest`) as route
-/// slots, if it keeps the limits and the sites need `NESTED_MIN_ROUTES` robots or more.
+/// slots, if it keeps the limits and the sites need `NESTED_MIN_ROUTES` robots or more. `stop`
+/// is asked between the plans tried (`construct::nested_cheapest_until`).
 pub(super) fn nested_start(
     inst: &Instance,
     data: &data::Data,
     makespan: bool,
+    stop: &mut dyn FnMut() -> bool,
 ) -> Option<Vec<Vec<u32>>> {
     let usable = inst.fleet.robot(0)?.usable();
     let task: f64 = (1..=inst.n_sites()).map(|s| inst.task(s)).sum();
     if usable <= 0.0 || task < NESTED_MIN_ROUTES * usable {
         return None;
     }
-    let plan = crate::construct::nested_cheapest(inst)?;
+    let plan = crate::construct::nested_cheapest_until(inst, stop)?;
     let ind = Indiv::new(
         data,
         &data.initial_penalty(),

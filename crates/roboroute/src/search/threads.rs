@@ -31,7 +31,9 @@ pub fn thread_seed(seed: u64, i: usize) -> u64 {
 }
 
 /// Runs `threads` searches of `params` at once (at least one), thread `i` with
-/// `thread_seed(params.seed, i)`, and returns their plans in thread order. Each search has the
+/// `thread_seed(params.seed, i)`, and returns their plans in thread order. Each search runs on
+/// one thread of its own, its constructions' parallel parts included (`run` alone uses the
+/// caller's rayon pool for them). Each search has the
 /// whole time limit and the whole iteration limit; a stop flag stops them all. The observer
 /// hears, at most every 250 ms per search, the elapsed time and fraction of the furthest and
 /// least advanced search, the iterations of all, and the best cost any has found.
@@ -46,9 +48,6 @@ pub fn run_threads(
     observer: &mut dyn FnMut(&Status),
 ) -> Vec<Plan> {
     let threads = threads.max(1);
-    if threads == 1 {
-        return vec![run(inst, params, initial, observer)];
-    }
     let (tx, rx) = mpsc::channel::<(usize, Status)>();
     std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads)
@@ -59,9 +58,12 @@ pub fn run_threads(
                     ..params.clone()
                 };
                 scope.spawn(move || {
-                    run(inst, &params, initial, &mut |s| {
-                        // The caller may have stopped listening; the search goes on regardless.
-                        let _ = tx.send((i, s.clone()));
+                    on_one_thread(move || {
+                        run(inst, &params, initial, &mut |s| {
+                            // The caller may have stopped listening; the search goes on
+                            // regardless.
+                            let _ = tx.send((i, s.clone()));
+                        })
                     })
                 })
             })
@@ -77,6 +79,21 @@ pub fn run_threads(
             .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
             .collect()
     })
+}
+
+/// Runs `f` on a rayon pool of one thread of its own, so that what a search runs in parallel
+/// (the sweep's trials, the savings) stays on the search's thread: one search is one thread, as
+/// the benchmarks of one thread assume. On the calling thread's pool if no pool can be made.
+fn on_one_thread<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    // The stack of a main thread, which the search had before it ran on a thread of its own.
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .stack_size(8 << 20)
+        .build()
+    {
+        Ok(pool) => pool.install(f),
+        Err(_) => f(),
+    }
 }
 
 /// One status for the searches that have reported so far.
@@ -136,6 +153,20 @@ mod tests {
             statuses >= 3,
             "every search reports at least its last status"
         );
+    }
+
+    #[test]
+    fn one_search_runs_on_one_thread_and_gives_the_plan_of_run() {
+        // On a pool of its own: rayon's global pool has a thread per core.
+        assert_eq!(on_one_thread(rayon::current_num_threads), 1);
+        assert_eq!(on_one_thread(rayon::current_thread_index), Some(0));
+        let inst = scattered();
+        let mut statuses = 0;
+        let plans = run_threads(&inst, &params(3, 40), 1, None, &mut |_| statuses += 1);
+        let alone = run(&inst, &params(3, 40), None, &mut |_| {});
+        assert_eq!(plans.len(), 1);
+        assert_eq!(plans[0].routes, alone.routes);
+        assert!(statuses >= 1, "the search's status reaches the caller");
     }
 
     #[test]
