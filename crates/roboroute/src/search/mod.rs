@@ -54,7 +54,7 @@ use crate::plan::Plan;
 pub use bench::{LocalSearchBench, LocalSearchStats};
 use individual::Indiv;
 use keeper::Keeper;
-use start::{from_plan, nested_start, polar_tour, slot_robots, to_plan};
+use start::{NESTED_MIN_ROUTES, from_plan, nested_start, polar_tour, slot_robots, to_plan};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
@@ -246,14 +246,34 @@ pub fn run(
     // cheaper than what the crossing-free search made of the sweep in a minute (8955713), and
     // the search with crossings, seeded with them, leaves the repair a plan near a
     // crossing-free one.
+    //
+    // Under `Crossings::Allow` nested routes (for any number of robots) replace the polar split
+    // as the seed beyond `SAVINGS_MAX` sites. There the first local search takes a large part
+    // of the budget (18 s of a minute on Flanders2), and it ends lower from them: `bench
+    // XXL/Instances --time-limit 60 --crossings allow`, beside the split seed, gave 4.12% above
+    // the best-known costs against 5.03% over the ten instances (Flanders2 8.74% against
+    // 13.03%, Antwerp2 3.84% against 5.48%, Flanders1 2.78% against 3.73%; Leuven2 4.44%
+    // against 4.15%). The sweep's tours, 3.5 s on Flanders2, gave 5036882 there, above both.
     let sweep_fits = limit.is_none_or(|l| l.as_secs_f64() >= n as f64 * SWEEP_SECONDS_PER_SITE);
-    let nested = (avoid && n > SAVINGS_MAX && sweep_fits)
-        .then(|| nested_start(inst, &data, makespan, &mut || clock.reported_out()))
+    let nested = (n > SAVINGS_MAX && sweep_fits)
+        .then(|| {
+            let min_routes = if avoid { NESTED_MIN_ROUTES } else { 0.0 };
+            nested_start(inst, &data, makespan, min_routes, &mut || {
+                clock.reported_out()
+            })
+        })
         .flatten();
-    let sweep_late = nested.is_some();
+    let sweep_late = avoid && nested.is_some();
     if let Some(routes) = nested {
         keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
-        seeds.insert(0, routes);
+        if avoid {
+            seeds.insert(0, routes);
+        } else {
+            // The polar split, the last seed (no savings beyond `SAVINGS_MAX`), gives way: each
+            // seed gets a whole local search.
+            seeds.pop();
+            seeds.push(routes);
+        }
     }
     if avoid && !sweep_late && (n <= SAVINGS_MAX || sweep_fits) {
         let routes = sweep_start(inst, &data, &mut clock);

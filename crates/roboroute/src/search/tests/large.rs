@@ -114,3 +114,47 @@ fn a_step_goes_back_to_its_last_safe_solution() {
         assert_eq!(step.cur_total, step.ls.total());
     }
 }
+
+#[test]
+fn nested_routes_start_a_large_allow_run_for_any_fleet_and_an_avoid_run_from_200_robots() {
+    // About 4100 units of task energy for robots of 40: some 103 robots, fewer than the 200 from
+    // which nested routes start a crossing-free run.
+    let inst = instance(
+        &scattered(SAVINGS_MAX + 50),
+        vec![Robot::new(Id::Num(1), 40.0, 0.0)],
+        true,
+        Convention::Rounded,
+    );
+    let probe = data::Data::new(&inst, 1, 0);
+    let robots = slot_robots(&inst, &probe, &polar_tour(&inst));
+    let data = data::Data::for_robots(&inst, &robots, GRANULAR);
+    let mut asked = 0;
+    let gated = nested_start(&inst, &data, false, NESTED_MIN_ROUTES, &mut || {
+        asked += 1;
+        false
+    });
+    assert!(gated.is_none());
+    assert_eq!(asked, 0, "no nested routes are made below the gate");
+    let routes = nested_start(&inst, &data, false, 0.0, &mut || false)
+        .expect("nested routes within the limits");
+    let start: f64 = routes
+        .iter()
+        .map(|r| inst.route_distance(&r.iter().map(|&s| s as usize).collect::<Vec<_>>()))
+        .sum();
+    let plan = run(
+        &inst,
+        &params(1, 1, Crossings::Allow, Objective::Energy),
+        None,
+        &mut |_| {},
+    );
+    assert_valid(&inst, &plan);
+    let cost: f64 = plan
+        .routes
+        .iter()
+        .map(|r| inst.route_distance(&r.sites))
+        .sum();
+    assert!(
+        cost <= start,
+        "the run ends at or below its nested start: {cost} against {start}"
+    );
+}
