@@ -22,13 +22,14 @@ pub(super) fn polar_tour(inst: &Instance) -> Vec<u32> {
 }
 
 /// Least number of robots that the sites' task energy needs for `nested_start` under
-/// `Crossings::Avoid`: nested routes pay where many robots fan out of the depot. On the XXL instances at 60 s (`bench
-/// --time-limit 60`, seeds 1 and 2, beside the search without them) they gain on the six that
-/// need 200 robots or more: Flanders1 (683) 10.5% and 9.4%, Flanders2 (256, the depot
-/// off-centre) 5.6% and 6.1%, Ghent1 (485) 2.5% and 4.3%, Brussels1 (512) 3.1% and 3.9%,
-/// Antwerp1 (343) 3.4% and 3.5%, Leuven1 (203) 0.2% and 1.8%. The four others, with the depot
-/// off-centre and longer routes, lose: Antwerp2 (120), Ghent2 (110) and Brussels2 (182) 0.2-1.3%
-/// over four runs, Leuven2 (46) 3.2% and 2.7%.
+/// `Crossings::Avoid`: nested routes pay where many robots fan out of the depot. On the XXL
+/// instances at 60 s (`bench --time-limit 60`, seeds 1 and 2, beside the search without them)
+/// they gain on the six that need 200 robots or more: Flanders1 (683) 10.5% and 9.4%, Flanders2
+/// (256, the depot off-centre) 5.6% and 6.1%, Ghent1 (485) 2.5% and 4.3%, Brussels1 (512) 3.1%
+/// and 3.9%, Antwerp1 (343) 3.4% and 3.5%, Leuven1 (203) 0.2% and 1.8%. The four others, with
+/// the depot off-centre and longer routes, lose: Antwerp2 (120), Ghent2 (110) and Brussels2
+/// (182) 0.2-1.3% over four runs, Leuven2 (46) 3.2% and 2.7%. Under `Crossings::Allow` nested
+/// routes start a run of any number of robots (see `run`).
 pub(super) const NESTED_MIN_ROUTES: f64 = 200.0;
 
 /// The cheapest crossing-free plan of nested routes (`construct::nested_cheapest`) as route

@@ -1,7 +1,8 @@
 //! Beyond 2000 sites: an iteration-limited crossing-free run, which goes to the crossing-free
 //! search at once (its plan serves every site, crosses nothing and is the same for the same
-//! seed), and the incremental local search, which visits only the sites it must test; and the
-//! ruin and recreate's return to its last solution within the limits.
+//! seed), and the incremental local search, which visits only the sites it must test; the
+//! ruin and recreate's return to its last solution within the limits; and nested routes as the
+//! start of a run with crossings.
 
 use super::*;
 use crate::model::{Convention, Id, Robot};
