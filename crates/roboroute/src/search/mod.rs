@@ -240,12 +240,13 @@ pub fn run(
     // Gillett-Miller sweep: crossing-free on the plane when its clusters span less than half a
     // turn (no cluster ends inside a ray of sites at one angle), the fallback of
     // `Crossings::Avoid`; a seed up to `SAVINGS_MAX` sites. Beyond, when the budget allows it,
-    // it is only a crossing-free start; there, where nested routes are made (`nested_start`),
-    // they are the search's first seed and a crossing-free start, and the sweep is made after
-    // the repair of the search's best plans (see below): Flanders1's nested routes (8512817) are
-    // cheaper than what the crossing-free search made of the sweep in a minute (8955713), and
-    // the search with crossings, seeded with them, leaves the repair a plan near a
-    // crossing-free one.
+    // it is only a crossing-free start; where nested routes are made (`nested_start`), they
+    // are the search's first seed and the crossing-free start instead: Flanders1's nested
+    // routes (8512817) are cheaper than what the crossing-free search made of the sweep in a
+    // minute (8955713), and the search with crossings, seeded with them, leaves the repair a
+    // plan near a crossing-free one. There the sweep is not made: on the six XXL instances
+    // that get nested routes it costs 13-27% more than they do (Flanders2 6293135 against
+    // 5548230, Leuven1 288534 against 246394), and it took 3.5 s of Flanders2's minute.
     //
     // Under `Crossings::Allow` nested routes (for any number of robots) replace the polar split
     // as the seed beyond `SAVINGS_MAX` sites. There the first local search takes a large part
@@ -263,7 +264,7 @@ pub fn run(
             })
         })
         .flatten();
-    let sweep_late = avoid && nested.is_some();
+    let nested_made = nested.is_some();
     if let Some(routes) = nested {
         keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
         if avoid {
@@ -275,7 +276,7 @@ pub fn run(
             seeds.push(routes);
         }
     }
-    if avoid && !sweep_late && (n <= SAVINGS_MAX || sweep_fits) {
+    if avoid && !nested_made && (n <= SAVINGS_MAX || sweep_fits) {
         let routes = sweep_start(inst, &data, &mut clock);
         keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
         if n <= SAVINGS_MAX {
@@ -336,13 +337,6 @@ pub fn run(
         let finish_iterations = if large { None } else { params.iterations };
         let mut chosen = uncross::finish(&data, &mut keep, &mut clock, finish_iterations);
         clock.limit = limit;
-        if sweep_late {
-            // The sweep may still be the cheaper start (Ghent2: 316675 against 320761 for
-            // nested routes); made after the repair, whose time it would take.
-            let routes = sweep_start(inst, &data, &mut clock);
-            keep.offer(&Indiv::new(&data, &pen, routes, makespan));
-            chosen = keep.crossfree.clone().or(chosen);
-        }
         if !makespan
             && (large || limit.is_some())
             && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), keep.crossfree.clone())
