@@ -33,8 +33,8 @@ pub fn thread_seed(seed: u64, i: usize) -> u64 {
 /// Runs `threads` searches of `params` at once (at least one), thread `i` with
 /// `thread_seed(params.seed, i)`, and returns their plans in thread order. Each search runs on
 /// one thread of its own, its constructions' parallel parts included (`run` alone uses the
-/// caller's rayon pool for them). Each search has the
-/// whole time limit and the whole iteration limit; a stop flag stops them all. The observer
+/// caller's rayon pool for them). Each search has the whole time limit and the whole iteration
+/// limit; a stop flag stops them all. The observer
 /// hears, at most every 250 ms per search, the elapsed time and fraction of the furthest and
 /// least advanced search, the iterations of all, and the best cost any has found.
 ///

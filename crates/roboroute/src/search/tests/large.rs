@@ -138,24 +138,36 @@ fn nested_routes_start_a_large_allow_run_for_any_fleet_and_an_avoid_run_from_200
     assert_eq!(asked, 0, "no nested routes are made below the gate");
     let routes = nested_start(&inst, &data, false, 0.0, &mut || false)
         .expect("nested routes within the limits");
-    let start: f64 = routes
-        .iter()
-        .map(|r| inst.route_distance(&r.iter().map(|&s| s as usize).collect::<Vec<_>>()))
-        .sum();
+    // With no step to make, an `allow` run ends at the local optimum of its one seed, reached
+    // as `ils::run` reaches it (its random stream from the run's seed, the first penalties).
+    // From the polar split, the seed before, it ends elsewhere; the nested routes themselves,
+    // which the run also keeps, cost more.
+    let mut ls = ls::Ls::new(&data, false);
+    ls.load(&routes);
+    ls.run(&mut rng::Rng::new(1), data.initial_penalty(), &mut || false);
+    assert!(ls.feasible());
+    let length =
+        |routes: &[Vec<usize>]| -> f64 { routes.iter().map(|r| inst.route_distance(r)).sum() };
+    let widen = |routes: Vec<Vec<u32>>| -> Vec<Vec<usize>> {
+        routes
+            .into_iter()
+            .map(|r| r.into_iter().map(|s| s as usize).collect())
+            .collect()
+    };
+    let nested = length(&widen(routes));
+    let searched = length(&widen(ls.export()));
+    assert!(searched < nested, "{searched} against {nested}");
     let plan = run(
         &inst,
-        &params(1, 1, Crossings::Allow, Objective::Energy),
+        &params(1, 0, Crossings::Allow, Objective::Energy),
         None,
         &mut |_| {},
     );
     assert_valid(&inst, &plan);
-    let cost: f64 = plan
-        .routes
-        .iter()
-        .map(|r| inst.route_distance(&r.sites))
-        .sum();
-    assert!(
-        cost <= start,
-        "the run ends at or below its nested start: {cost} against {start}"
+    let sites: Vec<Vec<usize>> = plan.routes.iter().map(|r| r.sites.clone()).collect();
+    assert_eq!(
+        length(&sites),
+        searched,
+        "the run starts from its nested routes"
     );
 }
