@@ -52,8 +52,9 @@ impl MethodArg {
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum CrossingsArg {
-    /// Return a crossing-free plan whenever one was found; on a map or roadmap, lower the
-    /// crossings and shared nodes of the robots' paths for at most 2% more distance.
+    /// Return a crossing-free plan whenever one was found, else (a fleet too small for one)
+    /// the plan with the fewest crossings found; on a map or roadmap, lower the crossings and
+    /// shared nodes of the robots' paths for at most 2% more distance.
     Avoid,
     /// Ignore crossings (the pure CVRP optimum, for benchmarks).
     Allow,
@@ -191,6 +192,19 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
     }
     let report = Report::new(&inst, &plan);
     let method = a.search.method.name();
+    if let Some(n) = report.crossings
+        && n > 0
+        && !a.quiet
+        && opts.crossings == Crossings::Avoid
+        && opts.method == Method::Best
+        && opts.objective == Objective::Energy
+        && inst.network.is_none()
+    {
+        eprintln!(
+            "note: the search found no crossing-free plan that serves every site with this fleet; \
+             this plan has the fewest crossings it reached ({n}; more robots may allow none)"
+        );
+    }
     let to_stdout = a.json.as_deref() == Some("-");
     if let Some(j) = &a.json {
         let text = plan_json::write_proved(&inst, &report, method, proof);

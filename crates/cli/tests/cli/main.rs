@@ -361,3 +361,29 @@ fn exact_method_proves_small_missions_and_refuses_large_ones() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("at most 22 sites"));
 }
+
+#[test]
+fn a_fleet_too_small_for_crossing_free_routes_is_told_and_gets_fewer_crossings() {
+    // P-n23-k8 has no crossing-free plan with 8 robots (its cheapest plans cross about 20
+    // times), and one with 9.
+    let p23 = fixture("P-n23-k8.vrp");
+    let solve = |robots: &str, crossings: &str| {
+        let args = ["solve", &p23, "--robots", robots, "--iterations", "200"];
+        let out = rr(&[&args[..], &["--crossings", crossings, "--json", "-"]].concat());
+        assert_eq!(out.status.code(), Some(0));
+        let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+        (json(&out)["crossings"].as_u64().unwrap(), stderr)
+    };
+    let note = "no crossing-free plan";
+    let (cheapest, told) = solve("8", "allow");
+    assert!(!told.contains(note), "{told}");
+    let (fewest, told) = solve("8", "avoid");
+    assert!(told.contains(note), "{told}");
+    assert!(
+        fewest > 0 && 2 * fewest <= cheapest,
+        "{fewest} against {cheapest}"
+    );
+    let (none, told) = solve("9", "avoid");
+    assert_eq!(none, 0);
+    assert!(!told.contains(note), "{told}");
+}

@@ -28,6 +28,19 @@ pub(crate) trait Sink {
     fn offer_crossing_free(&mut self, indiv: &Indiv) -> bool {
         self.offer(indiv)
     }
+    /// `offer` for a feasible solution whose routes cross `crossings` times (> 0), from the
+    /// crossing-free search started where no crossing-free plan was found: kept when it has
+    /// the fewest crossings so far (the cheaper among equals).
+    fn offer_crossings(&mut self, indiv: &Indiv, crossings: usize) -> bool {
+        let _ = crossings;
+        self.offer(indiv)
+    }
+    /// Whether a feasible solution with `crossings` crossings (> 0) and objective `objective`
+    /// would be kept by `offer_crossings`.
+    fn wants_fewer(&self, crossings: usize, objective: f64) -> bool {
+        let _ = crossings;
+        self.wants(objective)
+    }
     /// Cost of the plan the search would return now, for the status: the best feasible
     /// solution, or under `Crossings::Avoid` the best crossing-free one when there is one.
     fn best_cost(&self) -> Option<f64>;

@@ -19,7 +19,6 @@ use super::individual::Indiv;
 use super::ls::{EPS, Ls};
 use super::rng::Rng;
 use super::step::Step;
-use super::uncross::{Geo, Guard};
 
 /// Start and final temperature, in mean edge costs of the start solution.
 const T_START: f64 = 0.5;
@@ -100,33 +99,11 @@ pub(crate) fn run(
     anneal(&mut step, clock, sink, &mut rng, pen, ceiling);
 }
 
-/// Runs the search from `start`, a crossing-free solution, keeping every accepted solution
-/// crossing free: the local search runs under the crossing guard, and a step whose routes
-/// cross others is undone.
-pub(crate) fn run_crossfree(
-    data: &Data,
-    geo: &Geo,
-    start: Vec<Vec<u32>>,
-    clock: &mut Clock,
-    sink: &mut dyn Sink,
-    seed: u64,
-) {
-    if data.sites() == 0 {
-        return;
-    }
-    let mut rng = Rng::new(seed ^ 0xc505_f4ee);
-    let mut ls = Ls::new(data, false);
-    ls.guard = Some(Guard::new(geo.clone()));
-    let pen = data.initial_penalty();
-    ls.set_penalty(pen);
-    let mut step = Step::new(data, &mut ls, start);
-    step.geo = Some(geo.clone());
-    anneal(&mut step, clock, sink, &mut rng, pen, false);
-}
-
 /// Ruin and recreate steps from the step's current solution until the clock says stop, the
 /// temperature falling over what is left of the budget; under the crossing guard, steps that
-/// leave crossings between routes are undone.
+/// leave more crossings between routes than the current solution has are undone (crossing free
+/// from a crossing-free start), and a step that leaves fewer and keeps every limit is accepted
+/// whatever its cost.
 ///
 /// The route ceiling (when `ceiling`, from `CEILING_MIN` sites, with slots alike: an unlimited
 /// fleet, or a fixed fleet of identical robots, where a route in another slot is the same
@@ -143,7 +120,7 @@ pub(crate) fn run_crossfree(
 /// 5.22% against 5.02%, side by side (X-n801-k40 7.9% with 45 routes against 6.1% with 41).
 /// A fixed fleet larger than the plan needs gains as much: `solve X-n936-k151.vrp --time-limit
 /// 60 --crossings allow --robots 170` gives 133243 with 160 routes against 135814 with 165.
-fn anneal(
+pub(super) fn anneal(
     step: &mut Step,
     clock: &mut Clock,
     sink: &mut dyn Sink,
@@ -165,6 +142,8 @@ fn anneal(
     // Steps in a row whose current solution breaks a limit; see `STUCK_UPDATES`.
     let mut broken = 0u64;
     let guarded = step.geo.is_some();
+    // Crossings of the current solution (0 but from a start with crossings, see `crossfree`).
+    let mut cur_x = step.ls.guard_crossings().unwrap_or(0);
     while !clock.done() {
         clock.iteration += 1;
         steps += 1;
@@ -183,16 +162,27 @@ fn anneal(
         // Undone at once, they leave the time to the others: Ghent1 at 30 s made 16503 steps
         // against 5402, and the five XXL instances at 60 s ended 22.95% and 22.51% above the
         // best-known costs (seeds 1, 2) against 24.38% and 24.05% (docs/performance.md).
-        let clean = step.ls.guard_crossings().is_none_or(|n| n == 0);
+        let left = step.ls.guard_crossings();
+        let clean = left.is_none_or(|n| n <= cur_x);
+        let mut fewer = false;
         if clean {
             step.ls
                 .run_from(rng, pen, false, &mut || clock.out_of_time());
             // The guard keeps a local search from adding crossings.
-            debug_assert!(step.ls.guard_crossings().is_none_or(|n| n == 0));
+            debug_assert!(
+                step.ls.guard_crossings() <= left,
+                "the local search added crossings"
+            );
+            fewer = cur_x > 0
+                && step.ls.feasible()
+                && step.ls.guard_crossings().is_some_and(|n| n < cur_x);
         }
         let total = step.ls.total();
-        if clean && total < bound {
+        if clean && (total < bound || fewer) {
             step.accept(total);
+            if cur_x > 0 {
+                cur_x = step.ls.guard_crossings().unwrap_or(0);
+            }
             if ceiling && total < best && step.ls.feasible() {
                 best = total;
                 step.ls.open_limit = step.ls.used();
@@ -216,6 +206,7 @@ fn anneal(
             // the limits instead.
             if guarded && broken >= STUCK_UPDATES * every {
                 step.restore_safe();
+                cur_x = step.ls.guard_crossings().unwrap_or(0);
                 broken = 0;
             }
         }
@@ -237,7 +228,7 @@ fn anneal(
 }
 
 /// Offers the local search's current routes when they are feasible and the sink wants them.
-fn offer(data: &Data, ls: &mut Ls, sink: &mut dyn Sink, clock: &mut Clock) {
+pub(super) fn offer(data: &Data, ls: &mut Ls, sink: &mut dyn Sink, clock: &mut Clock) {
     if !ls.feasible() {
         // An infeasible start is still worth keeping as a fallback.
         if sink.best_cost().is_none() {
@@ -245,14 +236,19 @@ fn offer(data: &Data, ls: &mut Ls, sink: &mut dyn Sink, clock: &mut Clock) {
         }
         return;
     }
-    if sink.wants(ls.total() + EPS) {
+    // Under the guard (crossing-free search) the guard has counted the crossings.
+    let crossings = ls.guard_crossings();
+    let wanted = match crossings {
+        Some(n) if n > 0 => sink.wants_fewer(n, ls.total() + EPS),
+        _ => sink.wants(ls.total() + EPS),
+    };
+    if wanted {
         let indiv = Indiv::new(data, &ls.pen, ls.export(), false);
-        // Under the guard (crossing-free search) the guard has counted the crossings.
-        if ls.guard_crossings() == Some(0) {
-            sink.offer_crossing_free(&indiv);
-        } else {
-            sink.offer(&indiv);
-        }
+        match crossings {
+            Some(0) => sink.offer_crossing_free(&indiv),
+            Some(n) => sink.offer_crossings(&indiv, n),
+            None => sink.offer(&indiv),
+        };
         clock.follow(sink);
     }
 }

@@ -16,14 +16,18 @@ pub(crate) struct Keeper<'a> {
     pub any: Option<Indiv>,
     /// Cheapest feasible solution without crossings (with `Crossings::Avoid`).
     pub crossfree: Option<Indiv>,
+    /// Where no crossing-free plan was found (with `Crossings::Avoid`): the feasible solution
+    /// with the fewest crossings that the crossing-free search reached, with that number.
+    pub fewest: Option<(usize, Indiv)>,
     /// The crossing-free elite that repairs what the search offers (with `Crossings::Avoid`).
     pub elite: Option<uncross::Elite<'a>>,
     avoid: bool,
     /// Times `best` or `crossfree` changed (see `Sink::changes`).
     changes: u64,
-    /// `plan_cost` of `best` and of `crossfree`, computed when they change: the status and the
-    /// search ask for it at every step (an O(n) sum, 2% of a crossing-free run on Ghent1).
-    costs: (Option<f64>, Option<f64>),
+    /// `plan_cost` of `best`, of `crossfree` and of `fewest`, computed when they change: the
+    /// status and the search ask for it at every step (an O(n) sum, 2% of a crossing-free run
+    /// on Ghent1).
+    costs: (Option<f64>, Option<f64>, Option<f64>),
 }
 
 impl<'a> Keeper<'a> {
@@ -34,10 +38,11 @@ impl<'a> Keeper<'a> {
             best: None,
             any: None,
             crossfree: None,
+            fewest: None,
             elite: None,
             avoid,
             changes: 0,
-            costs: (None, None),
+            costs: (None, None, None),
         }
     }
 
@@ -141,6 +146,31 @@ impl hgs::Sink for Keeper<'_> {
         self.offer_known(indiv, true)
     }
 
+    fn offer_crossings(&mut self, indiv: &Indiv, crossings: usize) -> bool {
+        debug_assert!(crossings > 0 && indiv.cost.feasible);
+        debug_assert_eq!(
+            self.crossings(&indiv.routes),
+            crossings,
+            "the guard's count"
+        );
+        if !self.wants_fewer(crossings, indiv.cost.objective) {
+            return false;
+        }
+        self.costs.2 = Some(self.plan_cost(indiv));
+        self.fewest = Some((crossings, indiv.clone()));
+        self.changes += 1;
+        true
+    }
+
+    fn wants_fewer(&self, crossings: usize, objective: f64) -> bool {
+        self.avoid
+            && self.crossfree.is_none()
+            && self
+                .fewest
+                .as_ref()
+                .is_none_or(|(n, f)| (crossings, objective) < (*n, f.cost.objective))
+    }
+
     fn wants(&self, objective: f64) -> bool {
         let below = |i: &Option<Indiv>| i.as_ref().is_none_or(|b| objective < b.cost.objective);
         below(&self.best) || (self.avoid && below(&self.crossfree))
@@ -152,15 +182,17 @@ impl hgs::Sink for Keeper<'_> {
 
     fn best_cost(&self) -> Option<f64> {
         let cost = match self.costs {
-            (_, Some(c)) if self.avoid => c,
-            (Some(b), _) => b,
+            (_, Some(c), _) if self.avoid => c,
+            (_, _, Some(f)) if self.avoid => f,
+            (Some(b), _, _) => b,
             _ => return None,
         };
         debug_assert_eq!(
             Some(cost),
-            match (&self.crossfree, &self.best) {
-                (Some(c), _) if self.avoid => Some(self.plan_cost(c)),
-                (_, Some(b)) => Some(self.plan_cost(b)),
+            match (&self.crossfree, &self.fewest, &self.best) {
+                (Some(c), _, _) if self.avoid => Some(self.plan_cost(c)),
+                (_, Some((_, f)), _) if self.avoid => Some(self.plan_cost(f)),
+                (_, _, Some(b)) => Some(self.plan_cost(b)),
                 _ => None,
             },
             "the cached cost is the plan's"

@@ -10,7 +10,9 @@
 //! search with adaptive weights, and the returned plan keeps them whenever a plan that keeps them
 //! was found; a fixed fleet that cannot serve every site leaves the rest unassigned
 //! (`Reason::FleetFull`). With `Crossings::Avoid` the cheapest crossing-free plan found is
-//! returned whenever one was found (see `uncross`).
+//! returned whenever one was found (see `uncross`), and otherwise, when a fixed fleet is too
+//! small for the crossing-free plans the search knows, the feasible plan with the fewest
+//! crossings it reached (see `crossfree`).
 //!
 //! Modules: `data` (neighbours, slots, penalties) over `fixed` (fixed-point distances), `start`
 //! (polar tour, nested routes as a start, slots' robots, plan conversions), `split`,
@@ -27,6 +29,7 @@
 
 mod bench;
 mod clock;
+mod crossfree;
 mod data;
 mod fixed;
 mod grid;
@@ -63,7 +66,10 @@ pub use threads::{run_threads, thread_seed};
 /// Whether the returned plan must avoid crossings between robots' routes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Crossings {
+    /// The cheapest crossing-free plan found; where none was found (a fixed fleet too small),
+    /// the feasible plan with the fewest crossings found, the cheaper among equals.
     Avoid,
+    /// Crossings do not count (the plain CVRP).
     Allow,
 }
 
@@ -337,12 +343,16 @@ pub fn run(
         let finish_iterations = if large { None } else { params.iterations };
         let mut chosen = uncross::finish(&data, &mut keep, &mut clock, finish_iterations);
         clock.limit = limit;
+        // Where no crossing-free plan was found, from the cheapest feasible one, whose crossings
+        // it brings down (with only an iteration limit below `ILS_MIN` sites, where the elite's
+        // finish used them all, that reduction alone).
+        let start = keep.crossfree.clone().or_else(|| keep.best.clone());
         if !makespan
-            && (large || limit.is_some())
-            && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), keep.crossfree.clone())
+            && (large || limit.is_some() || keep.crossfree.is_none())
+            && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), start)
         {
             // Ruin and recreate among crossing-free plans, from the cheapest one found.
-            ils::run_crossfree(
+            crossfree::run_crossfree(
                 &data,
                 &geo,
                 start.routes,
@@ -352,7 +362,7 @@ pub fn run(
             );
             chosen = keep.crossfree.clone();
         }
-        chosen
+        chosen.or_else(|| keep.fewest.as_ref().map(|f| f.1.clone()))
     } else {
         keep.best.clone()
     };

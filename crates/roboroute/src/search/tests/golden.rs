@@ -178,3 +178,29 @@ fn every_distance_scale_reaches_the_same_plans() {
         }
     }
 }
+
+/// Where no crossing-free plan exists (P-n23-k8 with its 8 robots; `--method exact` proves
+/// it for P-n22-k8), `avoid` returns the plan with the fewest crossings the search reached.
+/// With an iteration limit below 101 sites that is the cheapest plan with its crossings
+/// brought down: 7, against 23 for the plan of `allow` (`avoid` returned the cheapest plan it
+/// found before, with 19).
+#[test]
+fn a_fleet_too_small_for_crossing_free_routes_gets_the_fewest_crossings_found() {
+    let Some((inst, _)) = cvrplib("P-n23-k8", Some(8)) else {
+        return;
+    };
+    let plan = |cr| {
+        run(
+            &inst,
+            &params(1, 200, cr, Objective::Energy),
+            None,
+            &mut |_| {},
+        )
+    };
+    let (allow, avoid) = (plan(Crossings::Allow), plan(Crossings::Avoid));
+    assert_valid(&inst, &avoid);
+    assert!(avoid.unassigned.is_empty());
+    let crossings = |p: &Plan| crate::plan::Report::new(&inst, p).crossings.unwrap();
+    let (with, fewest) = (crossings(&allow), crossings(&avoid));
+    assert!(2 * fewest <= with, "{fewest} crossings against {with}");
+}

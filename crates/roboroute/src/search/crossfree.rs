@@ -1,0 +1,88 @@
+//! The crossing-free ruin and recreate of `Crossings::Avoid` (the last phase of the search):
+//! the annealing of `ils` with the local search under the crossing `Guard`, from the cheapest
+//! crossing-free plan found. Where the search found none (a fixed fleet too small for the
+//! crossing-free plans it knows), it starts from the cheapest plan with crossings and brings
+//! them down instead: first the guarded local search paid for each crossing it removes and
+//! the greedy untangling that keeps every limit (as the elite's repair, `uncross::elite`), then
+//! the annealing, whose steps may not add crossings and are accepted whatever their cost when
+//! they remove some within the limits; the keeper keeps the plan with the fewest crossings
+//! (`Keeper::fewest`). The annealing's local search is not paid for crossings: paid, the guard
+//! counts the crossings of nearly every move it is offered, and on X-n1001-k43 with 43 robots
+//! (`solve --robots 43 --time-limit 20`, seeds 2-5) the plans kept 93, 64, 90 and 127 crossings
+//! (79390, 78738, 79101, 78675) against 18, 21, 31 and 15 (77208, 77456, 77822, 76867).
+
+use super::clock::Clock;
+use super::data::Data;
+use super::hgs::Sink;
+use super::ils::{anneal, offer};
+use super::individual::Indiv;
+use super::ls::Ls;
+use super::rng::Rng;
+use super::step::Step;
+use super::uncross::{Geo, Guard, untangle};
+
+/// What removing a crossing is worth to the local search from a start with crossings, in
+/// average edge costs of the start (the elite's repair pays as much).
+const CROSSING_VALUE: f64 = 3.0;
+
+/// Runs the crossing-free ruin and recreate from `start` (feasible) until the clock says stop;
+/// every solution it accepts has no more crossings than the one before (none from a
+/// crossing-free start).
+pub(crate) fn run_crossfree(
+    data: &Data,
+    geo: &Geo,
+    start: Vec<Vec<u32>>,
+    clock: &mut Clock,
+    sink: &mut dyn Sink,
+    seed: u64,
+) {
+    if data.sites() == 0 {
+        return;
+    }
+    let mut rng = Rng::new(seed ^ 0xc505_f4ee);
+    let mut ls = Ls::new(data, false);
+    ls.guard = Some(Guard::new(geo.clone()));
+    let pen = data.initial_penalty();
+    ls.set_penalty(pen);
+    let crossed = !geo.crossing_free(&start);
+    let start = if crossed {
+        fewer_crossings(data, geo, &mut ls, start, &mut rng, clock)
+    } else {
+        start
+    };
+    ls.set_penalty(pen);
+    let mut step = Step::new(data, &mut ls, start);
+    step.geo = Some(geo.clone());
+    if crossed {
+        offer(data, step.ls, sink, clock);
+    }
+    anneal(&mut step, clock, sink, &mut rng, pen, false);
+}
+
+/// Brings the crossings of feasible `start` down, keeping every limit: the guarded local
+/// search of `ls` paid for each crossing it removes, under strict penalties, then the greedy
+/// untangling.
+fn fewer_crossings(
+    data: &Data,
+    geo: &Geo,
+    ls: &mut Ls,
+    start: Vec<Vec<u32>>,
+    rng: &mut Rng,
+    clock: &mut Clock,
+) -> Vec<Vec<u32>> {
+    let strict = data.initial_penalty().times(1e4);
+    let cost = Indiv::new(data, &strict, start.clone(), false).cost;
+    let value = CROSSING_VALUE * cost.objective / (data.sites() + cost.routes).max(1) as f64;
+    ls.load(&start);
+    ls.set_crossing_value(value);
+    ls.run(rng, strict, &mut || clock.out_of_time());
+    ls.set_crossing_value(0.0);
+    let paid = ls.export();
+    let mut routes = if Indiv::new(data, &strict, paid.clone(), false).cost.feasible {
+        paid
+    } else {
+        start
+    };
+    untangle(geo, data, &mut routes, &mut || clock.out_of_time());
+    routes
+}
