@@ -343,6 +343,25 @@ pub fn run(
         let finish_iterations = if large { None } else { params.iterations };
         let mut chosen = uncross::finish(&data, &mut keep, &mut clock, finish_iterations);
         clock.limit = limit;
+        // No plan within the limits yet (a fixed fleet near the least it can be): the search
+        // with crossings goes on from the least penalised plan, for half of what is left.
+        if keep.best.is_none()
+            && !makespan
+            && large
+            && let (Some(l), Some(any)) = (limit, keep.any.clone())
+        {
+            let f = clock.fraction();
+            clock.limit = Some(l.mul_f64(f + (1.0 - f) / 2.0));
+            ils::run(
+                &data,
+                &[any.routes],
+                &mut clock,
+                &mut keep,
+                params.seed,
+                false,
+            );
+            clock.limit = limit;
+        }
         // Where no crossing-free plan was found, from the cheapest feasible one, whose crossings
         // it brings down (with only an iteration limit below `ILS_MIN` sites, where the elite's
         // finish used them all, that reduction alone).
