@@ -218,10 +218,6 @@ fn exact(
     Ok(out.plan)
 }
 
-/// Largest number of sites for which the safety net also plans with savings when the search's
-/// plan serves every site (see `safety_net`).
-const SAVINGS_NET_MAX: usize = 2000;
-
 /// The best of the searches' plans (one per thread, the first winning ties), unless a
 /// construction does better on what matters first: fewer unassigned sites, then (with
 /// `Crossings::Avoid`) fewer crossings, then the objective. The constructions run only when the
@@ -258,10 +254,11 @@ fn safety_net(inst: &Instance, opts: &Options, searched: Vec<Plan>) -> Plan {
     if best_key.0 == 0 && best_key.1 == 0 {
         return best;
     }
-    // Savings' plans cross often, so beyond `SAVINGS_NET_MAX` sites, where they take seconds
-    // (Ghent1: 2.5 s), they are made only when the search left sites unassigned.
+    // Savings' plans cross often, so beyond `search::SAVINGS_MAX` sites (where the search does
+    // not make them either: they take seconds, 2.5 s on Ghent1) they are made only when the
+    // search left sites unassigned.
     let mut others = Vec::new();
-    if best_key.0 > 0 || inst.n_sites() <= SAVINGS_NET_MAX {
+    if best_key.0 > 0 || inst.n_sites() <= search::SAVINGS_MAX {
         others.push(construct::savings(inst));
     }
     if inst.has_positions() {

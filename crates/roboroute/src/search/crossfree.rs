@@ -3,7 +3,8 @@
 //! crossing-free plan found. Where the search found none (a fixed fleet too small for the
 //! crossing-free plans it knows), it starts from the cheapest plan with crossings and brings
 //! them down instead: first the guarded local search paid for each crossing it removes and
-//! the greedy untangling that keeps every limit (as the elite's repair, `uncross::elite`), then
+//! the greedy untangling that keep every limit (`uncross::fewer_crossings`, the elite's repair
+//! begins with it), then
 //! the annealing, whose steps may not add crossings and are accepted whatever their cost when
 //! they remove some within the limits; the keeper keeps the plan with the fewest crossings
 //! (`Keeper::fewest`). The annealing's local search is not paid for crossings: paid, the guard
@@ -15,15 +16,10 @@ use super::clock::Clock;
 use super::data::Data;
 use super::hgs::Sink;
 use super::ils::{anneal, offer};
-use super::individual::Indiv;
 use super::ls::Ls;
 use super::rng::Rng;
 use super::step::Step;
-use super::uncross::{Geo, Guard, untangle};
-
-/// What removing a crossing is worth to the local search from a start with crossings, in
-/// average edge costs of the start (the elite's repair pays as much).
-const CROSSING_VALUE: f64 = 3.0;
+use super::uncross::{Geo, Guard, fewer_crossings};
 
 /// Runs the crossing-free ruin and recreate from `start` (feasible) until the clock says stop;
 /// every solution it accepts has no more crossings than the one before (none from a
@@ -31,7 +27,7 @@ const CROSSING_VALUE: f64 = 3.0;
 pub(crate) fn run_crossfree(
     data: &Data,
     geo: &Geo,
-    start: Vec<Vec<u32>>,
+    mut start: Vec<Vec<u32>>,
     clock: &mut Clock,
     sink: &mut dyn Sink,
     seed: u64,
@@ -45,44 +41,17 @@ pub(crate) fn run_crossfree(
     let pen = data.initial_penalty();
     ls.set_penalty(pen);
     let crossed = !geo.crossing_free(&start);
-    let start = if crossed {
-        fewer_crossings(data, geo, &mut ls, start, &mut rng, clock)
-    } else {
-        start
-    };
-    ls.set_penalty(pen);
+    if crossed {
+        let strict = pen.times(1e4);
+        fewer_crossings(geo, &mut ls, &mut start, strict, &mut rng, &mut || {
+            clock.out_of_time()
+        });
+        ls.set_penalty(pen);
+    }
     let mut step = Step::new(data, &mut ls, start);
     step.geo = Some(geo.clone());
     if crossed {
         offer(data, step.ls, sink, clock);
     }
     anneal(&mut step, clock, sink, &mut rng, pen, false);
-}
-
-/// Brings the crossings of feasible `start` down, keeping every limit: the guarded local
-/// search of `ls` paid for each crossing it removes, under strict penalties, then the greedy
-/// untangling.
-fn fewer_crossings(
-    data: &Data,
-    geo: &Geo,
-    ls: &mut Ls,
-    start: Vec<Vec<u32>>,
-    rng: &mut Rng,
-    clock: &mut Clock,
-) -> Vec<Vec<u32>> {
-    let strict = data.initial_penalty().times(1e4);
-    let cost = Indiv::new(data, &strict, start.clone(), false).cost;
-    let value = CROSSING_VALUE * cost.objective / (data.sites() + cost.routes).max(1) as f64;
-    ls.load(&start);
-    ls.set_crossing_value(value);
-    ls.run(rng, strict, &mut || clock.out_of_time());
-    ls.set_crossing_value(0.0);
-    let paid = ls.export();
-    let mut routes = if Indiv::new(data, &strict, paid.clone(), false).cost.feasible {
-        paid
-    } else {
-        start
-    };
-    untangle(geo, data, &mut routes, &mut || clock.out_of_time());
-    routes
 }

@@ -133,7 +133,7 @@ const AVOID_REPAIR_UNTIL: f64 = 0.08;
 const AVOID_FINISH_UNTIL: f64 = 0.6;
 
 /// Largest number of sites for which the search also starts from the savings and sweep plans.
-const SAVINGS_MAX: usize = 2000;
+pub(crate) const SAVINGS_MAX: usize = 2000;
 
 /// Beyond `SAVINGS_MAX` sites, the least time limit per site for which `Crossings::Avoid` makes
 /// the Gillett-Miller sweep (it takes about 3.5 s of the search's one thread on Flanders2's
@@ -370,7 +370,8 @@ pub fn run(
             && (large || limit.is_some() || keep.crossfree.is_none())
             && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), start)
         {
-            // Ruin and recreate among crossing-free plans, from the cheapest one found.
+            // Ruin and recreate among crossing-free plans, from the cheapest one found (or
+            // among plans of ever fewer crossings).
             crossfree::run_crossfree(
                 &data,
                 &geo,

@@ -196,22 +196,9 @@ impl<'a> Elite<'a> {
     fn repair(&mut self, routes: &mut [Vec<u32>]) -> bool {
         self.tried += 1;
         let mut stop = self.stopper();
-        // The guarded local search, paid for the crossings it removes.
-        let cost = Indiv::new(self.data, &self.strict, routes.to_vec(), self.makespan).cost;
-        let edge = cost.objective / (self.data.sites() + cost.routes).max(1) as f64;
-        self.ls.load(routes);
-        self.ls.set_crossing_value(CROSSING_VALUE * edge);
-        self.ls.run(&mut self.rng, self.strict, &mut stop);
-        self.ls.set_crossing_value(0.0);
-        let paid = self.ls.export();
-        if Indiv::new(self.data, &self.strict, paid.clone(), self.makespan)
-            .cost
-            .feasible
-        {
-            routes.clone_from_slice(&paid);
-        }
-        if untangle(&self.geo, self.data, routes, &mut stop) > 0
-            && untangle_with(&self.geo, self.data, routes, Some(&self.strict), &mut stop) > 0
+        let (geo, strict) = (&self.geo, self.strict);
+        if fewer_crossings(geo, &mut self.ls, routes, strict, &mut self.rng, &mut stop) > 0
+            && untangle_with(geo, self.data, routes, Some(&strict), &mut stop) > 0
         {
             return false;
         }
@@ -302,6 +289,34 @@ impl<'a> Elite<'a> {
             }
         }
     }
+}
+
+/// Brings the crossings of feasible `routes` down, keeping every limit: the guarded local search
+/// `ls` paid for each crossing it removes, under the `strict` penalties (its result kept when it
+/// keeps the limits), then `untangle`. Returns the crossings left.
+pub(crate) fn fewer_crossings(
+    geo: &Geo,
+    ls: &mut Ls,
+    routes: &mut [Vec<u32>],
+    strict: Penalty,
+    rng: &mut Rng,
+    stop: &mut dyn FnMut() -> bool,
+) -> usize {
+    let data = ls.d;
+    let cost = Indiv::new(data, &strict, routes.to_vec(), ls.makespan).cost;
+    let edge = cost.objective / (data.sites() + cost.routes).max(1) as f64;
+    ls.load(routes);
+    ls.set_crossing_value(CROSSING_VALUE * edge);
+    ls.run(rng, strict, stop);
+    ls.set_crossing_value(0.0);
+    let paid = ls.export();
+    if Indiv::new(data, &strict, paid.clone(), ls.makespan)
+        .cost
+        .feasible
+    {
+        routes.clone_from_slice(&paid);
+    }
+    untangle(geo, data, routes, stop)
 }
 
 /// The solution to return under `Crossings::Avoid`: the cheapest crossing-free one after the

@@ -25,7 +25,7 @@ mod tests;
 mod untangle;
 mod windows;
 pub(crate) use cone::{Cone, ConeIndex};
-pub(crate) use elite::{Elite, SPARSE_MAX_SITES, finish};
+pub(crate) use elite::{Elite, SPARSE_MAX_SITES, fewer_crossings, finish};
 pub(crate) use guard::Guard;
 pub(crate) use untangle::{untangle, untangle_with};
 
