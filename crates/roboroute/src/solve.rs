@@ -218,11 +218,17 @@ fn exact(
     Ok(out.plan)
 }
 
-/// The best of the searches' plans (one per thread, the first winning ties), unless a
-/// construction does better on what matters first: fewer unassigned sites, then (with
-/// `Crossings::Avoid`) fewer crossings, then the objective. The constructions run only when the
-/// best plan leaves sites unassigned or has crossings it was asked to avoid, so the common case
-/// costs nothing.
+/// The best of the searches' plans (one per thread, the first winning ties) on what matters
+/// first: fewer unassigned sites, then (with `Crossings::Avoid`) fewer crossings, then the
+/// objective. When the best leaves sites unassigned, the constructions (savings, sweep, the
+/// paper's) are tried too, for a plan that serves more sites.
+///
+/// A plan that serves every site but crosses is not compared with the constructions: the
+/// search has already started from the savings and the sweep (`search::run`), and that cost a
+/// run up to 0.4 s past its time limit on X-n1001-k43 with 43 robots (sweep 0.24 s, savings
+/// 0.07 s, paper 0.03 s). None of them won there: `bench A|B|E|P --time-limit 1` and the ten X
+/// instances at 3 s, with the fleets in their names, compared them with the search's plan 13
+/// times and took a construction once, for fewer unassigned sites (X-n153-k22).
 ///
 /// On a network crossings are left to the conflict phase (`conflicts`), which keeps the price in
 /// distance bounded: a construction would trade any distance for fewer crossings.
@@ -251,19 +257,18 @@ fn safety_net(inst: &Instance, opts: &Options, searched: Vec<Plan>) -> Plan {
             best_key = k;
         }
     }
-    if best_key.0 == 0 && best_key.1 == 0 {
+    if best_key.0 == 0 {
         return best;
     }
-    // Savings' plans cross often, so beyond `search::SAVINGS_MAX` sites (where the search does
-    // not make them either: they take seconds, 2.5 s on Ghent1) they are made only when the
-    // search left sites unassigned.
-    let mut others = Vec::new();
-    if best_key.0 > 0 || inst.n_sites() <= search::SAVINGS_MAX {
-        others.push(construct::savings(inst));
-    }
+    // The paper's method rebuilds a tour per candidate site, so its time grows with the
+    // routes' length: 0.03 s on X-n1001-k43, 3.7 s on Leuven2 (4000 sites), 46 s on
+    // Flanders2 (30,000). Beyond `search::SAVINGS_MAX` sites it is left out.
+    let mut others = vec![construct::savings(inst)];
     if inst.has_positions() {
         others.push(construct::sweep(inst));
-        others.push(construct::paper(inst));
+        if inst.n_sites() <= search::SAVINGS_MAX {
+            others.push(construct::paper(inst));
+        }
     }
     for p in others {
         let k = key(&p);
@@ -376,6 +381,32 @@ mod tests {
                 prop_assert_eq!(solve(&inst, &o).unwrap(), plan);
             }
         }
+    }
+
+    #[test]
+    fn the_safety_net_serves_the_sites_a_search_left_and_keeps_a_plan_that_serves_all() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/E-n22-k4.vrp");
+        let inst = crate::formats::load(std::path::Path::new(path), &Overrides::default()).unwrap();
+        let o = Options::method(Method::Best);
+        // A search that served nothing: a construction serves every site.
+        let nothing = Plan {
+            routes: Vec::new(),
+            unassigned: (1..=inst.n_sites())
+                .map(|s| (s, Reason::FleetFull))
+                .collect(),
+        };
+        let served = safety_net(&inst, &o, vec![nothing]);
+        assert!(Report::new(&inst, &served).feasible);
+        // A plan that serves every site is kept, crossings and all (the search has already
+        // started from the constructions, whose sweep crosses nothing).
+        let mut allow = o.clone();
+        allow.crossings = Crossings::Allow;
+        allow.iterations = Some(200);
+        let crossing = solve(&inst, &allow).unwrap();
+        let r = Report::new(&inst, &crossing);
+        assert!(r.feasible && r.crossings.unwrap() > 0);
+        let kept = safety_net(&inst, &o, vec![crossing.clone()]);
+        assert_eq!(kept, crossing);
     }
 
     #[test]
