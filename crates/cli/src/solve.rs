@@ -197,7 +197,6 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
         && !a.quiet
         && opts.crossings == Crossings::Avoid
         && opts.method == Method::Best
-        && opts.objective == Objective::Energy
         && inst.network.is_none()
     {
         eprintln!(

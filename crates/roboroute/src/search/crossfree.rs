@@ -7,7 +7,9 @@
 //! begins with it), then
 //! the annealing, whose steps may not add crossings and are accepted whatever their cost when
 //! they remove some within the limits; the keeper keeps the plan with the fewest crossings
-//! (`Keeper::fewest`). The annealing's local search is not paid for crossings: paid, the guard
+//! (`Keeper::fewest`); under the makespan objective too, where the annealing's temperatures
+//! are set in distance, without the makespan term (a thousand times the longest route's). The
+//! annealing's local search is not paid for crossings: paid, the guard
 //! counts the crossings of nearly every move it is offered, and on X-n1001-k43 with 43 robots
 //! (`solve --robots 43 --time-limit 20`, seeds 2-5) the plans kept 93, 64, 90 and 127 crossings
 //! (79390, 78738, 79101, 78675) against 18, 21, 31 and 15 (77208, 77456, 77822, 76867).
@@ -31,12 +33,13 @@ pub(crate) fn run_crossfree(
     clock: &mut Clock,
     sink: &mut dyn Sink,
     seed: u64,
+    makespan: bool,
 ) {
     if data.sites() == 0 {
         return;
     }
     let mut rng = Rng::new(seed ^ 0xc505_f4ee);
-    let mut ls = Ls::new(data, false);
+    let mut ls = Ls::new(data, makespan);
     ls.guard = Some(Guard::new(geo.clone()));
     let pen = data.initial_penalty();
     ls.set_penalty(pen);

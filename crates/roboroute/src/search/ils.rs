@@ -130,7 +130,9 @@ pub(super) fn anneal(
 ) {
     let data = step.ls.d;
     let used = step.cur.iter().filter(|r| !r.is_empty()).count();
-    let edge = step.cur_total / (data.sites() + used) as f64;
+    // In distance: the makespan term, a thousand times the longest route, would make every
+    // step acceptable.
+    let edge = (step.cur_total - step.ls.makespan_term()) / (data.sites() + used) as f64;
     let f0 = clock.fraction();
     let mut feasible = 0u64;
     let mut steps = 0u64;
@@ -232,7 +234,7 @@ pub(super) fn offer(data: &Data, ls: &mut Ls, sink: &mut dyn Sink, clock: &mut C
     if !ls.feasible() {
         // An infeasible start is still worth keeping as a fallback.
         if sink.best_cost().is_none() {
-            sink.offer(&Indiv::new(data, &ls.pen, ls.export(), false));
+            sink.offer(&Indiv::new(data, &ls.pen, ls.export(), ls.makespan));
         }
         return;
     }
@@ -243,7 +245,7 @@ pub(super) fn offer(data: &Data, ls: &mut Ls, sink: &mut dyn Sink, clock: &mut C
         _ => sink.wants(ls.total() + EPS),
     };
     if wanted {
-        let indiv = Indiv::new(data, &ls.pen, ls.export(), false);
+        let indiv = Indiv::new(data, &ls.pen, ls.export(), ls.makespan);
         match crossings {
             Some(0) => sink.offer_crossing_free(&indiv),
             Some(n) => sink.offer_crossings(&indiv, n),

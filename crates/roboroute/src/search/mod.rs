@@ -344,29 +344,35 @@ pub fn run(
         let mut chosen = uncross::finish(&data, &mut keep, &mut clock, finish_iterations);
         clock.limit = limit;
         // No plan within the limits yet (a fixed fleet near the least it can be): the search
-        // with crossings goes on from the least penalised plan, for half of what is left.
-        if keep.best.is_none()
-            && !makespan
-            && large
-            && let (Some(l), Some(any)) = (limit, keep.any.clone())
-        {
-            let f = clock.fraction();
-            clock.limit = Some(l.mul_f64(f + (1.0 - f) / 2.0));
-            ils::run(
-                &data,
-                &[any.routes],
-                &mut clock,
-                &mut keep,
-                params.seed,
-                false,
-            );
-            clock.limit = limit;
+        // with crossings goes on from the least penalised plan, for half of what is left, and
+        // for the rest when it still found none (a plan that serves more sites).
+        if let Some(l) = limit {
+            for last in [false, true] {
+                let Some(any) = keep.any.clone().filter(|_| keep.best.is_none()) else {
+                    break;
+                };
+                let f = clock.fraction();
+                clock.limit = Some(if last {
+                    l
+                } else {
+                    l.mul_f64(f + (1.0 - f) / 2.0)
+                });
+                let from = [any.routes];
+                if large {
+                    ils::run(&data, &from, &mut clock, &mut keep, params.seed, false);
+                } else {
+                    hgs::run(&data, &settings, &from, &mut clock, &mut keep, params.seed);
+                }
+                clock.limit = limit;
+            }
         }
         // Where no crossing-free plan was found, from the cheapest feasible one, whose crossings
         // it brings down (with only an iteration limit below `ILS_MIN` sites, where the elite's
-        // finish used them all, that reduction alone).
+        // finish used them all, that reduction alone). Under the makespan objective the
+        // crossing-free search is the elite's finish, which has the whole budget; this search
+        // runs there only for the fewest crossings, which the finish does not look for.
         let start = keep.crossfree.clone().or_else(|| keep.best.clone());
-        if !makespan
+        if (!makespan || keep.crossfree.is_none())
             && (large || limit.is_some() || keep.crossfree.is_none())
             && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), start)
         {
@@ -379,6 +385,7 @@ pub fn run(
                 &mut clock,
                 &mut keep,
                 params.seed,
+                makespan,
             );
             chosen = keep.crossfree.clone();
         }

@@ -127,10 +127,16 @@ impl Ls<'_> {
     /// Total penalised cost of the current routes (with the makespan term).
     pub(crate) fn total(&self) -> f64 {
         let sum: f64 = self.routes.iter().map(|r| r.pcost).sum();
+        sum + self.makespan_term()
+    }
+
+    /// The makespan term of `total`: `MAKESPAN_WEIGHT` times the longest route's objective
+    /// under the makespan objective, 0 otherwise.
+    pub(crate) fn makespan_term(&self) -> f64 {
         if self.makespan {
-            sum + MAKESPAN_WEIGHT * self.top[0].0
+            MAKESPAN_WEIGHT * self.top[0].0
         } else {
-            sum
+            0.0
         }
     }
 }

@@ -186,21 +186,30 @@ fn every_distance_scale_reaches_the_same_plans() {
 /// found before, with 19).
 #[test]
 fn a_fleet_too_small_for_crossing_free_routes_gets_the_fewest_crossings_found() {
-    let Some((inst, _)) = cvrplib("P-n23-k8", Some(8)) else {
-        return;
-    };
-    let plan = |cr| {
-        run(
-            &inst,
-            &params(1, 200, cr, Objective::Energy),
-            None,
-            &mut |_| {},
-        )
-    };
-    let (allow, avoid) = (plan(Crossings::Allow), plan(Crossings::Avoid));
-    assert_valid(&inst, &avoid);
-    assert!(avoid.unassigned.is_empty());
-    let crossings = |p: &Plan| crate::plan::Report::new(&inst, p).crossings.unwrap();
-    let (with, fewest) = (crossings(&allow), crossings(&avoid));
-    assert!(2 * fewest <= with, "{fewest} crossings against {with}");
+    // (instance, iterations, objective): under the makespan objective too.
+    for (name, iterations, objective) in [
+        ("P-n23-k8", 200, Objective::Energy),
+        ("P-n22-k8", 300, Objective::Makespan),
+    ] {
+        let Some((inst, _)) = cvrplib(name, Some(8)) else {
+            return;
+        };
+        let plan = |cr| {
+            run(
+                &inst,
+                &params(1, iterations, cr, objective),
+                None,
+                &mut |_| {},
+            )
+        };
+        let (allow, avoid) = (plan(Crossings::Allow), plan(Crossings::Avoid));
+        assert_valid(&inst, &avoid);
+        assert!(avoid.unassigned.is_empty(), "{name}");
+        let crossings = |p: &Plan| crate::plan::Report::new(&inst, p).crossings.unwrap();
+        let (with, fewest) = (crossings(&allow), crossings(&avoid));
+        assert!(
+            2 * fewest <= with,
+            "{name}: {fewest} crossings against {with}"
+        );
+    }
 }

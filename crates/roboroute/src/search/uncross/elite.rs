@@ -360,7 +360,13 @@ pub(crate) fn finish(
     let mut done = 0u64;
     loop {
         let spent = budget.is_some_and(|b| done >= b);
-        if elite.out_of_time() || spent || (budget.is_none() && clock.limit.is_none()) {
+        // An elite still empty after the repairs stays empty (its steps start from members):
+        // the time goes to what follows, the search for the fewest crossings.
+        if elite.out_of_time()
+            || spent
+            || (budget.is_none() && clock.limit.is_none())
+            || elite.members.is_empty()
+        {
             break;
         }
         if elite.rng.below(100) < PERTURB_SHARE {
