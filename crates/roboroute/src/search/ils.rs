@@ -56,13 +56,14 @@ pub(crate) fn run(
     sink: &mut dyn Sink,
     seed: u64,
     ceiling: bool,
+    makespan: bool,
 ) {
     let n = data.sites();
     if n == 0 || seeds.is_empty() {
         return;
     }
     let mut rng = Rng::new(seed);
-    let mut ls = Ls::new(data, false);
+    let mut ls = Ls::new(data, makespan);
     let pen = data.initial_penalty();
     // The repairs below run on a local search and a random stream of their own, so that the
     // annealing is the same as without them.
@@ -85,7 +86,7 @@ pub(crate) fn run(
             // the annealing found no feasible plan and the run returned the sweep (35551
             // against 28986 for savings). A repaired copy gives a feasible plan to keep; the
             // annealing still starts from the unrepaired one, as its measurements did.
-            let f = fixer.get_or_insert_with(|| Ls::new(data, false));
+            let f = fixer.get_or_insert_with(|| Ls::new(data, makespan));
             f.load(&routes);
             f.repair(&mut side, pen, &[10.0, 100.0], &mut || clock.reported_out());
             offer(data, f, sink, clock);

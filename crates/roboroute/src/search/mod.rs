@@ -1,7 +1,7 @@
 //! The improvement search behind `--method best` on the seed paper's energy model: from 101
 //! sites (`ILS_MIN`) an iterated local search by ruin and recreate (`ils`: SISR's removal,
-//! simulated annealing, the granular local search on what changed), below that and for the
-//! makespan objective a hybrid genetic search in the family of HGS-CVRP (Vidal 2022). Both
+//! simulated annealing, the granular local search on what changed), below that a hybrid
+//! genetic search in the family of HGS-CVRP (Vidal 2022), under either objective. Both
 //! share the local search of HGS-CVRP.
 //!
 //! The search minimises `sum_k alpha_k * d_k` (total energy less the constant task energy; pure
@@ -141,7 +141,7 @@ pub(crate) const SAVINGS_MAX: usize = 2000;
 const SWEEP_SECONDS_PER_SITE: f64 = 0.0005;
 
 /// Number of sites from which the search is the iterated local search (`ils`) rather than the
-/// genetic search (under the energy objective). Measured at 30 s on X-n153-k22 .. X-n1001-k43
+/// genetic search. Measured at 30 s on X-n153-k22 .. X-n1001-k43
 /// (`bench`), the iterated local search is ahead from 153 sites; below, on the A and E sets at
 /// 1-2 s, the two are level, and on the eleven X instances of 100-147 sites at 2 s and 10 s
 /// (at 2.4 n s the iterated local search is ahead there: 0.000% against 0.010%). On
@@ -149,6 +149,11 @@ const SWEEP_SECONDS_PER_SITE: f64 = 0.0005;
 /// --crossings allow`, seeds 1-80, one per core, side by side): both at their best-known costs
 /// with 47 seeds against 29 (E-n101-k14 at 1067 in 52 against 40, E-n101-k8 at 815 in 70 against
 /// 58), and level under `avoid` (seeds 1-16: 1100.1 and 817.1 against 1099.1 and 817.9).
+/// Under the makespan objective too: on the ten X instances at 10 s (seed 1) it gives the same
+/// or shorter longest routes and less distance, with an unlimited fleet (X-n1001-k43 75694
+/// against 77803 with crossings, 80875 against 88217 without) and with the fleets of their
+/// names, where `avoid` leaves far fewer crossings (X-n701-k44 5 against 99) and more sites
+/// served (X-n200-k36 every one, against two unassigned).
 const ILS_MIN: usize = 101;
 
 /// Number of granular neighbours of each site.
@@ -295,7 +300,7 @@ pub fn run(
         sizes: Default::default(),
         makespan,
     };
-    let large = n >= ILS_MIN && !makespan;
+    let large = n >= ILS_MIN;
     if avoid {
         // The search gets a share of the budget; the crossing-free finish the rest.
         let share = if large {
@@ -323,21 +328,34 @@ pub fn run(
         if let Some(e) = keep.elite.as_mut() {
             e.sparse = true;
         }
-        ils::run(&data, &seeds, &mut clock, &mut keep, params.seed, !avoid);
+        ils::run(
+            &data,
+            &seeds,
+            &mut clock,
+            &mut keep,
+            params.seed,
+            !avoid && !makespan,
+            makespan,
+        );
     }
     clock.limit = limit;
     clock.iterations = params.iterations;
     let chosen = if avoid {
         // The repair of the best plans and the crossing-free elite get time up to
         // `AVOID_REPAIR_UNTIL` (large instances) or `AVOID_FINISH_UNTIL`, the crossing-free ruin
-        // and recreate the rest (energy objective; with only an iteration limit below
-        // `ILS_MIN` sites the elite's finish uses the iterations, deterministically).
+        // and recreate the rest (with only an iteration limit below `ILS_MIN` sites the
+        // elite's finish uses the iterations, deterministically).
         let until = if large {
             AVOID_REPAIR_UNTIL
         } else {
             AVOID_FINISH_UNTIL
         };
-        if !makespan {
+        // Under the makespan objective below `ILS_MIN` sites the finish keeps the whole budget:
+        // with the crossing-free ruin and recreate after it, as under the energy objective,
+        // the E and A sets at 2 s (unlimited fleet, side by side) gave one longer route
+        // (E-n76-k8 87 against 86) and distances level (A-n80-k10 2028 against 2040, E-n76-k14
+        // 1260 against 1248; the other 33 the same).
+        if !makespan || large {
             clock.limit = limit.map(|l| l.mul_f64(until));
         }
         let finish_iterations = if large { None } else { params.iterations };
@@ -359,7 +377,15 @@ pub fn run(
                 });
                 let from = [any.routes];
                 if large {
-                    ils::run(&data, &from, &mut clock, &mut keep, params.seed, false);
+                    ils::run(
+                        &data,
+                        &from,
+                        &mut clock,
+                        &mut keep,
+                        params.seed,
+                        false,
+                        makespan,
+                    );
                 } else {
                     hgs::run(&data, &settings, &from, &mut clock, &mut keep, params.seed);
                 }
@@ -368,11 +394,9 @@ pub fn run(
         }
         // Where no crossing-free plan was found, from the cheapest feasible one, whose crossings
         // it brings down (with only an iteration limit below `ILS_MIN` sites, where the elite's
-        // finish used them all, that reduction alone). Under the makespan objective the
-        // crossing-free search is the elite's finish, which has the whole budget; this search
-        // runs there only for the fewest crossings, which the finish does not look for.
+        // finish used them all, that reduction alone).
         let start = keep.crossfree.clone().or_else(|| keep.best.clone());
-        if (!makespan || keep.crossfree.is_none())
+        if (!makespan || large || keep.crossfree.is_none())
             && (large || limit.is_some() || keep.crossfree.is_none())
             && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), start)
         {

@@ -292,10 +292,12 @@ impl<'l, 'a> Step<'l, 'a> {
     }
 
     /// Rewrites route `k` under a fresh move count, so that no cached SWAP* insertion of the
-    /// route's earlier content passes for current.
+    /// route's earlier content passes for current; under the makespan objective the longest
+    /// routes, which the local search's deltas read, follow.
     fn rewrite(&mut self, k: usize, seq: &[u32]) {
         self.ls.moves += 1;
         self.ls.rewrite(k, seq);
+        self.ls.update_top();
     }
 
     /// Keeps the step's routes as the current solution.

@@ -27,7 +27,8 @@ impl Ls<'_> {
         }
     }
 
-    pub(super) fn update_top(&mut self) {
+    /// Recomputes the three longest routes (the makespan objective only).
+    pub(crate) fn update_top(&mut self) {
         if !self.makespan {
             return;
         }

@@ -7,20 +7,6 @@
 use super::*;
 use crate::model::{Convention, Id, Robot};
 
-/// `n` sites scattered pseudo-randomly over [0, 100]^2, with task energies of 1 to 3.
-fn scattered(n: usize) -> Vec<(f64, f64, f64)> {
-    (0..n as u64)
-        .map(|i| {
-            let h = (i + 1).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-            (
-                (h % 10_000) as f64 / 100.0,
-                (h / 10_000 % 10_000) as f64 / 100.0,
-                1.0 + (h / 100_000_000 % 3) as f64,
-            )
-        })
-        .collect()
-}
-
 #[test]
 fn an_iteration_limited_avoid_run_beyond_the_sparse_threshold_is_crossing_free_and_repeatable() {
     let n = uncross::SPARSE_MAX_SITES + 50;

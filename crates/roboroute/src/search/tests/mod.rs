@@ -208,6 +208,55 @@ fn makespan_with_huge_penalties_does_not_cycle() {
     plan_keeps_every_limit(&pts, limits, Some(3), true, false, Objective::Makespan, 0);
 }
 
+/// `n` sites scattered pseudo-randomly over [0, 100]^2, with task energies of 1 to 3.
+pub(super) fn scattered(n: usize) -> Vec<(f64, f64, f64)> {
+    (0..n as u64)
+        .map(|i| {
+            let h = (i + 1).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+            (
+                (h % 10_000) as f64 / 100.0,
+                (h / 10_000 % 10_000) as f64 / 100.0,
+                1.0 + (h / 100_000_000 % 3) as f64,
+            )
+        })
+        .collect()
+}
+
+/// From `ILS_MIN` sites the makespan objective gets the iterated local search, whose
+/// annealing and local search then weigh the longest route: with an unlimited fleet its longest
+/// route comes within a quarter of the round trip to the farthest site (160 against 138 with
+/// crossings allowed, 161 without), far below the energy objective's (238, 248), with the same
+/// plan for the same seed. An iterated local search that ignored the makespan gave 238 too; one
+/// whose ruin and recreate left the longest routes stale broke the local search's deltas.
+#[test]
+fn the_makespan_objective_on_large_instances_shortens_the_longest_route() {
+    let inst = instance(
+        &scattered(ILS_MIN + 49),
+        vec![Robot::new(Id::Num(1), 60.0, 0.0)],
+        true,
+        Convention::Rounded,
+    );
+    let farthest = (1..inst.nodes.len())
+        .map(|s| inst.d(0, s) + inst.d(s, 0))
+        .fold(0.0, f64::max);
+    for cr in [Crossings::Allow, Crossings::Avoid] {
+        let longest = |ob| {
+            let p = params(2, 400, cr, ob);
+            let plan = run(&inst, &p, None, &mut |_| {});
+            assert_valid(&inst, &plan);
+            if ob == Objective::Makespan {
+                assert_eq!(plan, run(&inst, &p, None, &mut |_| {}));
+            }
+            crate::plan::Report::new(&inst, &plan).max_route_distance
+        };
+        let (makespan, energy) = (longest(Objective::Makespan), longest(Objective::Energy));
+        assert!(
+            makespan <= 1.25 * farthest && makespan < 0.8 * energy,
+            "{cr:?}: longest route {makespan} against {energy} (farthest round trip {farthest})"
+        );
+    }
+}
+
 #[test]
 fn same_seed_and_iterations_give_the_same_plan() {
     let pts: Vec<(f64, f64, f64)> = (0..40)
