@@ -41,7 +41,7 @@ pub(crate) fn run_crossfree(
     let mut rng = Rng::new(seed ^ 0xc505_f4ee);
     let mut ls = Ls::new(data, makespan);
     ls.guard = Some(Guard::new(geo.clone()));
-    let pen = data.initial_penalty();
+    let pen = data.first_penalty(makespan);
     ls.set_penalty(pen);
     let crossed = !geo.crossing_free(&start);
     if crossed {

@@ -277,6 +277,28 @@ impl Data {
         }
     }
 
+    /// The first weights of the penalties for the objective: under the makespan objective
+    /// `MAKESPAN_WEIGHT` times those of `initial_penalty` (capped), since a move that shortens
+    /// the longest route gains that many times its distance. From the energy objective's
+    /// weights the adaptation took most of a short run to make the limits bind: with the fleets
+    /// of their names (`solve --robots K --objective makespan --time-limit 3`, seeds 1-4, side
+    /// by side) B-n45-k6, B-n51-k7, P-n55-k15, X-n153-k22 and X-n200-k36 left sites unassigned
+    /// in 12 of 20 runs, and in none with these (X-n153-k22's longest route 1373 against 1743,
+    /// seed 1). With an unlimited fleet the E and A sets at 2 s and the ten X instances at 5 s
+    /// are level (E-n76-k8 88 against 86, X-n1001-k43 2534 against 2535).
+    pub(crate) fn first_penalty(&self, makespan: bool) -> Penalty {
+        let pen = self.initial_penalty();
+        if !makespan {
+            return pen;
+        }
+        let (w, cap) = (super::individual::MAKESPAN_WEIGHT, self.pen_cap());
+        Penalty {
+            energy: (pen.energy * w).min(cap.energy),
+            dist: (pen.dist * w).min(cap.dist),
+            sites: (pen.sites * w).min(cap.sites),
+        }
+    }
+
     /// Largest weight of each penalty: HGS-CVRP's 1e6 (search units per unit of excess), or 100
     /// times the initial weight where distances are so long that 1e6 would not make a limit
     /// bind (coordinates of 1e10: the search then stayed among plans over the limits).

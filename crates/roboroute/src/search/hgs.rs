@@ -80,7 +80,7 @@ pub(crate) fn run(
     let mut r = Run {
         data,
         ls: Ls::new(data, settings.makespan),
-        pen: data.initial_penalty(),
+        pen: data.first_penalty(settings.makespan),
         pop: Population::new(settings.sizes),
         rng: Rng::new(seed),
         clock,

@@ -64,7 +64,7 @@ pub(crate) fn run(
     }
     let mut rng = Rng::new(seed);
     let mut ls = Ls::new(data, makespan);
-    let pen = data.initial_penalty();
+    let pen = data.first_penalty(makespan);
     // The repairs below run on a local search and a random stream of their own, so that the
     // annealing is the same as without them.
     let mut side = Rng::new(seed ^ 0x5e_ed5);
