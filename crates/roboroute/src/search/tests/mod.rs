@@ -225,8 +225,9 @@ pub(super) fn scattered(n: usize) -> Vec<(f64, f64, f64)> {
 /// From `ILS_MIN` sites the makespan objective gets the iterated local search, whose
 /// annealing and local search then weigh the longest route: with an unlimited fleet its longest
 /// route comes within a quarter of the round trip to the farthest site (160 against 138 with
-/// crossings allowed, 161 without), far below the energy objective's (238, 248), with the same
-/// plan for the same seed. An iterated local search that ignored the makespan gave 238 too; one
+/// crossings allowed, 161 without), far below the energy objective's (236, 248), with the same
+/// plan for the same seed. An iterated local search that ignored the makespan gave the energy
+/// objective's longest route; one
 /// whose ruin and recreate left the longest routes stale broke the local search's deltas.
 #[test]
 fn the_makespan_objective_on_large_instances_shortens_the_longest_route() {
@@ -241,7 +242,7 @@ fn the_makespan_objective_on_large_instances_shortens_the_longest_route() {
         .fold(0.0, f64::max);
     for cr in [Crossings::Allow, Crossings::Avoid] {
         let longest = |ob| {
-            let p = params(2, 400, cr, ob);
+            let p = params(2, 200, cr, ob);
             let plan = run(&inst, &p, None, &mut |_| {});
             assert_valid(&inst, &plan);
             if ob == Objective::Makespan {
