@@ -105,13 +105,14 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
         None => println!("{line}"),
     };
     say(format!(
-        "{:<14} {:>6} {:>12} {:>12} {:>8} {:>6} {:>9} {:>8} {:>6}",
+        "{:<14} {:>6} {:>12} {:>12} {:>8} {:>6} {:>9} {:>9} {:>8} {:>6}",
         "instance",
         "sites",
         "cost",
         "best-known",
         "gap %",
         "routes",
+        "longest",
         "crossings",
         "seconds",
         "check"
@@ -141,13 +142,14 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
         let ok = r.violations == 0 && r.unassigned == 0;
         broken += usize::from(!ok);
         say(format!(
-            "{:<14} {:>6} {:>12.2} {:>12} {:>8} {:>6} {:>9} {:>8.2} {:>6}",
+            "{:<14} {:>6} {:>12.2} {:>12} {:>8} {:>6} {:>9.1} {:>9} {:>8.2} {:>6}",
             r.name,
             r.sites,
             r.cost,
             r.best_known.map_or("-".into(), |b| format!("{b:.2}")),
             r.gap.map_or("-".into(), |g| format!("{g:.3}")),
             r.routes,
+            r.longest,
             r.crossings.map_or("-".into(), |c| c.to_string()),
             r.seconds,
             if ok { "valid" } else { "FAILED" }

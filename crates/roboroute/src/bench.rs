@@ -36,6 +36,8 @@ pub struct Row {
     /// `100 * (cost - best_known) / best_known`.
     pub gap: Option<f64>,
     pub routes: usize,
+    /// Distance of the longest route (what `Objective::Makespan` minimises first).
+    pub longest: f64,
     pub crossings: Option<usize>,
     pub feasible: bool,
     pub unassigned: usize,
@@ -147,6 +149,7 @@ pub fn run_one(
         gap: best.map(|b| 100.0 * (r.total_distance - b) / b),
         best_known: best,
         routes: r.routes.len(),
+        longest: r.max_route_distance,
         crossings: r.crossings,
         feasible: r.feasible,
         unassigned: r.unassigned.len(),
@@ -229,12 +232,12 @@ pub fn mean_gap(rows: &[Row]) -> Option<f64> {
 /// The rows as CSV (a header line first).
 pub fn to_csv(rows: &[Row]) -> String {
     let mut s = String::from(
-        "instance,sites,cost,best_known,gap_percent,routes,crossings,feasible,unassigned,seconds,violations\n",
+        "instance,sites,cost,best_known,gap_percent,routes,crossings,feasible,unassigned,seconds,violations,longest_route\n",
     );
     let opt = |v: Option<f64>, p: usize| v.map_or(String::new(), |v| format!("{v:.p$}"));
     for r in rows {
         s += &format!(
-            "{},{},{:.4},{},{},{},{},{},{},{:.3},{}\n",
+            "{},{},{:.4},{},{},{},{},{},{},{:.3},{},{:.4}\n",
             r.name,
             r.sites,
             r.cost,
@@ -245,7 +248,8 @@ pub fn to_csv(rows: &[Row]) -> String {
             r.feasible,
             r.unassigned,
             r.seconds,
-            r.violations
+            r.violations,
+            r.longest
         );
     }
     s
@@ -276,6 +280,43 @@ mod tests {
         let found = find_instances(std::slice::from_ref(&dir)).unwrap();
         assert_eq!(found.len(), 1);
         assert_eq!(best_known(&found[0]), Some(7.0));
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    #[test]
+    fn a_row_reports_the_longest_route_and_the_csv_carries_it() {
+        let dir = std::env::temp_dir().join(format!("rr-bench-long-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let f = dir.join("E-n22-k4.vrp");
+        std::fs::write(&f, include_str!("../fixtures/E-n22-k4.vrp")).unwrap();
+        let row = |objective| {
+            let opts = BenchOptions {
+                solve: Options {
+                    iterations: Some(100),
+                    objective,
+                    ..Options::method(solve::Method::Best)
+                },
+                time_per_site: None,
+                robots_from_name: false,
+                overrides: Overrides::default(),
+            };
+            run_one(&f, &opts, &mut |_| {}).unwrap()
+        };
+        let (energy, makespan) = (
+            row(solve::Objective::Energy),
+            row(solve::Objective::Makespan),
+        );
+        // The makespan objective trades distance for a shorter longest route.
+        assert!(
+            makespan.longest < energy.longest,
+            "{makespan:?}\n{energy:?}"
+        );
+        assert!(makespan.cost > energy.cost);
+        let csv = to_csv(std::slice::from_ref(&makespan));
+        let (head, line) = csv.trim_end().split_once('\n').unwrap();
+        assert!(head.ends_with(",longest_route"));
+        let last: f64 = line.rsplit(',').next().unwrap().parse().unwrap();
+        assert_eq!(last, makespan.longest);
         std::fs::remove_dir_all(dir).unwrap();
     }
 
