@@ -394,10 +394,10 @@ pub fn run(
         }
         // Where no crossing-free plan was found, from the cheapest feasible one, whose crossings
         // it brings down (with only an iteration limit below `ILS_MIN` sites, where the elite's
-        // finish used them all, that reduction alone).
+        // finish used them all, that reduction alone). Below `ILS_MIN` sites a time-limited
+        // makespan run found a crossing-free plan in the finish, which had the whole budget.
         let start = keep.crossfree.clone().or_else(|| keep.best.clone());
-        if (!makespan || large || keep.crossfree.is_none())
-            && (large || limit.is_some() || keep.crossfree.is_none())
+        if (large || keep.crossfree.is_none() || (limit.is_some() && !makespan))
             && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), start)
         {
             // Ruin and recreate among crossing-free plans, from the cheapest one found (or

@@ -227,8 +227,8 @@ pub(super) fn scattered(n: usize) -> Vec<(f64, f64, f64)> {
 /// route comes within a quarter of the round trip to the farthest site (160 against 138 with
 /// crossings allowed, 161 without), far below the energy objective's (236, 248), with the same
 /// plan for the same seed. An iterated local search that ignored the makespan gave the energy
-/// objective's longest route; one
-/// whose ruin and recreate left the longest routes stale broke the local search's deltas.
+/// objective's longest route; one whose ruin and recreate left the longest routes stale broke
+/// the local search's deltas.
 #[test]
 fn the_makespan_objective_on_large_instances_shortens_the_longest_route() {
     let inst = instance(
