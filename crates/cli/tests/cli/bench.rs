@@ -34,8 +34,10 @@ fn bench_skips_what_the_method_cannot_plan_and_goes_on() {
         let text = String::from_utf8_lossy(&out.stdout).to_string();
         let row = |l: &str| {
             let mut w: Vec<String> = l.split_whitespace().map(String::from).collect();
-            if w.len() == 9 && (w[8] == "valid" || w[8] == "FAILED") {
-                w.remove(7);
+            // A row ends in its seconds and its check; the seconds vary.
+            let n = w.len();
+            if n >= 2 && (w[n - 1] == "valid" || w[n - 1] == "FAILED") {
+                w.remove(n - 2);
             }
             w
         };
