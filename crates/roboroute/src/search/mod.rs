@@ -219,15 +219,36 @@ pub fn run(
     let pen = data.initial_penalty();
     let mut seeds = Vec::new();
     let given = initial.map(|p| from_plan(&data, p));
-    // The sweep seed with prohibitive penalties: feasible whenever the slots allow it. Its routes
-    // lie in disjoint sectors, so crossings come only from sites at equal angles, which the
-    // untangling removes.
-    let mut sweep = split::split(&data, &pen.times(1e6), &polar, slots);
     let avoid = params.crossings == Crossings::Avoid && inst.has_positions();
-    if avoid && let Some(geo) = uncross::Geo::new(inst) {
-        uncross::untangle(&geo, &data, &mut sweep, &mut || clock.reported_out());
-    }
-    seeds.push(sweep.clone());
+    // Nested routes beyond `SAVINGS_MAX` sites (see below), first: where they are made, the
+    // polar split is not (on Flanders2 its untangling and its count of crossings took 1.3 s).
+    let sweep_fits = limit.is_none_or(|l| l.as_secs_f64() >= n as f64 * SWEEP_SECONDS_PER_SITE);
+    let nested = (n > SAVINGS_MAX)
+        .then(|| {
+            let min_routes = if avoid { NESTED_MIN_ROUTES } else { 0.0 };
+            // Between two plans (one per number of bands) it stops when the next, taking as
+            // long as the last, would end after the deadline.
+            let mut last = std::time::Instant::now();
+            nested_start(inst, &data, makespan, min_routes, &mut || {
+                let now = std::time::Instant::now();
+                let next = now + (now - last);
+                last = now;
+                clock.reported_out() || clock.deadline().is_some_and(|d| next > d)
+            })
+        })
+        .flatten();
+    let nested_made = nested.is_some();
+    // The polar split with prohibitive penalties: feasible whenever the slots allow it. Its
+    // routes lie in disjoint sectors, so crossings come only from sites at equal angles, which
+    // the untangling removes.
+    let polar_split = (!nested_made).then(|| {
+        let mut routes = split::split(&data, &pen.times(1e6), &polar, slots);
+        if avoid && let Some(geo) = uncross::Geo::new(inst) {
+            uncross::untangle(&geo, &data, &mut routes, &mut || clock.reported_out());
+        }
+        seeds.push(routes.clone());
+        routes
+    });
     let mut keep = Keeper::new(inst, &data, avoid);
     if avoid && let Some(geo) = uncross::Geo::new(inst) {
         let mut elite = uncross::Elite::new(&data, geo, makespan, params.seed);
@@ -243,7 +264,9 @@ pub fn run(
         keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
         seeds.insert(0, routes);
     }
-    keep.offer(&Indiv::new(&data, &pen, sweep, makespan));
+    if let Some(routes) = polar_split {
+        keep.offer(&Indiv::new(&data, &pen, routes, makespan));
+    }
     // Clarke-Wright savings: a better start than random tours on large instances.
     if n <= SAVINGS_MAX {
         seeds.push(from_plan(&data, &crate::construct::savings(inst)));
@@ -251,8 +274,9 @@ pub fn run(
     // Gillett-Miller sweep: crossing-free on the plane when its clusters span less than half a
     // turn (no cluster ends inside a ray of sites at one angle), the fallback of
     // `Crossings::Avoid`; a seed up to `SAVINGS_MAX` sites. Beyond, when the budget allows it,
-    // it is only a crossing-free start; where nested routes are made (`nested_start`), they
-    // are the search's first seed and the crossing-free start instead: Flanders1's nested
+    // it is only a crossing-free start; where nested routes are made (`nested_start`, beyond
+    // `SAVINGS_MAX` sites whatever the budget), they are the search's first seed and the
+    // crossing-free start instead: Flanders1's nested
     // routes (8512817) are cheaper than what the crossing-free search made of the sweep in a
     // minute (8955713), and the search with crossings, seeded with them, leaves the repair a
     // plan near a crossing-free one. There the sweep is not made: on the six XXL instances
@@ -266,24 +290,20 @@ pub fn run(
     // the best-known costs against 5.03% over the ten instances (Flanders2 8.74% against
     // 13.03%, Antwerp2 3.84% against 5.48%, Flanders1 2.78% against 3.73%; Leuven2 4.44%
     // against 4.15%). The sweep's tours, 3.5 s on Flanders2, gave 5036882 there, above both.
-    let sweep_fits = limit.is_none_or(|l| l.as_secs_f64() >= n as f64 * SWEEP_SECONDS_PER_SITE);
-    let nested = (n > SAVINGS_MAX && sweep_fits)
-        .then(|| {
-            let min_routes = if avoid { NESTED_MIN_ROUTES } else { 0.0 };
-            nested_start(inst, &data, makespan, min_routes, &mut || {
-                clock.reported_out()
-            })
-        })
-        .flatten();
-    let nested_made = nested.is_some();
+    //
+    // Nested routes are made under a budget too short for the sweep as well (their first plan
+    // takes about 1.5 s on Flanders2's 30,000 sites), and the polar split is then not made:
+    // its long sector routes make every count of crossings slow. `solve --time-limit 5 --seed
+    // 1`, beside the search that made them only where the sweep fits and the split always:
+    // Flanders2 5548230 against 81567278 (`avoid`, 5.7 s of wall time against 6.9) and 5179970
+    // against 7676301 (`allow`), Brussels1 646885 against 763577 and 545140 against 553541.
     if let Some(routes) = nested {
         keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
+        // The first seed, under `Crossings::Allow` the last (in the polar split's place: each
+        // seed gets a whole local search).
         if avoid {
             seeds.insert(0, routes);
         } else {
-            // The polar split, the last seed (no savings beyond `SAVINGS_MAX`), gives way: each
-            // seed gets a whole local search.
-            seeds.pop();
             seeds.push(routes);
         }
     }

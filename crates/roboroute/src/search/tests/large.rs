@@ -2,7 +2,7 @@
 //! search at once (its plan serves every site, crosses nothing and is the same for the same
 //! seed), and the incremental local search, which visits only the sites it must test; the
 //! ruin and recreate's return to its last solution within the limits; and nested routes as the
-//! start of a run with crossings.
+//! start of a run with crossings, and of a run too short for the sweep.
 
 use super::*;
 use crate::model::{Convention, Id, Robot};
@@ -155,5 +155,40 @@ fn nested_routes_start_a_large_allow_run_for_any_fleet_and_an_avoid_run_from_200
         length(&sites),
         searched,
         "the run starts from its nested routes"
+    );
+}
+
+/// A budget too short for the sweep still gets nested routes (their first plan, three bands),
+/// and the polar split is then not made: some 270 robots of 15 for 2050 sites, a millisecond.
+/// The search that made nested routes only where the sweep fitted returned the split's plan.
+#[test]
+fn a_run_too_short_for_the_sweep_still_starts_from_nested_routes() {
+    let inst = instance(
+        &scattered(SAVINGS_MAX + 50),
+        vec![Robot::new(Id::Num(1), 15.0, 0.0)],
+        true,
+        Convention::Rounded,
+    );
+    let length = |plan: &Plan| -> f64 {
+        plan.routes
+            .iter()
+            .map(|r| inst.route_distance(&r.sites))
+            .sum()
+    };
+    let first = crate::construct::nested(&inst, crate::construct::NESTED_BANDS[0])
+        .expect("nested routes within the limits");
+    let p = Params {
+        time_limit: Some(Duration::from_millis(1)),
+        iterations: None,
+        ..params(1, 0, Crossings::Avoid, Objective::Energy)
+    };
+    let plan = run(&inst, &p, None, &mut |_| {});
+    assert_valid(&inst, &plan);
+    assert_eq!(crate::plan::Report::new(&inst, &plan).crossings, Some(0));
+    assert!(
+        length(&plan) <= length(&first) + 1e-6,
+        "{} against the nested routes' {}",
+        length(&plan),
+        length(&first)
     );
 }
