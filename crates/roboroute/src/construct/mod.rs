@@ -14,7 +14,7 @@ pub use ballou::{ballou, ballou_reference};
 pub use nested::{NESTED_BANDS, nested, nested_cheapest, nested_cheapest_until};
 pub use paper::{paper, polar_order};
 pub use savings::savings;
-pub use sweep::sweep;
+pub use sweep::{sweep, sweep_until};
 pub use tour::improve_tour;
 
 #[cfg(test)]

@@ -1,11 +1,12 @@
 //! Gillett-Miller sweep (Gillett & Miller 1974): sites in polar-angle order around the depot are
 //! cut into clusters, one per robot, each as large as the robot's limits allow; each cluster's
 //! tour is built by cheapest insertion and improved by 2-opt and Or-opt (`tour`). As in
-//! Gillett-Miller, every starting site of the sweep (64 evenly spaced ones above 64 sites, 16
-//! above 1000) and both directions are tried; the tours of the most promising trials (all up to 1000
-//! sites, the best 4 above) are improved, and the best plan wins: fewest unassigned sites,
-//! then least energy, then least distance, then the earliest trial. Trials run in parallel; the
-//! winner does not depend on the number of threads.
+//! Gillett-Miller, every starting site of the sweep (64 evenly spaced ones above 64 sites) and
+//! both directions are tried; the tours of the most promising trials (all up to 1000 sites, the
+//! best 4 above) are improved, and the best plan wins: fewest unassigned sites, then least
+//! energy, then least distance, then the earliest trial. Trials run in parallel; the winner
+//! does not depend on the number of threads. `sweep_until` may stop early: its trials come in
+//! groups spread around the turn, and once told to stop it improves the best trial so far.
 
 use super::paper::sweep_order;
 use super::tour::improve_tour_bounded;
@@ -62,12 +63,7 @@ fn tour_edges(inst: &Instance, tour: &[usize], out: &mut Vec<f64>) {
 /// when it holds other sites: a ray from the depot shared by two clusters makes their routes
 /// cross, since the farther cluster's route passes by the nearer's sites (Ghent1's integer
 /// coordinates gave 28 crossings).
-fn trial(
-    inst: &Instance,
-    order: &[usize],
-    angle: &[f64],
-    symmetric: bool,
-) -> (Plan, (usize, f64, f64)) {
+fn trial(inst: &Instance, order: &[usize], angle: &[f64], symmetric: bool) -> (Plan, Score) {
     let mut plan = Plan::default();
     let mut next = 0;
     let mut k = 0;
@@ -161,15 +157,52 @@ fn trial(
     (plan, score)
 }
 
+/// A plan's score: unassigned sites, energy, distance (see `better`).
+type Score = (usize, f64, f64);
+
 /// Whether score `a` beats `b`: fewer unassigned, then less energy, then less distance (with a
 /// relative tolerance, so that summation order does not decide).
-fn better(a: (usize, f64, f64), b: (usize, f64, f64)) -> bool {
+fn better(a: Score, b: Score) -> bool {
     let less = |x: f64, y: f64| x < y - 1e-9 * y.abs().max(1.0);
     a.0 < b.0 || (a.0 == b.0 && (less(a.1, b.1) || (!less(b.1, a.1) && less(a.2, b.2))))
 }
 
+/// Trials made between two questions of `sweep_until`'s `stop`: 8 starting sites, both ways
+/// (about 0.3 s of one thread on Flanders2's 30,000 sites).
+const TRIAL_GROUP: usize = 16;
+
 /// Plans `inst` with the sweep baseline. Needs site positions.
+///
+/// ```
+/// use roboroute::{construct, formats, plan::Report};
+/// let sites: Vec<String> = (1..=90)
+///     .map(|i| {
+///         let a = i as f64 * 0.7;
+///         format!(r#"{{"id": {i}, "x": {:.3}, "y": {:.3}, "task_energy": 1}}"#,
+///             (a.cos() * (1 + i % 7) as f64), (a.sin() * (1 + i % 7) as f64))
+///     })
+///     .collect();
+/// let text = format!(r#"{{"depot": {{"id": 0, "x": 0, "y": 0}}, "sites": [{}],
+///     "robots": [{{"capacity": 12, "count": 20}}]}}"#, sites.join(", "));
+/// let inst = formats::load_text(&text, "m.json", None, &Default::default()).unwrap();
+/// let all = construct::sweep(&inst);
+/// assert!(Report::new(&inst, &all).feasible);
+/// // Stopped after its first group of trials: a plan still, never a cheaper one.
+/// let mut asked = 0;
+/// let first = construct::sweep_until(&inst, &mut || { asked += 1; true });
+/// assert_eq!(asked, 1);
+/// let cost = |p: &roboroute::plan::Plan| Report::new(&inst, p).total_distance;
+/// assert!(Report::new(&inst, &first).feasible && cost(&first) >= cost(&all) * (1.0 - 1e-9));
+/// assert_eq!(construct::sweep_until(&inst, &mut || false), all);
+/// ```
 pub fn sweep(inst: &Instance) -> Plan {
+    sweep_until(inst, &mut || false)
+}
+
+/// `sweep`, asking `stop` after each group of `TRIAL_GROUP` trials (groups spread around the
+/// turn, by bit-reversed order of the starting sites): once it says stop, the trials made so
+/// far decide, and only the best of them gets its tours improved. Never stopped, it is `sweep`.
+pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
     let base = sweep_order(inst);
     let n = base.len();
     if n == 0 {
@@ -201,16 +234,34 @@ pub fn sweep(inst: &Instance) -> Plan {
         .iter()
         .flat_map(|&s| [(s, false), (s, true)])
         .collect();
-    let results: Vec<(Plan, (usize, f64, f64))> = trials
-        .par_iter()
-        .map(|&(s, backward)| {
-            let mut order: Vec<usize> = base[s..].iter().chain(&base[..s]).copied().collect();
-            if backward {
-                order.reverse();
-            }
-            trial(inst, &order, &angle, symmetric)
-        })
-        .collect();
+    // The starts in bit-reversed order, so that the trials of any first groups lie around the
+    // whole turn; the results keep the trials' own order, which breaks ties as before.
+    let mut by_spread: Vec<usize> = (0..starts.len()).collect();
+    by_spread.sort_by_key(|&i| ((i as u32).reverse_bits(), i));
+    let by_spread: Vec<usize> = by_spread.iter().flat_map(|&i| [2 * i, 2 * i + 1]).collect();
+    let mut made: Vec<Option<(Plan, Score)>> = vec![None; trials.len()];
+    let mut stopped = false;
+    for group in by_spread.chunks(TRIAL_GROUP) {
+        let plans: Vec<(Plan, Score)> = group
+            .par_iter()
+            .map(|&t| {
+                let (s, backward) = trials[t];
+                let mut order: Vec<usize> = base[s..].iter().chain(&base[..s]).copied().collect();
+                if backward {
+                    order.reverse();
+                }
+                trial(inst, &order, &angle, symmetric)
+            })
+            .collect();
+        for (&t, plan) in group.iter().zip(plans) {
+            made[t] = Some(plan);
+        }
+        if stop() {
+            stopped = true;
+            break;
+        }
+    }
+    let results: Vec<(Plan, Score)> = made.into_iter().flatten().collect();
     // Tours are improved on the most promising trials only (all of them up to 1000 sites).
     // By the exact scores: `better`'s tolerance is not transitive, so it is no order to sort
     // by (the sort may panic on one that is not total, as on coordinates of 4e9).
@@ -222,8 +273,14 @@ pub fn sweep(inst: &Instance) -> Plan {
             .then(x.2.total_cmp(&y.2))
             .then(a.cmp(&b))
     });
-    let keep = if n <= 1000 { rank.len() } else { 4 };
-    let improved: Vec<(Plan, (usize, f64, f64))> = rank[..keep]
+    let keep = if stopped {
+        1
+    } else if n <= 1000 {
+        rank.len()
+    } else {
+        4
+    };
+    let improved: Vec<(Plan, Score)> = rank[..keep]
         .par_iter()
         .map(|&k| improve_plan(inst, &results[k].0, symmetric))
         .collect();
@@ -241,7 +298,7 @@ pub fn sweep(inst: &Instance) -> Plan {
 }
 
 /// `plan` with every tour improved, and its new score.
-fn improve_plan(inst: &Instance, plan: &Plan, symmetric: bool) -> (Plan, (usize, f64, f64)) {
+fn improve_plan(inst: &Instance, plan: &Plan, symmetric: bool) -> (Plan, Score) {
     let mut plan = plan.clone();
     let (mut energy, mut distance) = (0.0, 0.0);
     for r in &mut plan.routes {

@@ -136,9 +136,18 @@ const AVOID_FINISH_UNTIL: f64 = 0.6;
 pub(crate) const SAVINGS_MAX: usize = 2000;
 
 /// Beyond `SAVINGS_MAX` sites, the least time limit per site for which `Crossings::Avoid` makes
-/// the Gillett-Miller sweep (it takes about 3.5 s of the search's one thread on Flanders2's
-/// 30,000 sites, whose limit must then be 15 s or more).
+/// the whole Gillett-Miller sweep (it takes about 3.5 s of the search's one thread on
+/// Flanders2's 30,000 sites, whose limit must then be 15 s or more, 1.6 s on Brussels2's 16,000)
+/// and lets the elite repair its crossings as long as it needs (220 on Ghent2: 3.4 s).
 const SWEEP_SECONDS_PER_SITE: f64 = 0.0005;
+
+/// Under a shorter limit, the share of it within which the sweep makes its trials
+/// (`construct::sweep_until`); its plan is then kept only when it crosses nothing. `bench
+/// XXL/Instances --time-limit 5 --crossings avoid`, beside the search that made no sweep there:
+/// 22.4% above the best-known costs against 28.5% (Brussels2 431080 against 664373; Ghent2,
+/// whose sweep crosses, 376631 against 368038), at 2 s 40.0% against 88.5%. Letting the elite
+/// repair Ghent2's sweep within the share gave 391186 at 5 s, beyond it 2961977.
+const SWEEP_SHARE: f64 = 0.25;
 
 /// Number of sites from which the search is the iterated local search (`ils`) rather than the
 /// genetic search. Measured at 30 s on X-n153-k22 .. X-n1001-k43
@@ -165,9 +174,11 @@ pub fn default_time_limit(sites: usize) -> Duration {
     Duration::from_secs_f64((sites as f64 / 50.0).clamp(1.0, 60.0))
 }
 
-/// The Gillett-Miller sweep's plan as route slots, untangled beyond `SAVINGS_MAX` sites.
+/// The Gillett-Miller sweep's plan as route slots, its trials until `clock` is out, untangled
+/// beyond `SAVINGS_MAX` sites.
 fn sweep_start(inst: &Instance, data: &data::Data, clock: &mut clock::Clock) -> Vec<Vec<u32>> {
-    let mut routes = from_plan(data, &crate::construct::sweep(inst));
+    let plan = crate::construct::sweep_until(inst, &mut || clock.reported_out());
+    let mut routes = from_plan(data, &plan);
     if inst.n_sites() > SAVINGS_MAX
         && let Some(geo) = uncross::Geo::new(inst)
     {
@@ -222,7 +233,6 @@ pub fn run(
     let avoid = params.crossings == Crossings::Avoid && inst.has_positions();
     // Nested routes beyond `SAVINGS_MAX` sites (see below), first: where they are made, the
     // polar split is not (on Flanders2 its untangling and its count of crossings took 1.3 s).
-    let sweep_fits = limit.is_none_or(|l| l.as_secs_f64() >= n as f64 * SWEEP_SECONDS_PER_SITE);
     let nested = (n > SAVINGS_MAX)
         .then(|| {
             let min_routes = if avoid { NESTED_MIN_ROUTES } else { 0.0 };
@@ -273,10 +283,10 @@ pub fn run(
     }
     // Gillett-Miller sweep: crossing-free on the plane when its clusters span less than half a
     // turn (no cluster ends inside a ray of sites at one angle), the fallback of
-    // `Crossings::Avoid`; a seed up to `SAVINGS_MAX` sites. Beyond, when the budget allows it,
-    // it is only a crossing-free start; where nested routes are made (`nested_start`, beyond
-    // `SAVINGS_MAX` sites whatever the budget), they are the search's first seed and the
-    // crossing-free start instead: Flanders1's nested
+    // `Crossings::Avoid`; a seed up to `SAVINGS_MAX` sites. Beyond, it is only a crossing-free
+    // start (under a short budget, see `SWEEP_SHARE`); where nested routes are made
+    // (`nested_start`, beyond `SAVINGS_MAX` sites whatever the budget), they are the search's
+    // first seed and the crossing-free start instead: Flanders1's nested
     // routes (8512817) are cheaper than what the crossing-free search made of the sweep in a
     // minute (8955713), and the search with crossings, seeded with them, leaves the repair a
     // plan near a crossing-free one. There the sweep is not made: on the six XXL instances
@@ -291,8 +301,9 @@ pub fn run(
     // 13.03%, Antwerp2 3.84% against 5.48%, Flanders1 2.78% against 3.73%; Leuven2 4.44%
     // against 4.15%). The sweep's tours, 3.5 s on Flanders2, gave 5036882 there, above both.
     //
-    // Nested routes are made under a budget too short for the sweep as well (their first plan
-    // takes about 1.5 s on Flanders2's 30,000 sites), and the polar split is then not made:
+    // Nested routes are made under any budget (their first plan takes about 1.5 s on
+    // Flanders2's 30,000 sites; before, only where the whole sweep fitted), and the polar split
+    // is then not made:
     // its long sector routes make every count of crossings slow. `solve --time-limit 5 --seed
     // 1`, beside the search that made them only where the sweep fits and the split always:
     // Flanders2 5548230 against 81567278 (`avoid`, 5.7 s of wall time against 6.9) and 5179970
@@ -307,9 +318,17 @@ pub fn run(
             seeds.push(routes);
         }
     }
-    if avoid && !nested_made && (n <= SAVINGS_MAX || sweep_fits) {
+    let sweep_fits = n <= SAVINGS_MAX
+        || limit.is_none_or(|l| l.as_secs_f64() >= n as f64 * SWEEP_SECONDS_PER_SITE);
+    if avoid && !nested_made {
+        if !sweep_fits {
+            clock.limit = limit.map(|l| l.mul_f64(SWEEP_SHARE));
+        }
         let routes = sweep_start(inst, &data, &mut clock);
-        keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
+        clock.limit = limit;
+        if sweep_fits || uncross::crossing_free(inst, &routes) {
+            keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
+        }
         if n <= SAVINGS_MAX {
             seeds.push(routes);
         }

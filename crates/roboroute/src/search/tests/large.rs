@@ -192,3 +192,39 @@ fn a_run_too_short_for_the_sweep_still_starts_from_nested_routes() {
         length(&first)
     );
 }
+
+/// Without nested routes (some 103 robots of 40, fewer than 200), a budget too short for the
+/// whole sweep still gets the sweep's first trials, kept as they cross nothing: a millisecond
+/// returns no more than their plan. The search that made no sweep there returned the polar
+/// split's plan.
+#[test]
+fn a_run_too_short_for_the_whole_sweep_keeps_its_first_trials() {
+    let inst = instance(
+        &scattered(SAVINGS_MAX + 50),
+        vec![Robot::new(Id::Num(1), 40.0, 0.0)],
+        true,
+        Convention::Rounded,
+    );
+    let length = |plan: &Plan| -> f64 {
+        plan.routes
+            .iter()
+            .map(|r| inst.route_distance(&r.sites))
+            .sum()
+    };
+    let first = crate::construct::sweep_until(&inst, &mut || true);
+    assert_eq!(crate::plan::Report::new(&inst, &first).crossings, Some(0));
+    let p = Params {
+        time_limit: Some(Duration::from_millis(1)),
+        iterations: None,
+        ..params(1, 0, Crossings::Avoid, Objective::Energy)
+    };
+    let plan = run(&inst, &p, None, &mut |_| {});
+    assert_valid(&inst, &plan);
+    assert_eq!(crate::plan::Report::new(&inst, &plan).crossings, Some(0));
+    assert!(
+        length(&plan) <= length(&first) + 1e-6,
+        "{} against the sweep's {}",
+        length(&plan),
+        length(&first)
+    );
+}
