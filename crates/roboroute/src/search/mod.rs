@@ -18,7 +18,8 @@
 //! (polar tour, nested routes as a start, slots' robots, plan conversions), `split`,
 //! `individual`, `ls` with `moves` and `swapstar` (the local search; `top`: SWAP*'s kept
 //! moves), `population`, `hgs` (the genetic loop), `ils` with `step` (ruin and recreate),
-//! `uncross` (crossing-free plans),
+//! `uncross` (crossing-free plans), `avoid` (the phases of a crossing-free run after the search
+//! with crossings), `crossfree` (its last, the crossing-free ruin and recreate),
 //! `keeper` (the best solutions found), `repair` (limits on exact measures), `clock` (budget and
 //! status), `bench` (the local search alone, for benchmarks).
 //!
@@ -27,6 +28,7 @@
 //! stops it early; with neither, `default_time_limit` (one second per 50 sites, between 1 and 60
 //! seconds).
 
+mod avoid;
 mod bench;
 mod clock;
 mod crossfree;
@@ -106,31 +108,6 @@ pub struct Status {
     /// What the exact method proved about its plan (`None` from the search, which proves nothing).
     pub proof: Option<crate::exact::Proof>,
 }
-
-/// Share of a time limit that the genetic search gets under `Crossings::Avoid`: half up to 300
-/// sites, rising to 85% at 1000 sites (large instances need the genetic search's time more).
-fn avoid_search_share(sites: usize) -> f64 {
-    (0.5 + 0.35 * (sites as f64 - 300.0) / 700.0).clamp(0.5, 0.85)
-}
-
-/// Share of the budget that the iterated local search gets under `Crossings::Avoid` before it
-/// goes on among crossing-free plans only. Small: on large instances the best plans found with
-/// crossings are too tangled to repair (hundreds of crossings on X-n1001-k43), and the
-/// crossing-free ruin and recreate gains more from the time. Measured at 30 s on X-n153-k22,
-/// X-n303-k21, X-n401-k29 and X-n701-k44 (`bench --crossings avoid`): mean gap 6.97% with
-/// shares (0.3, 0.45), 5.77% with (0.1, 0.15), 5.45% with (0.02, 0.03).
-const AVOID_ILS_SHARE: f64 = 0.05;
-
-/// Under `Crossings::Avoid` on large instances, the fraction of the budget by which the repair
-/// of the best plans ends.
-const AVOID_REPAIR_UNTIL: f64 = 0.08;
-
-/// Under `Crossings::Avoid` below `ILS_MIN` sites (energy objective), the fraction of the budget
-/// by which the crossing-free elite's search ends; the crossing-free ruin and recreate gets the
-/// rest. Measured at 2 s (`bench --crossings avoid`, seeds 1-3): the price of crossing-free
-/// plans on the E instances below 100 sites fell from 1.06% to 0.95% on average, on A (seed 1)
-/// from 2.71% to 2.57%.
-const AVOID_FINISH_UNTIL: f64 = 0.6;
 
 /// Largest number of sites for which the search also starts from the savings and sweep plans.
 pub(crate) const SAVINGS_MAX: usize = 2000;
@@ -342,11 +319,7 @@ pub fn run(
     let large = n >= ILS_MIN;
     if avoid {
         // The search gets a share of the budget; the crossing-free finish the rest.
-        let share = if large {
-            AVOID_ILS_SHARE
-        } else {
-            avoid_search_share(n)
-        };
+        let share = avoid::search_share(n, large);
         clock.limit = limit.map(|l| l.mul_f64(share));
         if large {
             clock.iterations = params.iterations.map(|i| (i as f64 * share) as u64);
@@ -380,79 +353,15 @@ pub fn run(
     clock.limit = limit;
     clock.iterations = params.iterations;
     let chosen = if avoid {
-        // The repair of the best plans and the crossing-free elite get time up to
-        // `AVOID_REPAIR_UNTIL` (large instances) or `AVOID_FINISH_UNTIL`, the crossing-free ruin
-        // and recreate the rest (with only an iteration limit below `ILS_MIN` sites the
-        // elite's finish uses the iterations, deterministically).
-        let until = if large {
-            AVOID_REPAIR_UNTIL
-        } else {
-            AVOID_FINISH_UNTIL
+        let phase = avoid::Phase {
+            data: &data,
+            inst,
+            settings: &settings,
+            params,
+            limit,
+            large,
         };
-        // Under the makespan objective below `ILS_MIN` sites the finish keeps the whole budget:
-        // with the crossing-free ruin and recreate after it, as under the energy objective,
-        // the E and A sets at 2 s (unlimited fleet, side by side) gave one longer route
-        // (E-n76-k8 87 against 86) and distances level (A-n80-k10 2028 against 2040, E-n76-k14
-        // 1260 against 1248; the other 33 the same).
-        if !makespan || large {
-            clock.limit = limit.map(|l| l.mul_f64(until));
-        }
-        let finish_iterations = if large { None } else { params.iterations };
-        let mut chosen = uncross::finish(&data, &mut keep, &mut clock, finish_iterations);
-        clock.limit = limit;
-        // No plan within the limits yet (a fixed fleet near the least it can be): the search
-        // with crossings goes on from the least penalised plan, for half of what is left, and
-        // for the rest when it still found none (a plan that serves more sites).
-        if let Some(l) = limit {
-            for last in [false, true] {
-                let Some(any) = keep.any.clone().filter(|_| keep.best.is_none()) else {
-                    break;
-                };
-                let f = clock.fraction();
-                clock.limit = Some(if last {
-                    l
-                } else {
-                    l.mul_f64(f + (1.0 - f) / 2.0)
-                });
-                let from = [any.routes];
-                if large {
-                    ils::run(
-                        &data,
-                        &from,
-                        &mut clock,
-                        &mut keep,
-                        params.seed,
-                        false,
-                        makespan,
-                    );
-                } else {
-                    hgs::run(&data, &settings, &from, &mut clock, &mut keep, params.seed);
-                }
-                clock.limit = limit;
-            }
-        }
-        // Where no crossing-free plan was found, from the cheapest feasible one, whose crossings
-        // it brings down (with only an iteration limit below `ILS_MIN` sites, where the elite's
-        // finish used them all, that reduction alone). Below `ILS_MIN` sites a time-limited
-        // makespan run found a crossing-free plan in the finish, which had the whole budget.
-        let start = keep.crossfree.clone().or_else(|| keep.best.clone());
-        if (large || keep.crossfree.is_none() || (limit.is_some() && !makespan))
-            && let (Some(geo), Some(start)) = (uncross::Geo::new(inst), start)
-        {
-            // Ruin and recreate among crossing-free plans, from the cheapest one found (or
-            // among plans of ever fewer crossings).
-            crossfree::run_crossfree(
-                &data,
-                &geo,
-                start.routes,
-                &mut clock,
-                &mut keep,
-                params.seed,
-                makespan,
-            );
-            chosen = keep.crossfree.clone();
-        }
-        chosen.or_else(|| keep.fewest.as_ref().map(|f| f.1.clone()))
+        avoid::finish(&phase, &mut keep, &mut clock)
     } else {
         keep.best.clone()
     };
