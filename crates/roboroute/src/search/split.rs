@@ -3,7 +3,9 @@
 //! prefixes. The route cost is the slot's penalised cost (`Slot::cost`), which on this energy
 //! model is not linear in the load (travel energy depends on distance), so the Bellman form is
 //! used with routes cut at 1.5 times the usable energy, as HGS-CVRP's simple split; with a
-//! limited number of route slots the layered form of the same recursion.
+//! limited number of route slots the layered form of the same recursion, unless the slots are
+//! alike and the simple split keeps their number (then it is the layered one's optimum too), or
+//! the layered table would be too large (then the next fit: each route as long as it can be).
 
 use super::data::{Data, Penalty};
 
@@ -15,7 +17,11 @@ pub(crate) fn split(data: &Data, pen: &Penalty, tour: &[u32], slots: usize) -> V
     if n == 0 || slots == 0 {
         return routes;
     }
-    if data.unlimited {
+    // Where every slot is alike (an unlimited fleet, or robots alike but for their ids), the
+    // cutting without a bound on the routes is optimal whenever it keeps the bound: the
+    // layered table, about `slots` times the work, only when it does not.
+    let mut per_route = 1;
+    if data.alike {
         let (cuts, used) = unlimited(data, pen, tour);
         if used <= slots {
             for (k, w) in cuts.windows(2).enumerate() {
@@ -23,6 +29,16 @@ pub(crate) fn split(data: &Data, pen: &Penalty, tour: &[u32], slots: usize) -> V
             }
             return routes;
         }
+        per_route = n.div_ceil(used.max(1));
+    }
+    // The layered table extends every route of every slot: about `slots * n * per_route`
+    // steps (1.5 times a route's sites), 14 s of one thread on Flanders2 with 260 robots.
+    let steps = slots
+        .saturating_mul(n)
+        .saturating_mul(per_route + per_route / 2);
+    if data.alike && steps > LAYERED_MAX_STEPS {
+        next_fit(data, tour, &mut routes);
+        return routes;
     }
     if slots.saturating_mul(n) > 30_000_000 {
         // Too large for the layered table: cut evenly (the search repairs it).
@@ -34,6 +50,34 @@ pub(crate) fn split(data: &Data, pen: &Penalty, tour: &[u32], slots: usize) -> V
     }
     layered(data, pen, tour, &mut routes);
     routes
+}
+
+/// Most steps of the layered table for slots alike (about a second of one thread); beyond,
+/// `next_fit`.
+const LAYERED_MAX_STEPS: usize = 100_000_000;
+
+/// The tour cut in its order, each route as long as its slot's limits allow (the fewest routes
+/// for this order); what the slots cannot take goes on the last route.
+fn next_fit(data: &Data, tour: &[u32], routes: &mut [Vec<u32>]) {
+    let (mut k, mut dist, mut task, mut prev) = (0usize, 0i64, 0.0f64, 0usize);
+    for &node in tour {
+        let v = node as usize;
+        let slot = &data.slots[k];
+        let open = dist + data.d(prev, v);
+        let closed = open + data.d(v, 0);
+        let sites = routes[k].len() + 1;
+        let fits = task + data.task[v] + slot.alpha * closed as f64 <= slot.usable
+            && closed <= slot.max_dist
+            && sites <= slot.max_sites;
+        if fits || routes[k].is_empty() || k + 1 == routes.len() {
+            (dist, task) = (open, task + data.task[v]);
+        } else {
+            k += 1;
+            (dist, task) = (data.d(0, v), data.task[v]);
+        }
+        routes[k].push(node);
+        prev = v;
+    }
 }
 
 /// Candidate routes `tour[i..j]` for `j` beyond `i`, with their penalised cost in slot `s`,
@@ -67,7 +111,8 @@ fn extend(
     }
 }
 
-/// Unlimited routes: the cut positions (0, ..., n) and the number of routes.
+/// Unlimited routes, each in slot 0's terms: the cut positions (0, ..., n) and the number of
+/// routes.
 fn unlimited(data: &Data, pen: &Penalty, tour: &[u32]) -> (Vec<usize>, usize) {
     let n = tour.len();
     let mut pot = vec![f64::INFINITY; n + 1];
@@ -136,5 +181,65 @@ fn layered(data: &Data, pen: &Penalty, tour: &[u32], routes: &mut [Vec<u32>]) {
         routes[k - 1] = tour[i..j].to_vec();
         j = i;
         k -= 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Convention, Id, Robot};
+    use crate::search::tests::{instance, scattered};
+
+    /// The penalised cost of `routes`, route `k` in slot `k`.
+    fn cost(data: &Data, pen: &Penalty, routes: &[Vec<u32>]) -> f64 {
+        let mut total = 0.0;
+        for (k, r) in routes.iter().enumerate() {
+            let mut dist = 0i64;
+            let mut prev = 0usize;
+            for &v in r {
+                dist += data.d(prev, v as usize);
+                prev = v as usize;
+            }
+            if !r.is_empty() {
+                dist += data.d(prev, 0);
+            }
+            let task = r.iter().map(|&v| data.task[v as usize]).sum();
+            total += data.slots[k].cost(pen, dist, task, r.len());
+        }
+        total
+    }
+
+    /// Robots alike: the unbounded cutting, where it keeps the bound, costs what the layered
+    /// table gives; where it does not, the layered table (small) or the next fit (too large)
+    /// keeps the bound, and the next fit keeps every limit when the order allows it.
+    #[test]
+    fn robots_alike_are_cut_unbounded_when_that_keeps_the_bound() {
+        let robots = vec![Robot::new(Id::Num(1), 30.0, 0.0); 40];
+        let inst = instance(&scattered(120), robots, false, Convention::Rounded);
+        let data = Data::new(&inst, 40, 10);
+        assert!(data.alike && !data.unlimited);
+        let pen = data.initial_penalty().times(1e6);
+        let tour: Vec<u32> = (1..=120).collect();
+        let fast = split(&data, &pen, &tour, 40);
+        let mut table = vec![Vec::new(); 40];
+        layered(&data, &pen, &tour, &mut table);
+        let (a, b) = (cost(&data, &pen, &fast), cost(&data, &pen, &table));
+        assert!((a - b).abs() <= 1e-9 * b.abs(), "{a} against {b}");
+        // Fewer slots than the unbounded cutting uses.
+        let (_, used) = unlimited(&data, &pen, &tour);
+        let few = used - 1;
+        let bounded = split(&data, &pen, &tour, few);
+        assert_eq!(bounded.len(), few);
+        assert_eq!(bounded.concat(), tour, "every site once, in order");
+        let mut fit = vec![Vec::new(); used];
+        next_fit(&data, &tour, &mut fit);
+        assert_eq!(fit.concat(), tour);
+        assert!(
+            cost(&data, &pen, &fit) < 1e5,
+            "the next fit keeps the limits"
+        );
+        let mut short = vec![Vec::new(); few];
+        next_fit(&data, &tour, &mut short);
+        assert_eq!(short.concat(), tour, "the last route takes the rest");
     }
 }
