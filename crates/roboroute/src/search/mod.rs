@@ -214,13 +214,15 @@ pub fn run(
         .then(|| {
             let min_routes = if avoid { NESTED_MIN_ROUTES } else { 0.0 };
             // Between two plans (one per number of bands) it stops when the next, taking as
-            // long as the last, would end after the deadline.
+            // long as the last, would end after the time limit (not a hard stop's deadline,
+            // which shapes no phase).
             let mut last = std::time::Instant::now();
             nested_start(inst, &data, makespan, min_routes, &mut || {
                 let now = std::time::Instant::now();
                 let next = now + (now - last);
                 last = now;
-                clock.reported_out() || clock.deadline().is_some_and(|d| next > d)
+                let late = clock.hard.is_none() && clock.deadline().is_some_and(|d| next > d);
+                clock.reported_out() || late
             })
         })
         .flatten();

@@ -158,14 +158,13 @@ fn nested_routes_start_a_large_allow_run_for_any_fleet_and_an_avoid_run_from_200
     );
 }
 
-/// A budget too short for the sweep still gets nested routes (their first plan, three bands),
-/// and the polar split is then not made: some 270 robots of 15 for 2050 sites, a millisecond.
-/// The search that made nested routes only where the sweep fitted returned the split's plan.
-#[test]
-fn a_run_too_short_for_the_sweep_still_starts_from_nested_routes() {
+/// A crossing-free run of a millisecond on 2050 scattered sites for robots of `capacity`
+/// (unlimited), checked valid and crossing free, against the plan `start` makes: it returns
+/// no more than that plan.
+fn a_millisecond_is_no_worse_than(capacity: f64, start: impl Fn(&Instance) -> Plan) {
     let inst = instance(
         &scattered(SAVINGS_MAX + 50),
-        vec![Robot::new(Id::Num(1), 15.0, 0.0)],
+        vec![Robot::new(Id::Num(1), capacity, 0.0)],
         true,
         Convention::Rounded,
     );
@@ -175,8 +174,7 @@ fn a_run_too_short_for_the_sweep_still_starts_from_nested_routes() {
             .map(|r| inst.route_distance(&r.sites))
             .sum()
     };
-    let first = crate::construct::nested(&inst, crate::construct::NESTED_BANDS[0])
-        .expect("nested routes within the limits");
+    let first = start(&inst);
     let p = Params {
         time_limit: Some(Duration::from_millis(1)),
         iterations: None,
@@ -187,44 +185,33 @@ fn a_run_too_short_for_the_sweep_still_starts_from_nested_routes() {
     assert_eq!(crate::plan::Report::new(&inst, &plan).crossings, Some(0));
     assert!(
         length(&plan) <= length(&first) + 1e-6,
-        "{} against the nested routes' {}",
+        "{} against the start's {}",
         length(&plan),
         length(&first)
     );
 }
 
+/// A budget too short for the sweep still gets nested routes (their first plan, three bands),
+/// and the polar split is then not made: some 270 robots of 15 for 2050 sites, a millisecond.
+/// The search that made nested routes only where the sweep fitted returned the split's plan
+/// (44601 against 28805).
+#[test]
+fn a_run_too_short_for_the_sweep_still_starts_from_nested_routes() {
+    a_millisecond_is_no_worse_than(15.0, |inst| {
+        crate::construct::nested(inst, crate::construct::NESTED_BANDS[0])
+            .expect("nested routes within the limits")
+    });
+}
+
 /// Without nested routes (some 103 robots of 40, fewer than 200), a budget too short for the
 /// whole sweep still gets the sweep's first trials, kept as they cross nothing: a millisecond
 /// returns no more than their plan. The search that made no sweep there returned the polar
-/// split's plan.
+/// split's plan (35371 against 11758).
 #[test]
 fn a_run_too_short_for_the_whole_sweep_keeps_its_first_trials() {
-    let inst = instance(
-        &scattered(SAVINGS_MAX + 50),
-        vec![Robot::new(Id::Num(1), 40.0, 0.0)],
-        true,
-        Convention::Rounded,
-    );
-    let length = |plan: &Plan| -> f64 {
-        plan.routes
-            .iter()
-            .map(|r| inst.route_distance(&r.sites))
-            .sum()
-    };
-    let first = crate::construct::sweep_until(&inst, &mut || true);
-    assert_eq!(crate::plan::Report::new(&inst, &first).crossings, Some(0));
-    let p = Params {
-        time_limit: Some(Duration::from_millis(1)),
-        iterations: None,
-        ..params(1, 0, Crossings::Avoid, Objective::Energy)
-    };
-    let plan = run(&inst, &p, None, &mut |_| {});
-    assert_valid(&inst, &plan);
-    assert_eq!(crate::plan::Report::new(&inst, &plan).crossings, Some(0));
-    assert!(
-        length(&plan) <= length(&first) + 1e-6,
-        "{} against the sweep's {}",
-        length(&plan),
-        length(&first)
-    );
+    a_millisecond_is_no_worse_than(40.0, |inst| {
+        let first = crate::construct::sweep_until(inst, &mut || true);
+        assert_eq!(crate::plan::Report::new(inst, &first).crossings, Some(0));
+        first
+    });
 }
