@@ -188,25 +188,13 @@ fn layered(data: &Data, pen: &Penalty, tour: &[u32], routes: &mut [Vec<u32>]) {
 mod tests {
     use super::*;
     use crate::model::{Convention, Id, Robot};
+    use crate::search::individual::Indiv;
     use crate::search::tests::{instance, scattered};
 
-    /// The penalised cost of `routes`, route `k` in slot `k`.
-    fn cost(data: &Data, pen: &Penalty, routes: &[Vec<u32>]) -> f64 {
-        let mut total = 0.0;
-        for (k, r) in routes.iter().enumerate() {
-            let mut dist = 0i64;
-            let mut prev = 0usize;
-            for &v in r {
-                dist += data.d(prev, v as usize);
-                prev = v as usize;
-            }
-            if !r.is_empty() {
-                dist += data.d(prev, 0);
-            }
-            let task = r.iter().map(|&v| data.task[v as usize]).sum();
-            total += data.slots[k].cost(pen, dist, task, r.len());
-        }
-        total
+    /// The penalised cost of `routes`, route `k` in slot `k`, and whether they keep the limits.
+    fn cost(data: &Data, pen: &Penalty, routes: &[Vec<u32>]) -> (f64, bool) {
+        let c = Indiv::new(data, pen, routes.to_vec(), false).cost;
+        (c.penalised, c.feasible)
     }
 
     /// Robots alike: the unbounded cutting, where it keeps the bound, costs what the layered
@@ -223,7 +211,7 @@ mod tests {
         let fast = split(&data, &pen, &tour, 40);
         let mut table = vec![Vec::new(); 40];
         layered(&data, &pen, &tour, &mut table);
-        let (a, b) = (cost(&data, &pen, &fast), cost(&data, &pen, &table));
+        let (a, b) = (cost(&data, &pen, &fast).0, cost(&data, &pen, &table).0);
         assert!((a - b).abs() <= 1e-9 * b.abs(), "{a} against {b}");
         // Fewer slots than the unbounded cutting uses.
         let (_, used) = unlimited(&data, &pen, &tour);
@@ -234,10 +222,7 @@ mod tests {
         let mut fit = vec![Vec::new(); used];
         next_fit(&data, &tour, &mut fit);
         assert_eq!(fit.concat(), tour);
-        assert!(
-            cost(&data, &pen, &fit) < 1e5,
-            "the next fit keeps the limits"
-        );
+        assert!(cost(&data, &pen, &fit).1, "the next fit keeps the limits");
         let mut short = vec![Vec::new(); few];
         next_fit(&data, &tour, &mut short);
         assert_eq!(short.concat(), tour, "the last route takes the rest");
