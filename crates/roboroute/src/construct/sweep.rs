@@ -199,7 +199,7 @@ pub fn sweep(inst: &Instance) -> Plan {
     sweep_until(inst, &mut || false)
 }
 
-/// `sweep`, asking `stop` after each group of `TRIAL_GROUP` trials (groups spread around the
+/// `sweep`, asking `stop` between groups of `TRIAL_GROUP` trials (groups spread around the
 /// turn, by bit-reversed order of the starting sites): once it says stop, the trials made so
 /// far decide, and only the best of them gets its tours improved. Never stopped, it is `sweep`.
 pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
@@ -241,7 +241,8 @@ pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
     let by_spread: Vec<usize> = by_spread.iter().flat_map(|&i| [2 * i, 2 * i + 1]).collect();
     let mut made: Vec<Option<(Plan, Score)>> = vec![None; trials.len()];
     let mut stopped = false;
-    for group in by_spread.chunks(TRIAL_GROUP) {
+    let groups = by_spread.len().div_ceil(TRIAL_GROUP);
+    for (g, group) in by_spread.chunks(TRIAL_GROUP).enumerate() {
         let plans: Vec<(Plan, Score)> = group
             .par_iter()
             .map(|&t| {
@@ -256,7 +257,7 @@ pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
         for (&t, plan) in group.iter().zip(plans) {
             made[t] = Some(plan);
         }
-        if stop() {
+        if g + 1 < groups && stop() {
             stopped = true;
             break;
         }
