@@ -20,7 +20,6 @@ pub(crate) fn split(data: &Data, pen: &Penalty, tour: &[u32], slots: usize) -> V
     // Where every slot is alike (an unlimited fleet, or robots alike but for their ids), the
     // cutting without a bound on the routes is optimal whenever it keeps the bound: the
     // layered table, about `slots` times the work, only when it does not.
-    let mut per_route = 1;
     if data.alike {
         let (cuts, used) = unlimited(data, pen, tour);
         if used <= slots {
@@ -29,16 +28,16 @@ pub(crate) fn split(data: &Data, pen: &Penalty, tour: &[u32], slots: usize) -> V
             }
             return routes;
         }
-        per_route = n.div_ceil(used.max(1));
-    }
-    // The layered table extends every route of every slot: about `slots * n * per_route`
-    // steps (1.5 times a route's sites), 14 s of one thread on Flanders2 with 260 robots.
-    let steps = slots
-        .saturating_mul(n)
-        .saturating_mul(per_route + per_route / 2);
-    if data.alike && steps > LAYERED_MAX_STEPS {
-        next_fit(data, tour, &mut routes);
-        return routes;
+        // The layered table extends every route of every slot: about `slots * n` times 1.5
+        // routes' sites, 14 s of one thread on Flanders2 with 260 robots.
+        let per_route = n.div_ceil(used);
+        let steps = slots
+            .saturating_mul(n)
+            .saturating_mul(per_route + per_route / 2);
+        if steps > LAYERED_MAX_STEPS {
+            next_fit(data, tour, &mut routes);
+            return routes;
+        }
     }
     if slots.saturating_mul(n) > 30_000_000 {
         // Too large for the layered table: cut evenly (the search repairs it).

@@ -5,17 +5,11 @@
 //! start of a run with crossings, and of a run too short for the sweep.
 
 use super::*;
-use crate::model::{Convention, Id, Robot};
 
 #[test]
 fn an_iteration_limited_avoid_run_beyond_the_sparse_threshold_is_crossing_free_and_repeatable() {
     let n = uncross::SPARSE_MAX_SITES + 50;
-    let inst = instance(
-        &scattered(n),
-        vec![Robot::new(Id::Num(1), 40.0, 0.0)],
-        true,
-        Convention::Rounded,
-    );
+    let inst = scattered_fleet(n, 40.0);
     let p = params(3, 4, Crossings::Avoid, Objective::Energy);
     let mut last = None;
     let a = run(&inst, &p, None, &mut |s| last = Some(s.iterations));
@@ -31,12 +25,7 @@ fn an_iteration_limited_avoid_run_beyond_the_sparse_threshold_is_crossing_free_a
 #[test]
 fn an_incremental_local_search_ends_where_a_full_one_finds_no_move() {
     for n in [300, ls::SPARSE_FROM + 100] {
-        let inst = instance(
-            &scattered(n),
-            vec![Robot::new(Id::Num(1), 40.0, 0.0)],
-            true,
-            Convention::Rounded,
-        );
+        let inst = scattered_fleet(n, 40.0);
         let data = data::Data::new(&inst, 20, 10);
         let pen = data.initial_penalty();
         let tour = polar_tour(&inst);
@@ -64,12 +53,7 @@ fn an_incremental_local_search_ends_where_a_full_one_finds_no_move() {
 /// many steps were accepted since, with its cost.
 #[test]
 fn a_step_goes_back_to_its_last_safe_solution() {
-    let inst = instance(
-        &scattered(300),
-        vec![Robot::new(Id::Num(1), 40.0, 0.0)],
-        true,
-        Convention::Rounded,
-    );
+    let inst = scattered_fleet(300, 40.0);
     let data = data::Data::new(&inst, 20, 10);
     let pen = data.initial_penalty();
     let routes = split::split(&data, &pen.times(1e6), &polar_tour(&inst), data.slots.len());
@@ -106,12 +90,7 @@ fn a_step_goes_back_to_its_last_safe_solution() {
 fn nested_routes_start_a_large_allow_run_for_any_fleet_and_an_avoid_run_from_200_robots() {
     // About 4100 units of task energy for robots of 40: some 103 robots, fewer than the 200 from
     // which nested routes start a crossing-free run.
-    let inst = instance(
-        &scattered(SAVINGS_MAX + 50),
-        vec![Robot::new(Id::Num(1), 40.0, 0.0)],
-        true,
-        Convention::Rounded,
-    );
+    let inst = scattered_fleet(SAVINGS_MAX + 50, 40.0);
     let probe = data::Data::new(&inst, 1, 0);
     let robots = slot_robots(&inst, &probe, &polar_tour(&inst));
     let data = data::Data::for_robots(&inst, &robots, GRANULAR);
@@ -162,12 +141,7 @@ fn nested_routes_start_a_large_allow_run_for_any_fleet_and_an_avoid_run_from_200
 /// (unlimited), checked valid and crossing free, against the plan `start` makes: it returns
 /// no more than that plan.
 fn a_millisecond_is_no_worse_than(capacity: f64, start: impl Fn(&Instance) -> Plan) {
-    let inst = instance(
-        &scattered(SAVINGS_MAX + 50),
-        vec![Robot::new(Id::Num(1), capacity, 0.0)],
-        true,
-        Convention::Rounded,
-    );
+    let inst = scattered_fleet(SAVINGS_MAX + 50, capacity);
     let length = |plan: &Plan| -> f64 {
         plan.routes
             .iter()

@@ -222,6 +222,17 @@ pub(super) fn scattered(n: usize) -> Vec<(f64, f64, f64)> {
         .collect()
 }
 
+/// `n` scattered sites (`scattered`) for an unlimited fleet of robots of `capacity`, rounded
+/// distances.
+pub(super) fn scattered_fleet(n: usize, capacity: f64) -> Instance {
+    instance(
+        &scattered(n),
+        vec![Robot::new(Id::Num(1), capacity, 0.0)],
+        true,
+        Convention::Rounded,
+    )
+}
+
 /// From `ILS_MIN` sites the makespan objective gets the iterated local search, whose
 /// annealing and local search then weigh the longest route: with an unlimited fleet its longest
 /// route comes within a quarter of the round trip to the farthest site (160 against 138 with
@@ -231,12 +242,7 @@ pub(super) fn scattered(n: usize) -> Vec<(f64, f64, f64)> {
 /// the local search's deltas.
 #[test]
 fn the_makespan_objective_on_large_instances_shortens_the_longest_route() {
-    let inst = instance(
-        &scattered(ILS_MIN + 49),
-        vec![Robot::new(Id::Num(1), 60.0, 0.0)],
-        true,
-        Convention::Rounded,
-    );
+    let inst = scattered_fleet(ILS_MIN + 49, 60.0);
     let farthest = (1..inst.nodes.len())
         .map(|s| inst.d(0, s) + inst.d(s, 0))
         .fold(0.0, f64::max);
