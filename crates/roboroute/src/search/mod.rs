@@ -59,7 +59,7 @@ use crate::plan::Plan;
 pub use bench::{LocalSearchBench, LocalSearchStats};
 use individual::Indiv;
 use keeper::Keeper;
-use start::{NESTED_MIN_ROUTES, from_plan, nested_start, polar_tour, slot_robots, to_plan};
+use start::{fans_out, from_plan, nested_until, polar_tour, slot_robots, to_plan};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
@@ -125,6 +125,13 @@ const SWEEP_SECONDS_PER_SITE: f64 = 0.0005;
 /// whose sweep crosses, 376631 against 368038), at 2 s 40.0% against 88.5%. Letting the elite
 /// repair Ghent2's sweep within the share gave 391186 at 5 s, beyond it 2961977.
 const SWEEP_SHARE: f64 = 0.25;
+
+/// Under `Crossings::Avoid`, where nested routes are a floor (the sites need fewer than
+/// `start::NESTED_MIN_ROUTES` robots), the fraction of the budget by which they are made
+/// (their first plan whatever the budget, the next while it fits): made first, with the whole
+/// budget, they left Brussels2's sweep no time (`solve --time-limit 2`: 476002, the nested
+/// routes, against 437250 made after the sweep within half the budget).
+const NESTED_FLOOR_UNTIL: f64 = 0.5;
 
 /// Number of sites from which the search is the iterated local search (`ils`) rather than the
 /// genetic search. Measured at 30 s on X-n153-k22 .. X-n1001-k43
@@ -210,21 +217,12 @@ pub fn run(
     let avoid = params.crossings == Crossings::Avoid && inst.has_positions();
     // Nested routes beyond `SAVINGS_MAX` sites (see below), first: where they are made, the
     // polar split is not (on Flanders2 its untangling and its count of crossings took 1.3 s).
-    let nested = (n > SAVINGS_MAX)
-        .then(|| {
-            let min_routes = if avoid { NESTED_MIN_ROUTES } else { 0.0 };
-            // Between two plans (one per number of bands) it stops when the next, taking as
-            // long as the last, would end after the time limit (not a hard stop's deadline,
-            // which shapes no phase).
-            let mut last = std::time::Instant::now();
-            nested_start(inst, &data, makespan, min_routes, &mut || {
-                let now = std::time::Instant::now();
-                let next = now + (now - last);
-                last = now;
-                let late = clock.hard.is_none() && clock.deadline().is_some_and(|d| next > d);
-                clock.reported_out() || late
-            })
-        })
+    // Under `Crossings::Avoid` where the sites need fewer than `start::NESTED_MIN_ROUTES` robots they
+    // are no seed (the search does better from the polar split and the sweep given time) but
+    // a floor, made after the sweep (see below).
+    let fans = !avoid || fans_out(inst);
+    let nested = (n > SAVINGS_MAX && fans)
+        .then(|| nested_until(inst, &data, makespan, &mut clock))
         .flatten();
     let nested_made = nested.is_some();
     // The polar split with prohibitive penalties: feasible whenever the slots allow it. Its
@@ -311,6 +309,16 @@ pub fn run(
         if n <= SAVINGS_MAX {
             seeds.push(routes);
         }
+    }
+    // Where nested routes are no seed they are a floor: the keeper gets them, so that a
+    // short run returns no longer plan, and the crossing-free search starts from them while
+    // they are the cheapest. They are made within `NESTED_FLOOR_UNTIL` of the budget.
+    if n > SAVINGS_MAX && !fans {
+        clock.limit = limit.map(|l| l.mul_f64(NESTED_FLOOR_UNTIL));
+        if let Some(routes) = nested_until(inst, &data, makespan, &mut clock) {
+            keep.offer_crossing_free(&Indiv::new(&data, &pen, routes, makespan));
+        }
+        clock.limit = limit;
     }
     clock.follow(&keep);
     clock.report(false);

@@ -2,6 +2,7 @@
 //! sweep's giant tour), nested crossing-free routes for large instances, the route slots and
 //! their robots, and the conversions between a `Plan` and the search's per-slot site lists.
 
+use super::clock::Clock;
 use super::data;
 use super::individual::Indiv;
 use super::{repair, split};
@@ -29,22 +30,33 @@ pub(super) fn polar_tour(inst: &Instance) -> Vec<u32> {
 /// and 3.9%, Antwerp1 (343) 3.4% and 3.5%, Leuven1 (203) 0.2% and 1.8%. The four others, with
 /// the depot off-centre and longer routes, lose: Antwerp2 (120), Ghent2 (110) and Brussels2
 /// (182) 0.2-1.3% over four runs, Leuven2 (46) 3.2% and 2.7%. Under `Crossings::Allow` nested
-/// routes start a run of any number of robots (see `run`).
+/// routes start a run of any number of robots (see `run`). Below this number they are a floor
+/// of a crossing-free run (the keeper's, not a seed): under a short budget they are often
+/// the cheapest crossing-free plan, by far where the sweep crosses (Ghent2 at 5 s: 294362
+/// against 371309 without, `solve --time-limit 5`), and at 60 s the four instances are level
+/// (seeds 1 and 2, side by side: from -1.8% on Brussels2 to +0.4% on Ghent2).
 pub(super) const NESTED_MIN_ROUTES: f64 = 200.0;
 
+/// Whether the sites' task energy needs `NESTED_MIN_ROUTES` robots (the first robot's usable
+/// energy) or more.
+pub(super) fn fans_out(inst: &Instance) -> bool {
+    let Some(usable) = inst.fleet.robot(0).map(|r| r.usable()) else {
+        return false;
+    };
+    let task: f64 = (1..=inst.n_sites()).map(|s| inst.task(s)).sum();
+    usable > 0.0 && task >= NESTED_MIN_ROUTES * usable
+}
+
 /// The cheapest crossing-free plan of nested routes (`construct::nested_cheapest`) as route
-/// slots, if it keeps the limits and the sites need `min_routes` robots or more. `stop` is
-/// asked between the plans tried (`construct::nested_cheapest_until`).
+/// slots, if it keeps the limits. `stop` is asked between the plans tried
+/// (`construct::nested_cheapest_until`).
 pub(super) fn nested_start(
     inst: &Instance,
     data: &data::Data,
     makespan: bool,
-    min_routes: f64,
     stop: &mut dyn FnMut() -> bool,
 ) -> Option<Vec<Vec<u32>>> {
-    let usable = inst.fleet.robot(0)?.usable();
-    let task: f64 = (1..=inst.n_sites()).map(|s| inst.task(s)).sum();
-    if usable <= 0.0 || task < min_routes * usable {
+    if inst.fleet.robot(0)?.usable() <= 0.0 {
         return None;
     }
     let plan = crate::construct::nested_cheapest_until(inst, stop)?;
@@ -55,6 +67,25 @@ pub(super) fn nested_start(
         makespan,
     );
     ind.cost.feasible.then_some(ind.routes)
+}
+
+/// Nested routes (`nested_start`), stopped between two plans (one per number of bands) when
+/// the next, taking as long as the last, would end after the time limit (not a hard stop's
+/// deadline, which shapes no phase).
+pub(super) fn nested_until(
+    inst: &Instance,
+    data: &data::Data,
+    makespan: bool,
+    clock: &mut Clock,
+) -> Option<Vec<Vec<u32>>> {
+    let mut last = std::time::Instant::now();
+    nested_start(inst, data, makespan, &mut || {
+        let now = std::time::Instant::now();
+        let next = now + (now - last);
+        last = now;
+        let late = clock.hard.is_none() && clock.deadline().is_some_and(|d| next > d);
+        clock.reported_out() || late
+    })
 }
 
 /// The robot of each route slot. A fixed fleet gets a slot per robot, except that of robots

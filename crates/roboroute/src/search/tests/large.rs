@@ -5,6 +5,7 @@
 //! start of a run with crossings, and of a run too short for the sweep.
 
 use super::*;
+use crate::search::start::nested_start;
 
 #[test]
 fn an_iteration_limited_avoid_run_beyond_the_sparse_threshold_is_crossing_free_and_repeatable() {
@@ -94,15 +95,10 @@ fn nested_routes_start_a_large_allow_run_for_any_fleet_and_an_avoid_run_from_200
     let probe = data::Data::new(&inst, 1, 0);
     let robots = slot_robots(&inst, &probe, &polar_tour(&inst));
     let data = data::Data::for_robots(&inst, &robots, GRANULAR);
-    let mut asked = 0;
-    let gated = nested_start(&inst, &data, false, NESTED_MIN_ROUTES, &mut || {
-        asked += 1;
-        false
-    });
-    assert!(gated.is_none());
-    assert_eq!(asked, 0, "no nested routes are made below the gate");
-    let routes = nested_start(&inst, &data, false, 0.0, &mut || false)
-        .expect("nested routes within the limits");
+    assert!(!fans_out(&inst), "below the gate nested routes are no seed");
+    assert!(fans_out(&scattered_fleet(SAVINGS_MAX + 50, 15.0)));
+    let routes =
+        nested_start(&inst, &data, false, &mut || false).expect("nested routes within the limits");
     // With no step to make, an `allow` run ends at the local optimum of its one seed, reached
     // as `ils::run` reaches it (its random stream from the run's seed, the first penalties).
     // From the polar split, the seed before, it ends elsewhere; the nested routes themselves,
@@ -187,5 +183,16 @@ fn a_run_too_short_for_the_whole_sweep_keeps_its_first_trials() {
         let first = crate::construct::sweep_until(inst, &mut || true);
         assert_eq!(crate::plan::Report::new(inst, &first).crossings, Some(0));
         first
+    });
+}
+
+/// Where the sites need fewer than 200 robots (some 103 of 40 here), nested routes are no seed
+/// but a floor: a millisecond returns no more than their first plan (three bands). The search
+/// that made them only from 200 robots returned the sweep's first trials (11758 against 11181).
+#[test]
+fn a_run_too_short_for_the_search_returns_no_more_than_nested_routes() {
+    a_millisecond_is_no_worse_than(40.0, |inst| {
+        crate::construct::nested(inst, crate::construct::NESTED_BANDS[0])
+            .expect("nested routes within the limits")
     });
 }
