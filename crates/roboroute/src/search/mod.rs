@@ -133,6 +133,14 @@ const SWEEP_SHARE: f64 = 0.25;
 /// routes, against 437250 made after the sweep within half the budget).
 const NESTED_FLOOR_UNTIL: f64 = 0.5;
 
+/// Under `Crossings::Avoid`, the fraction of the budget by which the elite's repair of the
+/// polar split's crossings (where a fixed fleet leaves some) stops: with the whole budget it
+/// took 4 of Brussels2's 5 s with `--robots 190`, and the run returned its nested routes
+/// (472793); within a quarter, 422846 (Brussels1 `--robots 520` 716489 against 760877; at
+/// 20 s the four XXL instances below 200 robots with fleets of their nested routes' size or
+/// a little more are level, from -0.1% to +0.2%).
+const SPLIT_REPAIR_UNTIL: f64 = 0.25;
+
 /// Number of sites from which the search is the iterated local search (`ils`) rather than the
 /// genetic search. Measured at 30 s on X-n153-k22 .. X-n1001-k43
 /// (`bench`), the iterated local search is ahead from 153 sites; below, on the A and E sets at
@@ -252,7 +260,17 @@ pub fn run(
         seeds.insert(0, routes);
     }
     if let Some(routes) = polar_split {
+        // The elite's repair of the split's crossings (a fixed fleet's) within
+        // `SPLIT_REPAIR_UNTIL` of the budget.
+        clock.limit = limit.map(|l| l.mul_f64(SPLIT_REPAIR_UNTIL));
+        if let Some(e) = keep.elite.as_mut() {
+            e.budget_from(&clock);
+        }
+        clock.limit = limit;
         keep.offer(&Indiv::new(&data, &pen, routes, makespan));
+        if let Some(e) = keep.elite.as_mut() {
+            e.budget_from(&clock);
+        }
     }
     // Clarke-Wright savings: a better start than random tours on large instances.
     if n <= SAVINGS_MAX {
