@@ -140,9 +140,14 @@ fn nested_with(inst: &Instance, polar: &Polar, robot: &Robot, bands: usize) -> O
     let limit = bands as f64 * robot.usable() * FILL;
     let mut routes = Vec::new();
     let mut from = 0;
+    // Task energy of the sites not yet in a wedge: a fixed fleet too small for the routes
+    // built so far and the fewest the rest can take ends the plan early (on Flanders2 with
+    // `--robots 260` each plan took a second to be found too large at its end).
+    let mut left: f64 = polar.order.iter().map(|&s| inst.task(s)).sum();
     while from < polar.order.len() {
         let to = polar.wedge_end(inst, from, limit);
         let wedge = &polar.order[from..to];
+        left -= wedge.iter().map(|&s| inst.task(s)).sum::<f64>();
         let spans = polar.angle[wedge[wedge.len() - 1]] - polar.angle[wedge[0]];
         let peeled = if spans < PI {
             polar.peel(inst, robot, wedge)
@@ -153,12 +158,17 @@ fn nested_with(inst: &Instance, polar: &Polar, robot: &Robot, bands: usize) -> O
             Some(rs) => rs,
             None => polar.sectors(inst, robot, wedge)?,
         };
+        let fewest_after = (left / robot.usable() - 1e-9).ceil().max(0.0) as usize;
+        if inst
+            .fleet
+            .size()
+            .is_some_and(|m| routes.len() + rs.len() + fewest_after > m)
+        {
+            return None;
+        }
         improve(&polar.pos, &polar.angle, inst, &mut rs);
         routes.extend(rs);
         from = to;
-    }
-    if inst.fleet.size().is_some_and(|m| routes.len() > m) {
-        return None;
     }
     Some(Plan::from_routes(routes))
 }

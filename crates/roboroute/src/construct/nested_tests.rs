@@ -80,6 +80,20 @@ fn a_fleet_too_small_or_a_site_too_large_gives_no_plan() {
     assert!(nested(&inst, 4).is_none());
 }
 
+/// The plan for a fleet of exactly the robots it uses is the plan for a larger fleet; one
+/// robot fewer gives none (the plan stops as soon as the routes built and the fewest the
+/// sites left need are too many, never earlier).
+#[test]
+fn a_fleet_of_the_routes_it_needs_gets_the_same_plan_and_one_robot_fewer_none() {
+    for (seed, bands) in [(7, 1), (8, 3), (9, 6)] {
+        let plan = nested(&instance(seed, 600, 400, 20, 0.0), bands).unwrap();
+        let used = plan.routes.len();
+        let exact = nested(&instance(seed, 600, used, 20, 0.0), bands);
+        assert_eq!(exact.map(|p| p.routes), Some(plan.routes));
+        assert!(nested(&instance(seed, 600, used - 1, 20, 0.0), bands).is_none());
+    }
+}
+
 #[test]
 fn sites_on_one_ray_and_at_one_point_stay_crossing_free() {
     // 60 rays from the depot with three sites each, one of them twice: a ray's sites fit one
