@@ -225,9 +225,9 @@ pub fn run(
     let avoid = params.crossings == Crossings::Avoid && inst.has_positions();
     // Nested routes beyond `SAVINGS_MAX` sites (see below), first: where they are made, the
     // polar split is not (on Flanders2 its untangling and its count of crossings took 1.3 s).
-    // Under `Crossings::Avoid` where the sites need fewer than `start::NESTED_MIN_ROUTES` robots they
-    // are no seed (the search does better from the polar split and the sweep given time) but
-    // a floor, made after the sweep (see below).
+    // Under `Crossings::Avoid` where the sites need fewer than `start::NESTED_MIN_ROUTES`
+    // robots they are no seed (the search does better from the polar split and the sweep
+    // given time) but a floor, made after the sweep (see below).
     let fans = !avoid || fans_out(inst);
     let nested = (n > SAVINGS_MAX && fans)
         .then(|| nested_until(inst, &data, makespan, &mut clock))
@@ -279,9 +279,10 @@ pub fn run(
     // Gillett-Miller sweep: crossing-free on the plane when its clusters span less than half a
     // turn (no cluster ends inside a ray of sites at one angle), the fallback of
     // `Crossings::Avoid`; a seed up to `SAVINGS_MAX` sites. Beyond, it is only a crossing-free
-    // start (under a short budget, see `SWEEP_SHARE`); where nested routes are made
-    // (`nested_start`, beyond `SAVINGS_MAX` sites whatever the budget), they are the search's
-    // first seed and the crossing-free start instead: Flanders1's nested
+    // start (under a short budget, see `SWEEP_SHARE`); where nested routes are the seed
+    // (beyond `SAVINGS_MAX` sites whatever the budget, under `Crossings::Avoid` from
+    // `start::NESTED_MIN_ROUTES` robots), they are the search's first seed and the
+    // crossing-free start instead: Flanders1's nested
     // routes (8512817) are cheaper than what the crossing-free search made of the sweep in a
     // minute (8955713), and the search with crossings, seeded with them, leaves the repair a
     // plan near a crossing-free one. There the sweep is not made: on the six XXL instances
