@@ -7,13 +7,19 @@
 //! energy, then least distance, then the earliest trial. Trials run in parallel; the winner
 //! does not depend on the number of threads. `sweep_until` may stop early: its trials come in
 //! groups spread around the turn, and once told to stop it improves the best trial so far.
+//!
+//! A cluster spans less than half a turn and never ends inside a ray of sites at one angle, so
+//! that no two routes cross on the plane; where that cut a cluster short, the trials are made
+//! again with clusters of any span, whose plan is kept when it serves more sites (a fixed fleet
+//! too small otherwise), or as many for less energy and with no crossing.
 
 use super::paper::sweep_order;
 use super::tour::improve_tour_bounded;
-use crate::geometry::polar_angle;
+use crate::geometry::{crosses, polar_angle};
 use crate::model::{Instance, Point, Reason};
 use crate::plan::{Plan, Route};
 use rayon::prelude::*;
+use std::f64::consts::PI;
 
 /// Cheapest insertion of `c` into `tour`, whose edges (depot to depot) have lengths `edges`:
 /// (added length, position). A position whose bound (`Distances::lower_bound`) adds no less
@@ -57,13 +63,26 @@ fn tour_edges(inst: &Instance, tour: &[usize], out: &mut Vec<f64>) {
     }
 }
 
-/// One sweep trial over `order`; returns the plan and its (unassigned, energy, distance).
+/// One sweep trial over `order` (by decreasing polar angle when `backward`); returns the plan
+/// and its (unassigned, energy, distance). With `half_turn` clusters span less than half a
+/// turn (see below); `cut` is set when that ended a cluster.
 ///
 /// A cluster never ends inside a group of sites at the same polar angle (`angle`, by node)
 /// when it holds other sites: a ray from the depot shared by two clusters makes their routes
 /// cross, since the farther cluster's route passes by the nearer's sites (Ghent1's integer
-/// coordinates gave 28 crossings).
-fn trial(inst: &Instance, order: &[usize], angle: &[f64], symmetric: bool) -> (Plan, Score) {
+/// coordinates gave 28 crossings). Nor does it span half a turn or more: its route would leave
+/// its wedge around the depot and cross those of the wedges it then holds (on Ghent2, whose
+/// depot is off-centre, one cluster of the sparse side spanned 187 degrees and crossed 110
+/// routes twice each). So the clusters' routes never cross.
+fn trial(
+    inst: &Instance,
+    order: &[usize],
+    angle: &[f64],
+    backward: bool,
+    half_turn: bool,
+    symmetric: bool,
+    cut: &mut bool,
+) -> (Plan, Score) {
     let mut plan = Plan::default();
     let mut next = 0;
     let mut k = 0;
@@ -78,8 +97,21 @@ fn trial(inst: &Instance, order: &[usize], angle: &[f64], symmetric: bool) -> (P
         let mut edges = vec![inst.d(0, 0)];
         let (mut task, mut len) = (0.0, 0.0);
         let distance_bound = robot.travel_energy_rate > 0.0 || robot.max_distance.is_some();
+        // The angle the cluster spans so far, from the turn between consecutive sites.
+        let mut span = 0.0;
         while next < order.len() {
             let c = order[next];
+            let turn = if tour.is_empty() {
+                0.0
+            } else if backward {
+                (angle[order[next - 1]] - angle[c]).rem_euclid(2.0 * PI)
+            } else {
+                (angle[c] - angle[order[next - 1]]).rem_euclid(2.0 * PI)
+            };
+            if half_turn && !tour.is_empty() && span + turn >= PI {
+                *cut = true;
+                break;
+            }
             let (add, pos) = cheapest(inst, &tour, &edges, c);
             if !robot.fits(tour.len() + 1, task + inst.task(c), len + add) {
                 if !distance_bound {
@@ -95,6 +127,7 @@ fn trial(inst: &Instance, order: &[usize], angle: &[f64], symmetric: bool) -> (P
                     tour_edges(inst, &tour, &mut edges);
                     task += inst.task(c);
                     len = l;
+                    span += turn;
                     next += 1;
                     continue;
                 }
@@ -109,6 +142,7 @@ fn trial(inst: &Instance, order: &[usize], angle: &[f64], symmetric: bool) -> (P
             tour.insert(pos, c);
             task += inst.task(c);
             len += add;
+            span += turn;
             next += 1;
         }
         // The cluster is full at `order[next]`: it gives the sites it took on the same ray
@@ -239,31 +273,80 @@ pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
     let mut by_spread: Vec<usize> = (0..starts.len()).collect();
     by_spread.sort_by_key(|&i| ((i as u32).reverse_bits(), i));
     let by_spread: Vec<usize> = by_spread.iter().flat_map(|&i| [2 * i, 2 * i + 1]).collect();
-    let mut made: Vec<Option<(Plan, Score)>> = vec![None; trials.len()];
-    let mut stopped = false;
-    let groups = by_spread.len().div_ceil(TRIAL_GROUP);
-    for (g, group) in by_spread.chunks(TRIAL_GROUP).enumerate() {
-        let plans: Vec<(Plan, Score)> = group
-            .par_iter()
-            .map(|&t| {
-                let (s, backward) = trials[t];
-                let mut order: Vec<usize> = base[s..].iter().chain(&base[..s]).copied().collect();
-                if backward {
-                    order.reverse();
-                }
-                trial(inst, &order, &angle, symmetric)
-            })
-            .collect();
-        for (&t, plan) in group.iter().zip(plans) {
-            made[t] = Some(plan);
+    let run = |half_turn: bool, stop: &mut dyn FnMut() -> bool| {
+        let mut made: Vec<Option<(Plan, Score)>> = vec![None; trials.len()];
+        let (mut stopped, mut cut) = (false, false);
+        let groups = by_spread.len().div_ceil(TRIAL_GROUP);
+        for (g, group) in by_spread.chunks(TRIAL_GROUP).enumerate() {
+            let plans: Vec<(Plan, Score, bool)> = group
+                .par_iter()
+                .map(|&t| {
+                    let (s, backward) = trials[t];
+                    let mut order: Vec<usize> =
+                        base[s..].iter().chain(&base[..s]).copied().collect();
+                    if backward {
+                        order.reverse();
+                    }
+                    let mut h = false;
+                    let (plan, score) =
+                        trial(inst, &order, &angle, backward, half_turn, symmetric, &mut h);
+                    (plan, score, h)
+                })
+                .collect();
+            for (&t, (plan, score, h)) in group.iter().zip(plans) {
+                made[t] = Some((plan, score));
+                cut |= h;
+            }
+            if g + 1 < groups && stop() {
+                stopped = true;
+                break;
+            }
         }
-        if g + 1 < groups && stop() {
-            stopped = true;
-            break;
-        }
+        let results: Vec<(Plan, Score)> = made.into_iter().flatten().collect();
+        best_improved(inst, &results, stopped, symmetric).map(|b| (b, cut))
+    };
+    // Clusters within half a turn, so that no routes cross. Where that ended a cluster, the
+    // clusters of any span get their chance too: the plan that serves more sites (P-n19-k2's
+    // two robots serve every site only with two routes that cross), or, serving as many, the
+    // cheaper when its routes cross nothing either (E-n23-k3: 569 against 589).
+    let Some((within, cut)) = run(true, stop) else {
+        return Plan::default();
+    };
+    if !cut {
+        return within.0;
     }
-    let results: Vec<(Plan, Score)> = made.into_iter().flatten().collect();
-    // Tours are improved on the most promising trials only (all of them up to 1000 sites).
+    let Some((any, _)) = run(false, stop) else {
+        return within.0;
+    };
+    let lines = |plan: &Plan| -> Vec<Vec<Point>> {
+        let line = |r: &Route| {
+            let sites = r.sites.iter().copied();
+            std::iter::once(0)
+                .chain(sites)
+                .chain([0])
+                .map(pos)
+                .collect()
+        };
+        plan.routes.iter().map(line).collect()
+    };
+    let serves_more = any.1.0 < within.1.0;
+    let cheaper_uncrossed =
+        any.1.0 == within.1.0 && better(any.1, within.1) && !crosses(pos(0), &lines(&any.0));
+    if serves_more || cheaper_uncrossed {
+        any.0
+    } else {
+        within.0
+    }
+}
+
+/// The best of `results` once their tours are improved: those of the most promising trials
+/// only (all of them up to 1000 sites, the best alone when the trials were `stopped`).
+fn best_improved(
+    inst: &Instance,
+    results: &[(Plan, Score)],
+    stopped: bool,
+    symmetric: bool,
+) -> Option<(Plan, Score)> {
     // By the exact scores: `better`'s tolerance is not transitive, so it is no order to sort
     // by (the sort may panic on one that is not total, as on coordinates of 4e9).
     let mut rank: Vec<usize> = (0..results.len()).collect();
@@ -276,12 +359,12 @@ pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
     });
     let keep = if stopped {
         1
-    } else if n <= 1000 {
+    } else if inst.n_sites() <= 1000 {
         rank.len()
     } else {
         4
     };
-    let improved: Vec<(Plan, Score)> = rank[..keep]
+    let improved: Vec<(Plan, Score)> = rank[..keep.min(rank.len())]
         .par_iter()
         .map(|&k| improve_plan(inst, &results[k].0, symmetric))
         .collect();
@@ -291,11 +374,7 @@ pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
             best = k;
         }
     }
-    improved
-        .into_iter()
-        .nth(best)
-        .map(|r| r.0)
-        .unwrap_or_default()
+    improved.into_iter().nth(best)
 }
 
 /// `plan` with every tour improved, and its new score.
@@ -317,76 +396,5 @@ fn improve_plan(inst: &Instance, plan: &Plan, symmetric: bool) -> (Plan, Score) 
 }
 
 #[cfg(test)]
-mod tests {
-    use crate::formats::{Overrides, load_text};
-    use crate::plan::Report;
-    use crate::solve::{Method, Options, solve};
-
-    #[test]
-    fn far_sites_rank_the_trials_without_a_panic() {
-        // One coordinate of 4294967297: the trials' energies differ by less than the tolerance
-        // of `better`, which made its ranking no total order (a panic of the sort).
-        let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures"));
-        let text = std::fs::read_to_string(dir.join("E-n22-k4.vrp")).unwrap();
-        let text = text.replace("\n5 128 252\n", "\n5 128 4294967297\n");
-        assert!(text.contains("4294967297"));
-        let inst = load_text(&text, "far.vrp", None, &Overrides::default()).unwrap();
-        let plan = solve(&inst, &Options::method(Method::Sweep)).unwrap();
-        let r = Report::new(&inst, &plan);
-        assert!(r.feasible && r.unassigned.is_empty());
-    }
-
-    #[test]
-    fn clusters_do_not_share_a_ray_from_the_depot() {
-        // Five sites on each of twelve rays from the depot (integer coordinates, as in many
-        // CVRPLIB instances), seven sites per robot: most clusters would end inside a ray.
-        let rays = [
-            (1, 0),
-            (2, 1),
-            (1, 1),
-            (1, 2),
-            (0, 1),
-            (-1, 2),
-            (-1, 1),
-            (-2, -1),
-            (-1, -1),
-            (0, -1),
-            (1, -1),
-            (2, -1),
-        ];
-        let mut sites = Vec::new();
-        for (r, (dx, dy)) in rays.iter().enumerate() {
-            for k in 1..=5 {
-                let (x, y) = (dx * k * 3, dy * k * 3);
-                sites.push(format!(
-                    r#"{{"id": "r{r}k{k}", "x": {x}, "y": {y}, "task_energy": 1}}"#
-                ));
-            }
-        }
-        let text = format!(
-            r#"{{"depot": {{"id": "d", "x": 0, "y": 0}}, "sites": [{}],
-                "robots": [{{"capacity": 100, "max_sites": 7, "count": 20}}]}}"#,
-            sites.join(",")
-        );
-        let inst = load_text(&text, "rays.json", None, &Overrides::default()).unwrap();
-        let r = Report::new(
-            &inst,
-            &solve(&inst, &Options::method(Method::Sweep)).unwrap(),
-        );
-        assert!(r.feasible && r.unassigned.is_empty());
-        assert_eq!(r.crossings, Some(0));
-        for k in 0..r.routes.len() {
-            let ids: Vec<String> = r.site_ids(&inst, k).map(|i| i.to_string()).collect();
-            for ray in 0..rays.len() {
-                let on = ids
-                    .iter()
-                    .filter(|i| i.starts_with(&format!("r{ray}k")))
-                    .count();
-                assert!(
-                    on == 0 || on == 5,
-                    "route {k} has {on} sites of ray {ray}: {ids:?}"
-                );
-            }
-        }
-    }
-}
+#[path = "sweep_tests.rs"]
+mod tests;

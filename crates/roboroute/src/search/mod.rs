@@ -276,9 +276,9 @@ pub fn run(
     if n <= SAVINGS_MAX {
         seeds.push(from_plan(&data, &crate::construct::savings(inst)));
     }
-    // Gillett-Miller sweep: crossing-free on the plane when its clusters span less than half a
-    // turn (no cluster ends inside a ray of sites at one angle), the fallback of
-    // `Crossings::Avoid`; a seed up to `SAVINGS_MAX` sites. Beyond, it is only a crossing-free
+    // Gillett-Miller sweep: crossing-free on the plane (its clusters span less than half a
+    // turn and no cluster ends inside a ray of sites at one angle) unless a fixed fleet is too
+    // small for that, the fallback of `Crossings::Avoid`; a seed up to `SAVINGS_MAX` sites. Beyond, it is only a crossing-free
     // start (under a short budget, see `SWEEP_SHARE`); where nested routes are the seed
     // (beyond `SAVINGS_MAX` sites whatever the budget, under `Crossings::Avoid` from
     // `start::NESTED_MIN_ROUTES` robots), they are the search's first seed and the
