@@ -13,6 +13,7 @@
 //! again with clusters of any span, whose plan is kept when it serves more sites (a fixed fleet
 //! too small otherwise), or as many for less energy and with no crossing.
 
+use super::fenced_tour::closed;
 use super::paper::sweep_order;
 use super::tour::improve_tour_bounded;
 use crate::geometry::{crosses, polar_angle};
@@ -64,8 +65,8 @@ fn tour_edges(inst: &Instance, tour: &[usize], out: &mut Vec<f64>) {
 }
 
 /// One sweep trial over `order` (by decreasing polar angle when `backward`); returns the plan
-/// and its (unassigned, energy, distance). With `half_turn` clusters span less than half a
-/// turn (see below); `cut` is set when that ended a cluster.
+/// and its (unassigned, energy, distance), and whether a cluster ended for spanning half a turn
+/// (with `half_turn` clusters span less, see below).
 ///
 /// A cluster never ends inside a group of sites at the same polar angle (`angle`, by node)
 /// when it holds other sites: a ray from the depot shared by two clusters makes their routes
@@ -81,9 +82,9 @@ fn trial(
     backward: bool,
     half_turn: bool,
     symmetric: bool,
-    cut: &mut bool,
-) -> (Plan, Score) {
+) -> (Plan, Score, bool) {
     let mut plan = Plan::default();
+    let mut cut = false;
     let mut next = 0;
     let mut k = 0;
     let (mut energy, mut distance) = (0.0, 0.0);
@@ -97,19 +98,18 @@ fn trial(
         let mut edges = vec![inst.d(0, 0)];
         let (mut task, mut len) = (0.0, 0.0);
         let distance_bound = robot.travel_energy_rate > 0.0 || robot.max_distance.is_some();
-        // The angle the cluster spans so far, from the turn between consecutive sites.
+        // The angle the cluster spans so far (under `half_turn`), from the turn between
+        // consecutive sites.
         let mut span = 0.0;
         while next < order.len() {
             let c = order[next];
-            let turn = if tour.is_empty() {
-                0.0
-            } else if backward {
-                (angle[order[next - 1]] - angle[c]).rem_euclid(2.0 * PI)
-            } else {
-                (angle[c] - angle[order[next - 1]]).rem_euclid(2.0 * PI)
+            let turn = match (half_turn && !tour.is_empty(), backward) {
+                (false, _) => 0.0,
+                (true, false) => (angle[c] - angle[order[next - 1]]).rem_euclid(2.0 * PI),
+                (true, true) => (angle[order[next - 1]] - angle[c]).rem_euclid(2.0 * PI),
             };
-            if half_turn && !tour.is_empty() && span + turn >= PI {
-                *cut = true;
+            if span + turn >= PI {
+                cut = true;
                 break;
             }
             let (add, pos) = cheapest(inst, &tour, &edges, c);
@@ -188,7 +188,7 @@ fn trial(
         k += 1;
     }
     let score = (plan.unassigned.len(), energy, distance);
-    (plan, score)
+    (plan, score, cut)
 }
 
 /// A plan's score: unassigned sites, energy, distance (see `better`).
@@ -287,10 +287,7 @@ pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
                     if backward {
                         order.reverse();
                     }
-                    let mut h = false;
-                    let (plan, score) =
-                        trial(inst, &order, &angle, backward, half_turn, symmetric, &mut h);
-                    (plan, score, h)
+                    trial(inst, &order, &angle, backward, half_turn, symmetric)
                 })
                 .collect();
             for (&t, (plan, score, h)) in group.iter().zip(plans) {
@@ -319,14 +316,7 @@ pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
         return within.0;
     };
     let lines = |plan: &Plan| -> Vec<Vec<Point>> {
-        let line = |r: &Route| {
-            let sites = r.sites.iter().copied();
-            std::iter::once(0)
-                .chain(sites)
-                .chain([0])
-                .map(pos)
-                .collect()
-        };
+        let line = |r: &Route| closed(&r.sites).into_iter().map(pos).collect();
         plan.routes.iter().map(line).collect()
     };
     let serves_more = any.1.0 < within.1.0;

@@ -228,8 +228,8 @@ pub fn run(
     // Under `Crossings::Avoid` where the sites need fewer than `start::NESTED_MIN_ROUTES`
     // robots they are no seed (the search does better from the polar split and the sweep
     // given time) but a floor, made after the sweep (see below).
-    let fans = !avoid || fans_out(inst);
-    let nested = (n > SAVINGS_MAX && fans)
+    let nested_seeds = !avoid || fans_out(inst);
+    let nested = (n > SAVINGS_MAX && nested_seeds)
         .then(|| nested_until(inst, &data, makespan, &mut clock))
         .flatten();
     let nested_made = nested.is_some();
@@ -332,7 +332,7 @@ pub fn run(
     // Where nested routes are no seed they are a floor: the keeper gets them, so that a
     // short run returns no longer plan, and the crossing-free search starts from them while
     // they are the cheapest. They are made within `NESTED_FLOOR_UNTIL` of the budget.
-    if n > SAVINGS_MAX && !fans {
+    if n > SAVINGS_MAX && !nested_seeds {
         clock.limit = limit.map(|l| l.mul_f64(NESTED_FLOOR_UNTIL));
         if let Some(routes) = nested_until(inst, &data, makespan, &mut clock) {
             keep.offer_crossing_free(&Indiv::new(&data, &pen, routes, makespan));
