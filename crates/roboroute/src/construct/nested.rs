@@ -138,16 +138,34 @@ fn nested_with(inst: &Instance, polar: &Polar, robot: &Robot, bands: usize) -> O
         return None;
     }
     let limit = bands as f64 * robot.usable() * FILL;
-    let mut routes = Vec::new();
+    // The wedges first (cheap: the peel is the plan's cost), each with the fewest routes it
+    // can take, as a robot's energy and site count bound them. A fixed fleet too small for the
+    // routes built so far and the fewest the wedges left can take ends the plan early: on
+    // Flanders2 with `--robots 260` (256 robots' task energy) every wedge of 3 robots' energy
+    // at `FILL` takes 3 routes, 264 in all, and each plan took a second to be found too large.
+    let fewest = |wedge: &[usize]| {
+        let by_task = (task(inst, wedge) / robot.usable() - 1e-9).ceil().max(0.0) as usize;
+        let by_count = robot
+            .max_sites
+            .map_or(1, |m| wedge.len().div_ceil(m.max(1)));
+        by_task.max(by_count)
+    };
+    let mut wedges = Vec::new();
     let mut from = 0;
-    // Task energy of the sites not yet in a wedge: a fixed fleet too small for the routes
-    // built so far and the fewest the rest can take ends the plan early (on Flanders2 with
-    // `--robots 260` each plan took a second to be found too large at its end).
-    let mut left: f64 = polar.order.iter().map(|&s| inst.task(s)).sum();
     while from < polar.order.len() {
         let to = polar.wedge_end(inst, from, limit);
+        wedges.push((from, to, fewest(&polar.order[from..to])));
+        from = to;
+    }
+    let mut fewest_after: usize = wedges.iter().map(|w| w.2).sum();
+    let mut routes = Vec::new();
+    for &(from, to, least) in &wedges {
         let wedge = &polar.order[from..to];
-        left -= wedge.iter().map(|&s| inst.task(s)).sum::<f64>();
+        fewest_after -= least;
+        let too_many = |built: usize| inst.fleet.size().is_some_and(|m| built + fewest_after > m);
+        if too_many(routes.len() + least) {
+            return None;
+        }
         let spans = polar.angle[wedge[wedge.len() - 1]] - polar.angle[wedge[0]];
         let peeled = if spans < PI {
             polar.peel(inst, robot, wedge)
@@ -158,17 +176,11 @@ fn nested_with(inst: &Instance, polar: &Polar, robot: &Robot, bands: usize) -> O
             Some(rs) => rs,
             None => polar.sectors(inst, robot, wedge)?,
         };
-        let fewest_after = (left / robot.usable() - 1e-9).ceil().max(0.0) as usize;
-        if inst
-            .fleet
-            .size()
-            .is_some_and(|m| routes.len() + rs.len() + fewest_after > m)
-        {
+        if too_many(routes.len() + rs.len()) {
             return None;
         }
         improve(&polar.pos, &polar.angle, inst, &mut rs);
         routes.extend(rs);
-        from = to;
     }
     Some(Plan::from_routes(routes))
 }

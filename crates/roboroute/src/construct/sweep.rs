@@ -235,7 +235,9 @@ pub fn sweep(inst: &Instance) -> Plan {
 
 /// `sweep`, asking `stop` between groups of `TRIAL_GROUP` trials (groups spread around the
 /// turn, by bit-reversed order of the starting sites): once it says stop, the trials made so
-/// far decide, and only the best of them gets its tours improved. Never stopped, it is `sweep`.
+/// far decide, only the best of them gets its tours improved, and the trials with clusters of
+/// any span are made only where those within half a turn leave a site unserved. Never
+/// stopped, it is `sweep`.
 pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
     let base = sweep_order(inst);
     let n = base.len();
@@ -300,19 +302,21 @@ pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
             }
         }
         let results: Vec<(Plan, Score)> = made.into_iter().flatten().collect();
-        best_improved(inst, &results, stopped, symmetric).map(|b| (b, cut))
+        best_improved(inst, &results, stopped, symmetric).map(|b| (b, cut, stopped))
     };
     // Clusters within half a turn, so that no routes cross. Where that ended a cluster, the
     // clusters of any span get their chance too: the plan that serves more sites (P-n19-k2's
     // two robots serve every site only with two routes that cross), or, serving as many, the
     // cheaper when its routes cross nothing either (E-n23-k3: 569 against 589).
-    let Some((within, cut)) = run(true, stop) else {
+    // Once stopped, they get it only where a fixed fleet left sites unserved: on Flanders2
+    // (`--robots 258`) the first group of trials takes 0.3 s.
+    let Some((within, cut, stopped)) = run(true, stop) else {
         return Plan::default();
     };
-    if !cut {
+    if !cut || (within.1.0 == 0 && (stopped || stop())) {
         return within.0;
     }
-    let Some((any, _)) = run(false, stop) else {
+    let Some((any, ..)) = run(false, stop) else {
         return within.0;
     };
     let lines = |plan: &Plan| -> Vec<Vec<Point>> {

@@ -35,7 +35,9 @@ pub(crate) fn run_crossfree(
     seed: u64,
     makespan: bool,
 ) {
-    if data.sites() == 0 {
+    // Out of time at its start, it returns at once: its guard and first count of crossings
+    // took 0.2 s past Brussels1's 1 s with `--robots 514`, for no plan.
+    if data.sites() == 0 || clock.out_of_time() {
         return;
     }
     let mut rng = Rng::new(seed ^ 0xc505_f4ee);

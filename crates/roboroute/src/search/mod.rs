@@ -167,16 +167,22 @@ pub fn default_time_limit(sites: usize) -> Duration {
 }
 
 /// The Gillett-Miller sweep's plan as route slots, its trials until `clock` is out, untangled
-/// beyond `SAVINGS_MAX` sites.
-fn sweep_start(inst: &Instance, data: &data::Data, clock: &mut clock::Clock) -> Vec<Vec<u32>> {
+/// beyond `SAVINGS_MAX` sites; and whether the untangling left no crossing, where it was made.
+fn sweep_start(
+    inst: &Instance,
+    data: &data::Data,
+    clock: &mut clock::Clock,
+) -> (Vec<Vec<u32>>, Option<bool>) {
     let plan = crate::construct::sweep_until(inst, &mut || clock.reported_out());
     let mut routes = from_plan(data, &plan);
+    let mut untangled = None;
     if inst.n_sites() > SAVINGS_MAX
         && let Some(geo) = uncross::Geo::new(inst)
     {
-        uncross::untangle(&geo, data, &mut routes, &mut || clock.reported_out());
+        let left = uncross::untangle(&geo, data, &mut routes, &mut || clock.reported_out());
+        untangled = Some(left == 0);
     }
-    routes
+    (routes, untangled)
 }
 
 /// Runs the search on `inst`, from `initial` when given.
@@ -235,14 +241,17 @@ pub fn run(
     let nested_made = nested.is_some();
     // The polar split with prohibitive penalties: feasible whenever the slots allow it. Its
     // routes lie in disjoint sectors, so crossings come only from sites at equal angles, which
-    // the untangling removes.
+    // the untangling removes. Whether it left none is known from it: asking the keeper to
+    // count again took 0.5 s of Flanders2's 2 s with `--robots 260`.
     let polar_split = (!nested_made).then(|| {
         let mut routes = split::split(&data, &pen.times(1e6), &polar, slots);
+        let mut untangled = false;
         if avoid && let Some(geo) = uncross::Geo::new(inst) {
-            uncross::untangle(&geo, &data, &mut routes, &mut || clock.reported_out());
+            untangled =
+                uncross::untangle(&geo, &data, &mut routes, &mut || clock.reported_out()) == 0;
         }
         seeds.push(routes.clone());
-        routes
+        (routes, untangled)
     });
     let mut keep = Keeper::new(inst, &data, avoid);
     if avoid && let Some(geo) = uncross::Geo::new(inst) {
@@ -259,7 +268,7 @@ pub fn run(
         keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
         seeds.insert(0, routes);
     }
-    if let Some(routes) = polar_split {
+    if let Some((routes, untangled)) = polar_split {
         // The elite's repair of the split's crossings (a fixed fleet's) within
         // `SPLIT_REPAIR_UNTIL` of the budget.
         clock.limit = limit.map(|l| l.mul_f64(SPLIT_REPAIR_UNTIL));
@@ -267,7 +276,12 @@ pub fn run(
             e.budget_from(&clock);
         }
         clock.limit = limit;
-        keep.offer(&Indiv::new(&data, &pen, routes, makespan));
+        let split = Indiv::new(&data, &pen, routes, makespan);
+        if untangled {
+            keep.offer_crossing_free(&split);
+        } else {
+            keep.offer(&split);
+        }
         if let Some(e) = keep.elite.as_mut() {
             e.budget_from(&clock);
         }
@@ -320,9 +334,14 @@ pub fn run(
         if !sweep_fits {
             clock.limit = limit.map(|l| l.mul_f64(SWEEP_SHARE));
         }
-        let routes = sweep_start(inst, &data, &mut clock);
+        let (routes, untangled) = sweep_start(inst, &data, &mut clock);
         clock.limit = limit;
-        if sweep_fits || uncross::crossing_free(inst, &routes) {
+        // Whether the untangling left no crossing is known from it (no second count).
+        let free =
+            untangled.unwrap_or_else(|| !sweep_fits && uncross::crossing_free(inst, &routes));
+        if free {
+            keep.offer_crossing_free(&Indiv::new(&data, &pen, routes.clone(), makespan));
+        } else if sweep_fits {
             keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
         }
         if n <= SAVINGS_MAX {
