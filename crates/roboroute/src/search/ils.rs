@@ -18,11 +18,21 @@ use super::hgs::Sink;
 use super::individual::Indiv;
 use super::ls::{EPS, Ls};
 use super::rng::Rng;
-use super::step::Step;
+use super::step::{CLEAN_RUIN_FROM, Step};
 
 /// Start and final temperature, in mean edge costs of the start solution.
 const T_START: f64 = 0.5;
 const T_END: f64 = 0.005;
+/// Factor of both temperatures in the crossing-free search (under the guard) below
+/// `CLEAN_RUIN_FROM` sites. There the guard refuses many moves, and a hotter annealing gets
+/// further from the start. `bench X10 --time-limit 30 --crossings avoid` (the ten X instances
+/// of docs/performance.md, one run per core side by side, a trial switch): 4.89% and 5.02%
+/// above the best-known costs (seeds 1, 2) against 5.28% and 5.34% (X-n801-k40 77575 and 77763
+/// against 78410 and 79487), 5.11% with seed 3; a factor of 4 gave 5.04% (seed 1). The E and A
+/// sets at 2 s are level (E 1.02% and 1.04% above `allow` against 1.09% and 1.01%, A 2.42% and
+/// 2.39% against 2.37% and 2.53%). On the XXL instances, where the search starts from nested
+/// routes, it lost (7 of 10 longer at 60 s, Ghent2 281971 against 279184).
+const CROSSFREE_HEAT: f64 = 2.0;
 /// Steps between penalty updates (at most), and the targeted fraction of feasible current
 /// solutions.
 const PENALTY_EVERY: u64 = 100;
@@ -145,13 +155,18 @@ pub(super) fn anneal(
     // Steps in a row whose current solution breaks a limit; see `STUCK_UPDATES`.
     let mut broken = 0u64;
     let guarded = step.geo.is_some();
+    let heat = if guarded && data.sites() < CLEAN_RUIN_FROM {
+        CROSSFREE_HEAT
+    } else {
+        1.0
+    };
     // Crossings of the current solution (0 but from a start with crossings, see `crossfree`).
     let mut cur_x = step.ls.guard_crossings().unwrap_or(0);
     while !clock.done() {
         clock.iteration += 1;
         steps += 1;
         let f = ((clock.fraction() - f0) / (1.0 - f0).max(1e-9)).clamp(0.0, 1.0);
-        let t = edge * T_START * (T_END / T_START).powf(f);
+        let t = heat * edge * T_START * (T_END / T_START).powf(f);
         // Accept when the new cost is below the current one plus T * (-ln U), U in (0, 1].
         let u = (rng.below(1 << 30) as f64 + 1.0) / (1u64 << 30) as f64;
         let bound = step.cur_total - t * u.ln();
