@@ -24,14 +24,14 @@ use super::step::{CLEAN_RUIN_FROM, Step};
 const T_START: f64 = 0.5;
 const T_END: f64 = 0.005;
 /// Factor of both temperatures in the crossing-free search (under the guard) below
-/// `CLEAN_RUIN_FROM` sites. There the guard refuses many moves, and a hotter annealing gets
-/// further from the start. `bench X10 --time-limit 30 --crossings avoid` (the ten X instances
-/// of docs/performance.md, one run per core side by side, a trial switch): 4.89% and 5.02%
-/// above the best-known costs (seeds 1, 2) against 5.28% and 5.34% (X-n801-k40 77575 and 77763
-/// against 78410 and 79487), 5.11% with seed 3; a factor of 4 gave 5.04% (seed 1). The E and A
-/// sets at 2 s are level (E 1.02% and 1.04% above `allow` against 1.09% and 1.01%, A 2.42% and
-/// 2.39% against 2.37% and 2.53%). On the XXL instances, where the search starts from nested
-/// routes, it lost (7 of 10 longer at 60 s, Ghent2 281971 against 279184).
+/// `CLEAN_RUIN_FROM` sites, where the guard refuses many moves. `bench X10 --time-limit 30
+/// --crossings avoid` (the ten X instances of docs/performance.md, one run per core side by
+/// side): 4.76% above `allow` over seeds 1-7 (4.59-5.11%) against 4.89% over seeds 1-6
+/// (4.66-5.04%), most of it on X-n801-k40 (77353-78319 in all seven runs against
+/// 77945-79487); a factor of 4 gave 4.74% (seed 1). The E and A sets at 2 s are level (E 1.02%
+/// and 1.04% above `allow` against 1.09% and 1.01%, A 2.42% and 2.39% against 2.37% and 2.53%).
+/// On the XXL instances, where the search starts from nested routes, it lost (7 of 10 longer at
+/// 60 s, Ghent2 281971 against 279184).
 const CROSSFREE_HEAT: f64 = 2.0;
 /// Steps between penalty updates (at most), and the targeted fraction of feasible current
 /// solutions.
