@@ -77,7 +77,7 @@ impl<'a> Keeper<'a> {
 
 impl Keeper<'_> {
     /// `Sink::offer`; `crossing_free`: the routes are known to cross nothing.
-    fn offer_known(&mut self, indiv: &Indiv, crossing_free: bool) -> bool {
+    pub(super) fn offer_known(&mut self, indiv: &Indiv, crossing_free: bool) -> bool {
         if !indiv.cost.feasible {
             if self.best.is_none()
                 && self

@@ -167,20 +167,20 @@ pub fn default_time_limit(sites: usize) -> Duration {
 }
 
 /// The Gillett-Miller sweep's plan as route slots, its trials until `clock` is out, untangled
-/// beyond `SAVINGS_MAX` sites; and whether the untangling left no crossing, where it was made.
+/// beyond `SAVINGS_MAX` sites; and whether the untangling left no crossing (false where it was
+/// not made).
 fn sweep_start(
     inst: &Instance,
     data: &data::Data,
     clock: &mut clock::Clock,
-) -> (Vec<Vec<u32>>, Option<bool>) {
+) -> (Vec<Vec<u32>>, bool) {
     let plan = crate::construct::sweep_until(inst, &mut || clock.reported_out());
     let mut routes = from_plan(data, &plan);
-    let mut untangled = None;
+    let mut untangled = false;
     if inst.n_sites() > SAVINGS_MAX
         && let Some(geo) = uncross::Geo::new(inst)
     {
-        let left = uncross::untangle(&geo, data, &mut routes, &mut || clock.reported_out());
-        untangled = Some(left == 0);
+        untangled = uncross::untangle(&geo, data, &mut routes, &mut || clock.reported_out()) == 0;
     }
     (routes, untangled)
 }
@@ -276,12 +276,7 @@ pub fn run(
             e.budget_from(&clock);
         }
         clock.limit = limit;
-        let split = Indiv::new(&data, &pen, routes, makespan);
-        if untangled {
-            keep.offer_crossing_free(&split);
-        } else {
-            keep.offer(&split);
-        }
+        keep.offer_known(&Indiv::new(&data, &pen, routes, makespan), untangled);
         if let Some(e) = keep.elite.as_mut() {
             e.budget_from(&clock);
         }
@@ -336,13 +331,13 @@ pub fn run(
         }
         let (routes, untangled) = sweep_start(inst, &data, &mut clock);
         clock.limit = limit;
-        // Whether the untangling left no crossing is known from it (no second count).
-        let free =
-            untangled.unwrap_or_else(|| !sweep_fits && uncross::crossing_free(inst, &routes));
-        if free {
-            keep.offer_crossing_free(&Indiv::new(&data, &pen, routes.clone(), makespan));
-        } else if sweep_fits {
-            keep.offer(&Indiv::new(&data, &pen, routes.clone(), makespan));
+        // Beyond `SAVINGS_MAX` sites the untangling tells whether the plan crosses nothing (no
+        // second count); where the sweep did not fit its budget, only such a plan is kept.
+        if untangled || sweep_fits {
+            keep.offer_known(
+                &Indiv::new(&data, &pen, routes.clone(), makespan),
+                untangled,
+            );
         }
         if n <= SAVINGS_MAX {
             seeds.push(routes);
