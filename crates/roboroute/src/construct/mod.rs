@@ -8,6 +8,7 @@ mod nested;
 mod paper;
 mod savings;
 mod sweep;
+mod sweep_rays;
 mod tour;
 
 pub use ballou::{ballou, ballou_reference};

@@ -11,10 +11,13 @@
 //! A cluster spans less than half a turn and never ends inside a ray of sites at one angle, so
 //! that no two routes cross on the plane; where that cut a cluster short, the trials are made
 //! again with clusters of any span, whose plan is kept when it serves more sites (a fixed fleet
-//! too small otherwise), or as many for less energy and with no crossing.
+//! too small otherwise), or as many for less energy and with no crossing. A route's first or
+//! last site on a ray that another route's sites share nearer the depot moves between two of
+//! its sites (`sweep_rays`), so that its leg to the depot does not run over them.
 
 use super::fenced_tour::closed;
 use super::paper::sweep_order;
+use super::sweep_rays::{clear_shared_rays, rays};
 use super::tour::improve_tour_bounded;
 use crate::geometry::{crosses, polar_angle};
 use crate::model::{Instance, Point, Reason};
@@ -249,6 +252,7 @@ pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
     let angle: Vec<f64> = (0..inst.nodes.len())
         .map(|i| polar_angle(pos(0), pos(i)))
         .collect();
+    let rays = rays(&base, &angle);
     let starts: Vec<usize> = if n <= 64 {
         (0..n).collect()
     } else {
@@ -302,7 +306,7 @@ pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
             }
         }
         let results: Vec<(Plan, Score)> = made.into_iter().flatten().collect();
-        best_improved(inst, &results, stopped, symmetric).map(|b| (b, cut, stopped))
+        best_improved(inst, &results, &rays, stopped, symmetric).map(|b| (b, cut, stopped))
     };
     // Clusters within half a turn, so that no routes cross. Where that ended a cluster, the
     // clusters of any span get their chance too: the plan that serves more sites (P-n19-k2's
@@ -338,6 +342,7 @@ pub fn sweep_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Plan {
 fn best_improved(
     inst: &Instance,
     results: &[(Plan, Score)],
+    rays: &[Vec<usize>],
     stopped: bool,
     symmetric: bool,
 ) -> Option<(Plan, Score)> {
@@ -360,7 +365,7 @@ fn best_improved(
     };
     let improved: Vec<(Plan, Score)> = rank[..keep.min(rank.len())]
         .par_iter()
-        .map(|&k| improve_plan(inst, &results[k].0, symmetric))
+        .map(|&k| improve_plan(inst, &results[k].0, rays, symmetric))
         .collect();
     let mut best = 0;
     for (k, r) in improved.iter().enumerate() {
@@ -371,12 +376,21 @@ fn best_improved(
     improved.into_iter().nth(best)
 }
 
-/// `plan` with every tour improved, and its new score.
-fn improve_plan(inst: &Instance, plan: &Plan, symmetric: bool) -> (Plan, Score) {
+/// `plan` with every tour improved and kept off the rays it shares with other routes
+/// (`clear_shared_rays`), and its new score.
+fn improve_plan(
+    inst: &Instance,
+    plan: &Plan,
+    rays: &[Vec<usize>],
+    symmetric: bool,
+) -> (Plan, Score) {
     let mut plan = plan.clone();
-    let (mut energy, mut distance) = (0.0, 0.0);
     for r in &mut plan.routes {
         improve(inst, &mut r.sites, symmetric);
+    }
+    clear_shared_rays(inst, rays, &mut plan);
+    let (mut energy, mut distance) = (0.0, 0.0);
+    for r in &plan.routes {
         let l = inst.route_distance(&r.sites);
         let alpha = inst
             .fleet

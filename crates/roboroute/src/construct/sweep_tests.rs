@@ -124,3 +124,87 @@ fn a_fleet_that_half_turn_clusters_leave_short_serves_every_site() {
     assert!(r.unassigned.is_empty(), "{:?}", r.unassigned);
     assert!(r.routes.len() <= 4);
 }
+
+/// P-n55-k15: three sites on one ray from the depot need more than a robot (73 units of
+/// demand against 70), so one cluster is the ray's two inner sites alone and the next holds
+/// the outer one. Its tour reached the depot along the ray, over the inner route (3
+/// crossings); now that site lies between two of its route's sites.
+#[test]
+fn a_ray_split_between_two_routes_is_not_driven_twice() {
+    let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures"));
+    let text = std::fs::read_to_string(dir.join("P-n55-k15.vrp")).unwrap();
+    for robots in [None, Some(15)] {
+        let o = Overrides {
+            robots,
+            ..Overrides::default()
+        };
+        let inst = load_text(&text, "P-n55-k15.vrp", None, &o).unwrap();
+        let r = Report::new(&inst, &super::sweep(&inst));
+        // With the fleet of its name five sites stay unserved, as before.
+        assert_eq!(r.unassigned.len(), if robots.is_some() { 5 } else { 0 });
+        assert!(r.routes.len() <= robots.unwrap_or(usize::MAX));
+        assert_eq!(r.crossings, Some(0), "{robots:?}");
+    }
+}
+
+/// The outer site of a shared ray moves off the depot's leg, to its cheapest place between
+/// two sites of its route; a route with no such place, or whose limits it would break, keeps
+/// its tour.
+#[test]
+fn an_outer_site_of_a_shared_ray_leaves_the_depot_leg() {
+    let sites = [
+        (10, 0),
+        (20, 0),
+        (30, 0),
+        (25, 10),
+        (20, 20),
+        (2, 0),
+        (0, 30),
+    ]
+    .iter()
+    .enumerate()
+    .map(|(i, (x, y))| {
+        format!(
+            r#"{{"id": {}, "x": {x}, "y": {y}, "task_energy": 1}}"#,
+            i + 1
+        )
+    })
+    .collect::<Vec<_>>();
+    for (capacity, moved) in [(1000, true), (90, false)] {
+        let text = format!(
+            r#"{{"depot": {{"id": 0, "x": 0, "y": 0}}, "sites": [{}],
+                "travel_energy_rate": 1, "robots": [{{"capacity": {capacity}, "count": 3}}]}}"#,
+            sites.join(",")
+        );
+        let inst = load_text(&text, "ray.json", None, &Overrides::default()).unwrap();
+        let route = |robot, sites: &[usize]| crate::plan::Route {
+            robot,
+            sites: sites.to_vec(),
+        };
+        // Site 7 is alone on its ray: its leg to the depot crosses nothing.
+        let mut plan = crate::plan::Plan {
+            routes: vec![route(0, &[6, 1, 2]), route(1, &[3, 4, 5]), route(2, &[7])],
+            unassigned: Vec::new(),
+        };
+        let angle: Vec<f64> = inst
+            .nodes
+            .iter()
+            .map(|n| f64::atan2(n.pos.unwrap().y, n.pos.unwrap().x))
+            .collect();
+        let order = super::super::paper::sweep_order(&inst);
+        let rays = super::super::sweep_rays::rays(&order, &angle);
+        assert_eq!(rays, vec![vec![6, 1, 2, 3]]);
+        let before = Report::new(&inst, &plan).crossings.unwrap();
+        assert!(before > 0);
+        super::super::sweep_rays::clear_shared_rays(&inst, &rays, &mut plan);
+        let r = Report::new(&inst, &plan);
+        if moved {
+            assert_eq!(plan.routes[1].sites, vec![4, 3, 5]);
+            assert_eq!(r.crossings, Some(0));
+        } else {
+            assert_eq!(plan.routes[1].sites, vec![3, 4, 5]);
+            assert_eq!(r.crossings, Some(before));
+        }
+        assert!(r.feasible);
+    }
+}
