@@ -5,7 +5,8 @@
 //! robot's segment, or collinear overlap), unless the only shared point is the depot. Candidate
 //! pairs come from a uniform grid over the plane (`cells`), which keeps the count near-linear
 //! for plans of tens of thousands of sites, or where the grid does not apply from a sweep over
-//! the segments' x-extents; both give the same pairs in the same order.
+//! the segments' x-extents; both give the same pairs in the same order. Routes fanned apart
+//! around the depot (`fan`) cross nothing, which is told without either.
 //!
 //! ```
 //! use roboroute::geometry::count_crossings;
@@ -22,6 +23,7 @@
 //! ```
 
 use super::cells::{Seg, crossing_pairs};
+use super::fan::fanned_apart;
 use crate::model::Point;
 use std::ops::ControlFlow;
 
@@ -95,13 +97,18 @@ pub fn for_each_crossing(
 }
 
 /// The crossing pairs behind `for_each_crossing`, in its order (or, unless `ordered`, as found),
-/// until `f` breaks: from the grid of `cells`, or where it does not apply from `x_sweep`.
+/// until `f` breaks: none where the routes are fanned apart (`fanned_apart`), else from the
+/// grid of `cells`, or where it does not apply from `x_sweep`.
 fn sweep<B>(
     depot: Point,
     routes: &[Vec<Point>],
     ordered: bool,
     mut f: impl FnMut((usize, usize), (usize, usize)) -> ControlFlow<B>,
 ) -> ControlFlow<B> {
+    // Routes fanned apart cross nothing, told in one pass over the points (`fan`).
+    if fanned_apart(depot, routes) {
+        return ControlFlow::Continue(());
+    }
     let segs = segments(routes);
     match crossing_pairs(depot, &segs, ordered, &mut f) {
         Some(flow) => flow,

@@ -3,8 +3,10 @@
 
 mod cells;
 mod crossing;
+mod fan;
 
 pub use crossing::{count_crossings, crosses, for_each_crossing, segments_cross};
+pub use fan::fanned_apart;
 
 use crate::model::Point;
 

@@ -332,8 +332,12 @@ pub fn run(
         let (routes, untangled) = sweep_start(inst, &data, &mut clock);
         clock.limit = limit;
         // Beyond `SAVINGS_MAX` sites the untangling tells whether the plan crosses nothing (no
-        // second count); where the sweep did not fit its budget, only such a plan is kept.
-        if untangled || sweep_fits {
+        // second count); where the sweep did not fit its budget, only such a plan is kept, and
+        // only when it serves every site. One that leaves sites unserved (a fixed fleet too
+        // small for its clusters) would be the least penalised plan where none keeps the limits
+        // yet, and the sites it leaves would be the run's: Flanders1 with `--robots 686` at 1 s.
+        let serves_all = routes.iter().map(Vec::len).sum::<usize>() == n;
+        if (untangled && serves_all) || sweep_fits {
             keep.offer_known(
                 &Indiv::new(&data, &pen, routes.clone(), makespan),
                 untangled,
