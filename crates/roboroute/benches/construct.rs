@@ -1,6 +1,6 @@
 //! Speed of parsing and of the constructions (`paper`, `sweep`, `savings`, `nested`) on
-//! X-n1001-k43 and on Leuven2 (XXL, 4000 sites), and of `sweep` and `nested` on Flanders2 (XXL,
-//! 30,000 sites). Run: `cargo bench -p roboroute --bench construct`.
+//! X-n1001-k43 and on Leuven2 (XXL, 4000 sites), and of `sweep`, `savings` and `nested` on
+//! Flanders2 (XXL, 30,000 sites). Run: `cargo bench -p roboroute --bench construct`.
 //! Needs `shared/data/cvrplib` beside the repository (skips what is missing).
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -29,8 +29,8 @@ fn benches(c: &mut Criterion) {
         ("savings", Method::Savings),
         ("nested", Method::Nested),
     ];
-    // The paper's method and savings take tens of seconds on 30,000 sites.
-    let large = [all[1], all[3]];
+    // The paper's method takes tens of seconds on 30,000 sites.
+    let large = [all[1], all[2], all[3]];
     for (rel, methods) in [
         ("X/Instances/X-n1001-k43.vrp", &all[..]),
         ("XXL/Instances/Leuven2.vrp", &all[..]),

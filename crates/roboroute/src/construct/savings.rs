@@ -7,7 +7,8 @@
 //! Routes must fit some robot of the fleet; a fixed fleet then gets its routes by best fit (the
 //! largest routes first, each to the smallest robot that can drive it); routes left without a
 //! robot are unassigned (every robot full). Above 2000 sites only the 100 nearest neighbours of
-//! each site are paired, which keeps memory linear.
+//! each site are paired, which keeps memory linear; with positions they are found on a grid
+//! (by position), without, by a scan of the distances.
 
 use crate::model::{Instance, Reason, Robot};
 use crate::plan::{Plan, Route};
@@ -24,11 +25,32 @@ struct Routes {
     dist: Vec<f64>,
 }
 
-/// Candidate pairs `(saving, i, j)`, best first; ties by `(i, j)`.
-fn pairs(inst: &Instance, symmetric: bool) -> Vec<(f64, u32, u32)> {
+/// Candidate pairs `(saving, i, j)`, best first; ties by `(i, j)`. Above `FULL_PAIRS_UP_TO`
+/// sites each site's `NEIGHBOURS` nearest, found `by_grid` (with positions) or by a scan.
+fn pairs(inst: &Instance, symmetric: bool, by_grid: bool) -> Vec<(f64, u32, u32)> {
     let n = inst.n_sites();
     let saving = |i: usize, j: usize| inst.d(i, 0) + inst.d(0, j) - inst.d(i, j);
-    let mut list: Vec<(f64, u32, u32)> = if n <= FULL_PAIRS_UP_TO {
+    let by_grid = by_grid && n > FULL_PAIRS_UP_TO;
+    let mut list: Vec<(f64, u32, u32)> = if by_grid {
+        // Each site's nearest by position, from a grid (`geometry::neighbours`), both ends'
+        // choices (a symmetric pair in one order, deduplicated below). The scan of every
+        // site's distances to all others took 13 s on Flanders1's 20,000 sites.
+        let near = crate::geometry::neighbours(inst, NEIGHBOURS);
+        near.par_iter()
+            .enumerate()
+            .flat_map_iter(|(i, js)| {
+                js.iter().map(move |&j| {
+                    let j = j as usize;
+                    let (a, b) = if symmetric {
+                        (i.min(j), i.max(j))
+                    } else {
+                        (i, j)
+                    };
+                    (saving(a, b), a as u32, b as u32)
+                })
+            })
+            .collect()
+    } else if n <= FULL_PAIRS_UP_TO {
         (1..=n)
             .into_par_iter()
             .flat_map_iter(|i| {
@@ -60,7 +82,7 @@ fn pairs(inst: &Instance, symmetric: bool) -> Vec<(f64, u32, u32)> {
             })
             .collect()
     };
-    if n > FULL_PAIRS_UP_TO && symmetric {
+    if n > FULL_PAIRS_UP_TO && !by_grid && symmetric {
         // A pair kept by either end: gather both directions' choices, then deduplicate.
         let extra: Vec<(f64, u32, u32)> = (1..=n)
             .into_par_iter()
@@ -105,7 +127,8 @@ pub fn savings(inst: &Instance) -> Plan {
     // A fixed fleet keeps merging past the positive savings while it has more routes than robots.
     let robots_available = inst.fleet.size().unwrap_or(0);
     let mut count_routes = n;
-    for (s, i, j) in pairs(inst, symmetric) {
+    let by_grid = n > FULL_PAIRS_UP_TO && inst.has_positions();
+    for (s, i, j) in pairs(inst, symmetric, by_grid) {
         let (i, j) = (i as usize, j as usize);
         if s <= 0.0 && (inst.fleet.is_unlimited() || count_routes <= robots_available) {
             break;
@@ -193,4 +216,36 @@ pub fn savings(inst: &Instance) -> Plan {
     }
     plan.routes.sort_by_key(|r| r.robot);
     plan
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::formats::{Overrides, load_text};
+
+    /// Above 2000 sites the grid finds the same nearest sites as the scan of every distance,
+    /// so savings pairs the same sites (positions spread without ties of distance).
+    #[test]
+    fn the_grid_pairs_the_sites_the_scan_pairs() {
+        let sites: Vec<String> = (1..=2100u64)
+            .map(|i| {
+                let h = i.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+                let (x, y) = (
+                    (h >> 40) as f64 / 997.0,
+                    (h >> 20 & 0xfffff) as f64 / 1013.0,
+                );
+                format!(r#"{{"id": {i}, "x": {x}, "y": {y}, "task_energy": 1}}"#)
+            })
+            .collect();
+        let text = format!(
+            r#"{{"depot": {{"id": 0, "x": 8000, "y": 500}}, "sites": [{}],
+                "robots": [{{"capacity": 40}}]}}"#,
+            sites.join(",")
+        );
+        let inst = load_text(&text, "m.json", None, &Overrides::default()).unwrap();
+        assert!(inst.n_sites() > super::FULL_PAIRS_UP_TO && inst.has_positions());
+        let grid = super::pairs(&inst, true, true);
+        let scan = super::pairs(&inst, true, false);
+        assert!(grid.len() > 100 * 2100 / 2);
+        assert_eq!(grid, scan);
+    }
 }

@@ -4,9 +4,11 @@
 mod cells;
 mod crossing;
 mod fan;
+mod near;
 
 pub use crossing::{count_crossings, crosses, for_each_crossing, segments_cross};
 pub use fan::fanned_apart;
+pub(crate) use near::neighbours;
 
 use crate::model::Point;
 

@@ -331,7 +331,7 @@ fn neighbours(dist: &Dist, inst: &Instance, nodes: usize, k: usize) -> Vec<Vec<u
         return near;
     }
     if nodes > GRID_NEAR_MIN && inst.has_positions() {
-        return super::grid::neighbours(inst, k);
+        return crate::geometry::neighbours(inst, k);
     }
     let mut cand: Vec<(i64, u32)> = Vec::with_capacity(nodes);
     for (i, out) in near.iter_mut().enumerate().skip(1) {

@@ -34,7 +34,6 @@ mod clock;
 mod crossfree;
 mod data;
 mod fixed;
-mod grid;
 mod hgs;
 mod ils;
 mod individual;
@@ -109,7 +108,8 @@ pub struct Status {
     pub proof: Option<crate::exact::Proof>,
 }
 
-/// Largest number of sites for which the search also starts from the savings and sweep plans.
+/// Largest number of sites for which the search also starts from the savings and sweep plans
+/// (beyond, savings under `Crossings::Allow` for some budgets, `SAVINGS_SECONDS_PER_SITE`).
 pub(crate) const SAVINGS_MAX: usize = 2000;
 
 /// Beyond `SAVINGS_MAX` sites, the least time limit per site for which `Crossings::Avoid` makes
@@ -117,6 +117,24 @@ pub(crate) const SAVINGS_MAX: usize = 2000;
 /// Flanders2's 30,000 sites, whose limit must then be 15 s or more, 1.6 s on Brussels2's 16,000)
 /// and lets the elite repair its crossings as long as it needs (220 on Ghent2: 3.4 s).
 const SWEEP_SECONDS_PER_SITE: f64 = 0.0005;
+
+/// Beyond `SAVINGS_MAX` sites, the least time limit per site for which `Crossings::Allow` seeds
+/// the search with savings too (1.6 s of one thread on Flanders2's 30,000 sites, whose limit
+/// must then be 30 s or more), and the most (`SAVINGS_SEED_UP_TO`): the search ends lower from
+/// it where its budget is short for its size, not where it has more. `bench XXL/Instances
+/// --time-limit 60 --crossings allow --seed 1`, with savings as a second seed on all ten,
+/// beside the search without (`XXL-60s-allow-savings-*.csv`): the four of 15,000 sites and more
+/// (4 ms a site or less) gained, Flanders2 7.13% above the best-known cost against 9.24%,
+/// Brussels2 8.14% against 9.23%, Flanders1 2.33% against 2.81%, Brussels1 3.02% against 3.58%;
+/// the six smaller ones lost or were level (Leuven2 5.79% against 3.42%, Ghent2 7.29% against
+/// 5.59%, Antwerp2 4.23% against 3.80%; Ghent1, Leuven1 and Antwerp1 within 0.05 points).
+/// Seed 2 on the four: Brussels1 3.00% against 4.04%, Brussels2 8.57% against 9.37%, Flanders1
+/// 2.05% against 3.09%, Flanders2 7.09% against 9.02%. Over the ten at seed 1 that is 3.71%
+/// against 4.14% (the six smaller ones as without the seed). Iteration-limited runs get no
+/// such seed, so their plans are as before.
+const SAVINGS_SECONDS_PER_SITE: f64 = 0.001;
+/// See `SAVINGS_SECONDS_PER_SITE`.
+const SAVINGS_SEED_UP_TO: f64 = 0.004;
 
 /// Under a shorter limit, the share of it within which the sweep makes its trials
 /// (`construct::sweep_until`); its plan is then kept only when it crosses nothing. `bench
@@ -281,8 +299,15 @@ pub fn run(
             e.budget_from(&clock);
         }
     }
-    // Clarke-Wright savings: a better start than random tours on large instances.
-    if n <= SAVINGS_MAX {
+    // Clarke-Wright savings: a better start than random tours on large instances. Beyond
+    // `SAVINGS_MAX` sites, under `Crossings::Allow`, a second seed beside the nested routes
+    // where the time limit per site is in the range of `SAVINGS_SECONDS_PER_SITE`.
+    let savings_seed = !avoid
+        && limit.is_some_and(|l| {
+            let per_site = l.as_secs_f64() / n as f64;
+            (SAVINGS_SECONDS_PER_SITE..=SAVINGS_SEED_UP_TO).contains(&per_site)
+        });
+    if n <= SAVINGS_MAX || savings_seed {
         seeds.push(from_plan(&data, &crate::construct::savings(inst)));
     }
     // Gillett-Miller sweep: crossing-free on the plane (its clusters span less than half a

@@ -1,7 +1,7 @@
 //! Nearest neighbours of every site on large Euclidean instances, from a uniform grid over the
 //! positions (about two sites per cell), searched ring by ring; near-linear instead of the
-//! quadratic scan, so that tens of thousands of sites get their granular lists in well under a
-//! second.
+//! quadratic scan, so that tens of thousands of sites get their lists in well under a second
+//! (the search's granular neighbourhoods, the pairs of savings).
 
 use crate::model::{Instance, Point};
 
