@@ -181,15 +181,7 @@ mod tests {
             routes in prop::collection::vec(prop::collection::vec((0u8..6, 0u8..6), 1..5), 1..6)
         ) {
             let depot = p(2.0, 3.0);
-            let lines: Vec<Vec<Point>> = routes
-                .iter()
-                .map(|r| {
-                    std::iter::once(depot)
-                        .chain(r.iter().map(|&(x, y)| p(x as f64, y as f64)))
-                        .chain([depot])
-                        .collect()
-                })
-                .collect();
+            let lines = super::super::closed_lines(depot, &routes);
             prop_assert_eq!(crosses(depot, &lines), count_crossings(depot, &lines) > 0);
         }
     }

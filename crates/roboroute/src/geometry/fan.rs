@@ -117,15 +117,7 @@ mod tests {
             routes in prop::collection::vec(prop::collection::vec((0u8..9, 0u8..9), 1..5), 1..6)
         ) {
             let depot = p(4.0, 4.0);
-            let lines: Vec<Vec<Point>> = routes
-                .iter()
-                .map(|r| {
-                    std::iter::once(depot)
-                        .chain(r.iter().map(|&(x, y)| p(x as f64, y as f64)))
-                        .chain([depot])
-                        .collect()
-                })
-                .collect();
+            let lines = super::super::closed_lines(depot, &routes);
             if fanned_apart(depot, &lines) {
                 prop_assert_eq!(pairwise(depot, &lines), 0);
             }

@@ -37,6 +37,20 @@ pub fn polar_angle(origin: Point, p: Point) -> f64 {
     }
 }
 
+/// Test routes: each list of grid points as a polyline from `depot` to `depot`.
+#[cfg(test)]
+pub(crate) fn closed_lines(depot: Point, routes: &[Vec<(u8, u8)>]) -> Vec<Vec<Point>> {
+    routes
+        .iter()
+        .map(|r| {
+            std::iter::once(depot)
+                .chain(r.iter().map(|&(x, y)| Point::new(x as f64, y as f64)))
+                .chain([depot])
+                .collect()
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
