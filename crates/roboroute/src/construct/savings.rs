@@ -26,7 +26,8 @@ struct Routes {
 }
 
 /// Candidate pairs `(saving, i, j)`, best first; ties by `(i, j)`. Above `FULL_PAIRS_UP_TO`
-/// sites each site's `NEIGHBOURS` nearest, found `by_grid` (with positions) or by a scan.
+/// sites each site's `NEIGHBOURS` nearest, found on a grid when `by_grid` (the instance has
+/// positions), else by a scan.
 fn pairs(inst: &Instance, symmetric: bool, by_grid: bool) -> Vec<(f64, u32, u32)> {
     let n = inst.n_sites();
     let saving = |i: usize, j: usize| inst.d(i, 0) + inst.d(0, j) - inst.d(i, j);
@@ -127,8 +128,7 @@ pub fn savings(inst: &Instance) -> Plan {
     // A fixed fleet keeps merging past the positive savings while it has more routes than robots.
     let robots_available = inst.fleet.size().unwrap_or(0);
     let mut count_routes = n;
-    let by_grid = n > FULL_PAIRS_UP_TO && inst.has_positions();
-    for (s, i, j) in pairs(inst, symmetric, by_grid) {
+    for (s, i, j) in pairs(inst, symmetric, inst.has_positions()) {
         let (i, j) = (i as usize, j as usize);
         if s <= 0.0 && (inst.fleet.is_unlimited() || count_routes <= robots_available) {
             break;

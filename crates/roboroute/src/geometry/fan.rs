@@ -1,8 +1,8 @@
 //! Routes fanned apart around the depot: a proof without a count that no two routes cross.
 //!
-//! A route's cone is the smallest range of polar angles around the depot that holds its points
-//! (the depot's own position left out). A cone of less than half a turn is convex, so every
-//! segment between two of the route's points lies in it. Two routes in cones that share no
+//! A route's cone (`Cone`) is the smallest range of polar angles around the depot that holds
+//! its points (the depot's own position left out). A cone of less than half a turn is convex,
+//! so every segment between two of the route's points lies in it. Two routes in cones that share no
 //! direction then meet at the depot alone, which is no crossing (`segments_cross`). Plans of
 //! sector routes (the sweep's, the polar split's) are such fans, and on them the sweep over
 //! every segment was the dear part of a count: on Flanders2 with a fixed fleet, whose sector
@@ -11,12 +11,8 @@
 //! angles of points on one ray never hides a touching segment; routes that share a ray are
 //! left to the count.
 
-use super::polar_angle;
+use super::{Cone, polar_angle};
 use crate::model::Point;
-use std::f64::consts::{PI, TAU};
-
-/// Slack added to both sides of a cone (radians).
-const SLACK: f64 = 1e-9;
 
 /// Whether the routes (polylines of points) lie in pairwise disjoint cones around `depot`, each
 /// of less than half a turn, so that no two cross. False says nothing: the routes may still
@@ -38,43 +34,25 @@ const SLACK: f64 = 1e-9;
 /// assert!(!fanned_apart(depot, &[east, ray]));
 /// ```
 pub fn fanned_apart(depot: Point, routes: &[Vec<Point>]) -> bool {
-    let mut cones: Vec<(f64, f64)> = Vec::with_capacity(routes.len());
+    let mut scratch = Vec::new();
+    // The routes' cones with their starts.
+    let mut cones: Vec<(f64, Cone)> = Vec::with_capacity(routes.len());
     for r in routes {
-        let mut points = r.iter().filter(|&&p| p != depot);
-        let Some(&first) = points.next() else {
-            continue;
-        };
-        // Offsets from the first point's angle, within half a turn either way: when the
-        // points lie within less than half a turn, the offsets of any two differ by less, so
-        // the least and greatest offsets bound the cone; otherwise they span half a turn or
-        // more.
-        let a0 = polar_angle(depot, first);
-        let (mut lo, mut hi) = (0.0f64, 0.0f64);
-        for &p in points {
-            let d = polar_angle(depot, p) - a0;
-            let d = if d > PI {
-                d - TAU
-            } else if d < -PI {
-                d + TAU
-            } else {
-                d
-            };
-            lo = lo.min(d);
-            hi = hi.max(d);
+        let angles = r
+            .iter()
+            .filter(|&&p| p != depot)
+            .map(|&p| polar_angle(depot, p));
+        match Cone::of(angles, &mut scratch) {
+            Cone::Empty => {}
+            Cone::All => return false,
+            cone @ Cone::Range { start, .. } => cones.push((start, cone)),
         }
-        let span = hi - lo + 2.0 * SLACK;
-        if span >= PI {
-            return false;
-        }
-        cones.push(((a0 + lo - SLACK).rem_euclid(TAU), span));
     }
     cones.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let apart = |a: (f64, f64), b_start: f64| a.0 + a.1 < b_start;
-    cones.windows(2).all(|w| apart(w[0], w[1].0))
-        && match (cones.first(), cones.last()) {
-            (Some(&first), Some(&last)) if cones.len() > 1 => apart(last, first.0 + TAU),
-            _ => true,
-        }
+    // Sorted by their starts, cones are pairwise disjoint when each misses the next, and the
+    // last misses the first across the turn.
+    cones.windows(2).all(|w| !w[0].1.meets(&w[1].1))
+        && (cones.len() < 2 || !cones[cones.len() - 1].1.meets(&cones[0].1))
 }
 
 #[cfg(test)]
@@ -82,6 +60,7 @@ mod tests {
     use super::super::segments_cross;
     use super::*;
     use proptest::prelude::*;
+    use std::f64::consts::TAU;
 
     fn p(x: f64, y: f64) -> Point {
         Point::new(x, y)

@@ -2,10 +2,12 @@
 //! routes of different robots (the seed paper's non-intersecting routes).
 
 mod cells;
+mod cone;
 mod crossing;
 mod fan;
 mod near;
 
+pub(crate) use cone::{Cone, SLACK as CONE_SLACK};
 pub use crossing::{count_crossings, crosses, for_each_crossing, segments_cross};
 pub use fan::fanned_apart;
 pub(crate) use near::neighbours;

@@ -22,9 +22,9 @@
 //! every route.
 
 use super::super::ls::Ls;
-use super::cone::{Cone, ConeIndex};
 use super::windows::Windowed;
 use super::{Bbox, Geo, overlap};
+use super::{Cone, ConeIndex};
 use crate::geometry::for_each_crossing;
 use crate::model::Point;
 
