@@ -175,6 +175,12 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
             String::new()
         }
     );
+    if let Some((price, n)) = bench::mean_price(&rows) {
+        println!(
+            "price of crossing-free routes {price:.3}% on average over {n} instances, against the \
+             cheapest plan with crossings each run found"
+        );
+    }
     if let Some(p) = &a.csv {
         std::fs::write(p, bench::to_csv(&rows))
             .with_context(|| format!("cannot write {}", p.display()))?;

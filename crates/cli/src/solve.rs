@@ -159,6 +159,15 @@ fn write(path: &Path, text: &str) -> Result<()> {
     std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
 }
 
+/// `x` without decimals when it is a whole number, else with two.
+fn number(x: f64) -> String {
+    if x.fract() == 0.0 {
+        format!("{x:.0}")
+    } else {
+        format!("{x:.2}")
+    }
+}
+
 /// What the exact method proved, in words.
 fn proof_text(p: Proof) -> &'static str {
     match p {
@@ -179,9 +188,10 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
         opts.initial = Some(formats::to_plan(&inst, &formats::read_plan(p)?)?);
     }
     let mut progress = Progress::new(a.quiet);
-    let mut proof = None;
+    let (mut proof, mut with_crossings) = (None, None);
     let plan = planner::solve_observed(&inst, &opts, &mut |s| {
         proof = proof.or(s.proof);
+        with_crossings = s.with_crossings;
         progress.update(s)
     })?;
     progress.finish();
@@ -203,6 +213,23 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
             "note: the search found no crossing-free plan that serves every site with this fleet; \
              this plan has the fewest crossings it reached ({n}; more robots may allow none)"
         );
+    }
+    if let Some(price) = report.crossing_free_price(with_crossings)
+        && !a.quiet
+    {
+        let w = with_crossings.unwrap_or_default();
+        if price == 0.0 {
+            eprintln!(
+                "price of crossing-free routes: none (no plan with crossings this run found is cheaper)"
+            );
+        } else {
+            eprintln!(
+                "price of crossing-free routes: {price:.2}% ({} against {}, the cheapest plan with crossings \
+             this run found; --crossings allow may find a cheaper one)",
+                number(report.cost()),
+                number(w)
+            );
+        }
     }
     let to_stdout = a.json.as_deref() == Some("-");
     if let Some(j) = &a.json {

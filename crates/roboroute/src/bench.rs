@@ -44,6 +44,10 @@ pub struct Row {
     pub seconds: f64,
     /// Violations the checker finds in the plan (0 for every plan roboroute returns).
     pub violations: usize,
+    /// Under `--crossings avoid`, for a crossing-free plan: the cost of the cheapest plan its
+    /// run found, crossings or not (`solve::Status::with_crossings`), and the price in percent
+    /// of it (`Report::crossing_free_price`).
+    pub with_crossings: Option<(f64, f64)>,
 }
 
 /// Every `.vrp` file under `paths` (files as given, directories searched recursively), sorted.
@@ -132,7 +136,11 @@ pub fn run_one(
         so.time_limit = Some(limit);
     }
     let start = Instant::now();
-    let plan = solve::solve_observed(&inst, &so, observer)?;
+    let mut with_crossings = None;
+    let plan = solve::solve_observed(&inst, &so, &mut |s| {
+        with_crossings = s.with_crossings;
+        observer(s)
+    })?;
     let seconds = start.elapsed().as_secs_f64();
     let r = Report::new(&inst, &plan);
     let best = best_known(path);
@@ -155,6 +163,7 @@ pub fn run_one(
         unassigned: r.unassigned.len(),
         seconds,
         violations,
+        with_crossings: with_crossings.zip(r.crossing_free_price(with_crossings)),
     })
 }
 
@@ -229,15 +238,26 @@ pub fn mean_gap(rows: &[Row]) -> Option<f64> {
     (!g.is_empty()).then(|| g.iter().sum::<f64>() / g.len() as f64)
 }
 
+/// Mean price of crossing-free plans over the rows that have one (`Row::with_crossings`), and
+/// their number.
+pub fn mean_price(rows: &[Row]) -> Option<(f64, usize)> {
+    let p: Vec<f64> = rows
+        .iter()
+        .filter_map(|r| r.with_crossings)
+        .map(|w| w.1)
+        .collect();
+    (!p.is_empty()).then(|| (p.iter().sum::<f64>() / p.len() as f64, p.len()))
+}
+
 /// The rows as CSV (a header line first).
 pub fn to_csv(rows: &[Row]) -> String {
     let mut s = String::from(
-        "instance,sites,cost,best_known,gap_percent,routes,crossings,feasible,unassigned,seconds,violations,longest_route\n",
+        "instance,sites,cost,best_known,gap_percent,routes,crossings,feasible,unassigned,seconds,violations,longest_route,with_crossings,price_percent\n",
     );
     let opt = |v: Option<f64>, p: usize| v.map_or(String::new(), |v| format!("{v:.p$}"));
     for r in rows {
         s += &format!(
-            "{},{},{:.4},{},{},{},{},{},{},{:.3},{},{:.4}\n",
+            "{},{},{:.4},{},{},{},{},{},{},{:.3},{},{:.4},{},{}\n",
             r.name,
             r.sites,
             r.cost,
@@ -249,7 +269,9 @@ pub fn to_csv(rows: &[Row]) -> String {
             r.unassigned,
             r.seconds,
             r.violations,
-            r.longest
+            r.longest,
+            opt(r.with_crossings.map(|w| w.0), 4),
+            opt(r.with_crossings.map(|w| w.1), 4)
         );
     }
     s
@@ -284,7 +306,7 @@ mod tests {
     }
 
     #[test]
-    fn a_row_reports_the_longest_route_and_the_csv_carries_it() {
+    fn a_row_reports_the_longest_route_and_the_price_and_the_csv_carries_them() {
         let dir = std::env::temp_dir().join(format!("rr-bench-long-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let f = dir.join("E-n22-k4.vrp");
@@ -312,11 +334,30 @@ mod tests {
             "{makespan:?}\n{energy:?}"
         );
         assert!(makespan.cost > energy.cost);
+        // Under the energy objective the crossing-free plan's price against the cheapest plan
+        // with crossings of its run (E-n22-k4's optimum, 375, crosses twice: the run's 382 is
+        // the crossing-free optimum); under the makespan objective none is told.
+        let (with, price) = energy
+            .with_crossings
+            .expect("a price under the energy objective");
+        assert_eq!(energy.crossings, Some(0));
+        assert!(with < energy.cost, "{energy:?}");
+        assert!((price - 100.0 * (energy.cost - with) / with).abs() < 1e-9);
+        assert_eq!(makespan.with_crossings, None);
+        let column = |csv: &str, name: &str| {
+            let (head, line) = csv.trim_end().split_once('\n').unwrap();
+            let i = head.split(',').position(|h| h == name).unwrap();
+            line.split(',').nth(i).unwrap().to_string()
+        };
         let csv = to_csv(std::slice::from_ref(&makespan));
-        let (head, line) = csv.trim_end().split_once('\n').unwrap();
-        assert!(head.ends_with(",longest_route"));
-        let last: f64 = line.rsplit(',').next().unwrap().parse().unwrap();
-        assert_eq!(last, makespan.longest);
+        let longest: f64 = column(&csv, "longest_route").parse().unwrap();
+        assert_eq!(longest, makespan.longest);
+        assert_eq!(column(&csv, "price_percent"), "");
+        let csv = to_csv(std::slice::from_ref(&energy));
+        let shown: f64 = column(&csv, "price_percent").parse().unwrap();
+        assert!((shown - price).abs() < 1e-4);
+        let shown: f64 = column(&csv, "with_crossings").parse().unwrap();
+        assert_eq!(shown, with);
         std::fs::remove_dir_all(dir).unwrap();
     }
 

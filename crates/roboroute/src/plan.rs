@@ -160,6 +160,32 @@ impl Report {
         }
     }
 
+    /// The cost the search minimises under the energy objective, in the units of the search's
+    /// status (`search::Status::best`): each route's energy where its robot spends travel
+    /// energy, else its distance (the total distance of a CVRPLIB instance).
+    pub fn cost(&self) -> f64 {
+        self.routes
+            .iter()
+            .map(|r| {
+                if r.robot.travel_energy_rate > 0.0 {
+                    r.energy
+                } else {
+                    r.distance
+                }
+            })
+            .sum()
+    }
+
+    /// How much more this plan costs, in percent of `with_crossings`, than the cheapest plan
+    /// that the search found, crossings or not (`search::Status::with_crossings`): the price of
+    /// its routes crossing nothing, told when the plan crosses nothing and serves every site
+    /// (0 when it is that cheapest plan, or cheaper).
+    pub fn crossing_free_price(&self, with_crossings: Option<f64>) -> Option<f64> {
+        let (c, w) = (self.cost(), with_crossings?);
+        (self.crossings == Some(0) && self.unassigned.is_empty() && w > 0.0)
+            .then(|| (100.0 * (c - w) / w).max(0.0))
+    }
+
     /// Ids of the sites of route `k` as the input spells them.
     pub fn site_ids<'a>(&'a self, inst: &'a Instance, k: usize) -> impl Iterator<Item = &'a Id> {
         self.routes[k].sites.iter().map(move |&s| &inst.nodes[s].id)
@@ -183,4 +209,46 @@ fn plane(inst: &Instance, routes: &[RouteReport]) -> Option<(Point, Vec<Vec<Poin
         })
         .collect();
     Some((pos(0), lines))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Reason;
+
+    /// Four sites around a depot at the origin, each just off an axis.
+    fn plus() -> Instance {
+        let text = r#"{"depot": {"id": 0, "x": 0, "y": 0}, "sites": [
+            {"id": 1, "x": 10, "y": 1, "task_energy": 1}, {"id": 2, "x": 1, "y": 10, "task_energy": 1},
+            {"id": 3, "x": -10, "y": 1, "task_energy": 1}, {"id": 4, "x": 1, "y": -10, "task_energy": 1}],
+            "robots": [{"count": 2, "capacity": 10}]}"#;
+        crate::formats::load_text(text, "plus.json", None, &Default::default()).unwrap()
+    }
+
+    #[test]
+    fn the_price_of_crossing_free_routes_is_told_of_complete_crossing_free_plans_only() {
+        let inst = plus();
+        let report = |routes: Vec<Vec<usize>>| Report::new(&inst, &Plan::from_routes(routes));
+        // East with north, west with south: crossing free.
+        let free = report(vec![vec![1, 2], vec![3, 4]]);
+        assert_eq!(free.crossings, Some(0));
+        let c = free.cost();
+        assert!((c - free.total_distance).abs() < 1e-9, "no travel energy");
+        let price = free.crossing_free_price(Some(c - 5.0)).unwrap();
+        assert!((price - 100.0 * 5.0 / (c - 5.0)).abs() < 1e-9);
+        // Against itself, or a dearer plan, none; without a plan to compare, nothing.
+        assert_eq!(free.crossing_free_price(Some(c)), Some(0.0));
+        assert_eq!(free.crossing_free_price(Some(c + 1.0)), Some(0.0));
+        assert_eq!(free.crossing_free_price(None), None);
+        // East with west, north with south: the two cross (at (1, 1) and on the legs).
+        let crossed = report(vec![vec![1, 3], vec![2, 4]]);
+        assert!(crossed.crossings.unwrap() > 0);
+        assert_eq!(crossed.crossing_free_price(Some(1.0)), None);
+        // A plan that leaves a site out is no crossing-free plan of the instance.
+        let mut short = Plan::from_routes(vec![vec![1, 2], vec![3]]);
+        short.unassigned.push((4, Reason::FleetFull));
+        let short = Report::new(&inst, &short);
+        assert_eq!(short.crossings, Some(0));
+        assert_eq!(short.crossing_free_price(Some(1.0)), None);
+    }
 }

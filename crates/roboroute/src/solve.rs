@@ -201,18 +201,8 @@ fn exact(
         elapsed: started.elapsed(),
         iterations: out.steps,
         fraction: 1.0,
-        best: report.unassigned.is_empty().then_some(
-            if inst
-                .fleet
-                .listed()
-                .iter()
-                .all(|r| r.travel_energy_rate == 0.0)
-            {
-                report.total_distance
-            } else {
-                report.total_energy
-            },
-        ),
+        best: report.unassigned.is_empty().then_some(report.cost()),
+        with_crossings: None,
         proof: Some(out.proof),
     });
     Ok(out.plan)

@@ -387,3 +387,31 @@ fn a_fleet_too_small_for_crossing_free_routes_is_told_and_gets_fewer_crossings()
     assert_eq!(none, 0);
     assert!(!told.contains(note), "{told}");
 }
+
+#[test]
+fn a_crossing_free_plan_tells_its_price_against_the_cheapest_plan_with_crossings() {
+    // E-n22-k4: the optimum, 375, crosses twice; the crossing-free optimum is 382, and the
+    // search finds both within 300 offspring.
+    let e22 = fixture("E-n22-k4.vrp");
+    let solve = |more: &[&str]| {
+        let args = ["solve", &e22, "--iterations", "300", "--json", "-"];
+        let out = rr(&[&args[..], more].concat());
+        assert_eq!(out.status.code(), Some(0));
+        let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+        (json(&out)["total_distance"].as_f64().unwrap(), stderr)
+    };
+    let (cost, told) = solve(&[]);
+    assert_eq!(cost, 382.0, "{told}");
+    assert!(
+        told.contains("price of crossing-free routes: 1.87% (382 against 375,"),
+        "{told}"
+    );
+    for other in [
+        &["--crossings", "allow"][..],
+        &["--objective", "makespan"],
+        &["--quiet"],
+    ] {
+        let (_, told) = solve(other);
+        assert!(!told.contains("price"), "{other:?}: {told}");
+    }
+}

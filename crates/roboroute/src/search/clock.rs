@@ -26,6 +26,8 @@ pub(crate) struct Clock<'o> {
     pub iteration: u64,
     /// Cost of the plan the search would return now (in the caller's units).
     pub best: Option<f64>,
+    /// Cost of the cheapest plan, crossings or not (`Status::with_crossings`).
+    pub with_crossings: Option<f64>,
     /// The whole run's time and iteration limits. The phases of a run narrow `limit` and
     /// `iterations` to their shares (`fraction` follows them), while the status reports the
     /// fraction of the whole run, so that a progress bar never runs back.
@@ -51,6 +53,7 @@ impl<'o> Clock<'o> {
             last: Duration::ZERO,
             iteration: 0,
             best: None,
+            with_crossings: None,
             seen: 0,
             whole: (limit, iterations),
         }
@@ -75,6 +78,7 @@ impl<'o> Clock<'o> {
         if sink.changes() != self.seen {
             self.seen = sink.changes();
             self.best = sink.best_cost();
+            self.with_crossings = sink.with_crossings_cost();
         }
     }
 
@@ -123,6 +127,7 @@ impl<'o> Clock<'o> {
                 iterations: self.iteration,
                 fraction: self.fraction_of(self.whole.0, self.whole.1),
                 best: self.best,
+                with_crossings: self.with_crossings,
                 proof: None,
             };
             (self.observer)(&s);

@@ -44,6 +44,11 @@ pub(crate) trait Sink {
     /// Cost of the plan the search would return now, for the status: the best feasible
     /// solution, or under `Crossings::Avoid` the best crossing-free one when there is one.
     fn best_cost(&self) -> Option<f64>;
+    /// Under `Crossings::Avoid`, the cost (as `best_cost`) of the cheapest feasible solution,
+    /// crossings or not (see `Status::with_crossings`).
+    fn with_crossings_cost(&self) -> Option<f64> {
+        None
+    }
     /// How many times the plan the search would return has changed (the status follows it).
     fn changes(&self) -> u64;
     /// Whether a feasible solution of objective `objective` (search units) would be kept.

@@ -22,6 +22,9 @@ pub(crate) struct Keeper<'a> {
     /// The crossing-free elite that repairs what the search offers (with `Crossings::Avoid`).
     pub elite: Option<uncross::Elite<'a>>,
     avoid: bool,
+    /// Whether the status tells the cost of the cheapest plan with crossings (under
+    /// `Crossings::Avoid` and the energy objective: `Status::with_crossings`).
+    pub price: bool,
     /// Times `best` or `crossfree` changed (see `Sink::changes`).
     changes: u64,
     /// `plan_cost` of `best`, of `crossfree` and of `fewest`, computed when they change: the
@@ -41,6 +44,7 @@ impl<'a> Keeper<'a> {
             fewest: None,
             elite: None,
             avoid,
+            price: avoid,
             changes: 0,
             costs: (None, None, None),
         }
@@ -178,6 +182,10 @@ impl hgs::Sink for Keeper<'_> {
 
     fn changes(&self) -> u64 {
         self.changes
+    }
+
+    fn with_crossings_cost(&self) -> Option<f64> {
+        self.costs.0.filter(|_| self.price)
     }
 
     fn best_cost(&self) -> Option<f64> {

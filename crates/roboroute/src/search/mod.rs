@@ -104,6 +104,12 @@ pub struct Status {
     /// Cost of the best feasible plan so far (total energy; total distance when no robot spends
     /// travel energy).
     pub best: Option<f64>,
+    /// Under `Crossings::Avoid` and the energy objective, the cost (as `best`) of the cheapest
+    /// plan within the limits that the search found, crossings or not: what the run's
+    /// crossing-free plan costs against it is the price of the constraint as far as this run
+    /// saw (the search with crossings gets only a share of an `avoid` run's budget, so
+    /// `--crossings allow` may find a cheaper plan still).
+    pub with_crossings: Option<f64>,
     /// What the exact method proved about its plan (`None` from the search, which proves nothing).
     pub proof: Option<crate::exact::Proof>,
 }
@@ -272,6 +278,7 @@ pub fn run(
         (routes, untangled)
     });
     let mut keep = Keeper::new(inst, &data, avoid);
+    keep.price = avoid && !makespan;
     if avoid && let Some(geo) = uncross::Geo::new(inst) {
         let mut elite = uncross::Elite::new(&data, geo, makespan, params.seed);
         elite.budget_from(&clock);

@@ -107,7 +107,8 @@ fn combined(last: &[Option<Status>]) -> Status {
         } else {
             0.0
         },
-        best: seen.filter_map(|s| s.best).min_by(f64::total_cmp),
+        best: seen.clone().filter_map(|s| s.best).min_by(f64::total_cmp),
+        with_crossings: seen.filter_map(|s| s.with_crossings).min_by(f64::total_cmp),
         proof: None,
     }
 }
@@ -201,6 +202,7 @@ mod tests {
             iterations,
             fraction,
             best,
+            with_crossings: None,
             proof: None,
         };
         let c = combined(&[Some(s(300, 10, 0.5, Some(9.0))), None]);
@@ -212,6 +214,15 @@ mod tests {
         assert_eq!(c.elapsed.as_millis(), 500);
         assert_eq!((c.iterations, c.fraction, c.best), (17, 0.25, Some(8.0)));
         let c = combined(&[Some(s(1, 1, 1.0, None)), Some(s(1, 1, 1.0, None))]);
-        assert_eq!(c.best, None);
+        assert_eq!((c.best, c.with_crossings), (None, None));
+        // The cheapest plan with crossings of any search.
+        let priced = |w| Status {
+            with_crossings: w,
+            ..s(1, 1, 1.0, Some(9.0))
+        };
+        let c = combined(&[Some(priced(Some(7.0))), Some(priced(None))]);
+        assert_eq!(c.with_crossings, Some(7.0));
+        let c = combined(&[Some(priced(Some(7.0))), Some(priced(Some(6.5)))]);
+        assert_eq!(c.with_crossings, Some(6.5));
     }
 }
