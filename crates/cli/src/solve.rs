@@ -233,7 +233,11 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
     }
     let to_stdout = a.json.as_deref() == Some("-");
     if let Some(j) = &a.json {
-        let text = plan_json::write_proved(&inst, &report, method, proof);
+        let known = plan_json::Known {
+            proof,
+            with_crossings,
+        };
+        let text = plan_json::write_known(&inst, &report, method, &known);
         if to_stdout {
             println!("{text}");
         } else {

@@ -155,15 +155,18 @@ async fn plan(State(s): Shared, RawQuery(q): RawQuery, body: Body) -> Result<Res
         .run_on(opts.threads, move |stop| {
             let inst = load(&req.mission.0, &service)?;
             opts.stop = Some(stop);
-            let mut proof = None;
-            let plan = (service.solver)(&inst, &opts, &mut |st| proof = proof.or(st.proof))
-                .map_err(ApiError::from_library)?;
+            let mut known = plan_json::Known::default();
+            let plan = (service.solver)(&inst, &opts, &mut |st| {
+                known.proof = known.proof.or(st.proof);
+                known.with_crossings = st.with_crossings;
+            })
+            .map_err(ApiError::from_library)?;
             let report = Report::new(&inst, &plan);
-            Ok::<_, ApiError>(plan_json::write_proved(
+            Ok::<_, ApiError>(plan_json::write_known(
                 &inst,
                 &report,
                 method.name(),
-                proof,
+                &known,
             ))
         })
         .await??;

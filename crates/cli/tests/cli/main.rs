@@ -402,6 +402,11 @@ fn a_crossing_free_plan_tells_its_price_against_the_cheapest_plan_with_crossings
     };
     let (cost, told) = solve(&[]);
     assert_eq!(cost, 382.0, "{told}");
+    let out = rr(&["solve", &e22, "--iterations", "300", "--json", "-"]);
+    let price = &json(&out)["price"];
+    assert_eq!(price["with_crossings"].as_f64(), Some(375.0));
+    let percent = price["percent"].as_f64().unwrap();
+    assert!((percent - 100.0 * 7.0 / 375.0).abs() < 1e-9, "{percent}");
     assert!(
         told.contains("price of crossing-free routes: 1.87% (382 against 375,"),
         "{told}"
@@ -413,5 +418,13 @@ fn a_crossing_free_plan_tells_its_price_against_the_cheapest_plan_with_crossings
     ] {
         let (_, told) = solve(other);
         assert!(!told.contains("price"), "{other:?}: {told}");
+        let out = rr(&[
+            &["solve", &e22, "--iterations", "300", "--json", "-"][..],
+            other,
+        ]
+        .concat());
+        // `--quiet` silences standard error only.
+        let quiet = other == ["--quiet"];
+        assert_eq!(json(&out).get("price").is_some(), quiet, "{other:?}");
     }
 }

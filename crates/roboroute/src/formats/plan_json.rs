@@ -55,6 +55,13 @@ struct UnassignedOut {
     reason: String,
 }
 
+/// The price of a crossing-free plan (`Report::crossing_free_price`).
+#[derive(Serialize)]
+struct PriceOut {
+    percent: f64,
+    with_crossings: f64,
+}
+
 #[derive(Serialize)]
 struct PlanOut<'a> {
     instance: &'a str,
@@ -66,6 +73,8 @@ struct PlanOut<'a> {
     total_energy: f64,
     max_route_distance: f64,
     crossings: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    price: Option<PriceOut>,
     #[serde(skip_serializing_if = "Option::is_none")]
     shared_nodes: Option<usize>,
     robots_used: usize,
@@ -143,28 +152,40 @@ fn route_out(inst: &Instance, r: &RouteReport) -> RouteOut {
     }
 }
 
-/// The JSON plan of `report` on `inst`, made by `method`, pretty-printed.
-pub fn write(inst: &Instance, report: &Report, method: &str) -> String {
-    write_proved(inst, report, method, None)
+/// What the planner knows of a plan beyond its measures, for its JSON.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Known {
+    /// What the exact method proved (`"proof"`: `optimal`, `no-plan` or `stopped`).
+    pub proof: Option<crate::exact::Proof>,
+    /// Under `--crossings avoid`, the cost of the cheapest plan the search found, crossings or
+    /// not (`search::Status::with_crossings`): `"price"` of a crossing-free plan against it.
+    pub with_crossings: Option<f64>,
 }
 
-/// `write`, with what the exact method proved about the plan (`"proof"`: `optimal`, `no-plan`
-/// or `stopped`).
-pub fn write_proved(
-    inst: &Instance,
-    report: &Report,
-    method: &str,
-    proof: Option<crate::exact::Proof>,
-) -> String {
+/// The JSON plan of `report` on `inst`, made by `method`, pretty-printed.
+pub fn write(inst: &Instance, report: &Report, method: &str) -> String {
+    write_known(inst, report, method, &Known::default())
+}
+
+/// `write`, with what the planner knows of the plan (`Known`).
+pub fn write_known(inst: &Instance, report: &Report, method: &str, known: &Known) -> String {
+    let price = known.with_crossings.and_then(|w| {
+        let percent = report.crossing_free_price(Some(w))?;
+        Some(PriceOut {
+            percent,
+            with_crossings: w,
+        })
+    });
     let out = PlanOut {
         instance: &inst.name,
         method,
-        proof: proof.map(|p| p.name()),
+        proof: known.proof.map(|p| p.name()),
         feasible: report.feasible,
         total_distance: report.total_distance,
         total_energy: report.total_energy,
         max_route_distance: report.max_route_distance,
         crossings: report.crossings,
+        price,
         shared_nodes: report.shared_nodes,
         robots_used: report.routes.iter().filter(|r| !r.sites.is_empty()).count(),
         unassigned: report

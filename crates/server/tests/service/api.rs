@@ -72,8 +72,12 @@ async fn a_search_on_two_threads_gives_the_library_s_plan() {
     let plan_of = |threads, seed| {
         let mut o = Options::method(Method::Best);
         (o.threads, o.iterations, o.seed) = (threads, Some(30), seed);
-        let plan = solve::solve(&inst, &o).unwrap();
-        plan_json::write(&inst, &Report::new(&inst, &plan), "best")
+        // The service's plan tells its price against the cheapest plan the search found.
+        let mut known = plan_json::Known::default();
+        let plan =
+            solve::solve_observed(&inst, &o, &mut |s| known.with_crossings = s.with_crossings)
+                .unwrap();
+        plan_json::write_known(&inst, &Report::new(&inst, &plan), "best", &known)
     };
     let app = router(Limits {
         max_solves: 2,
