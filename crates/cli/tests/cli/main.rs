@@ -397,34 +397,30 @@ fn a_crossing_free_plan_tells_its_price_against_the_cheapest_plan_with_crossings
         let args = ["solve", &e22, "--iterations", "300", "--json", "-"];
         let out = rr(&[&args[..], more].concat());
         assert_eq!(out.status.code(), Some(0));
-        let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
-        (json(&out)["total_distance"].as_f64().unwrap(), stderr)
+        (
+            json(&out),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
     };
-    let (cost, told) = solve(&[]);
-    assert_eq!(cost, 382.0, "{told}");
-    let out = rr(&["solve", &e22, "--iterations", "300", "--json", "-"]);
-    let price = &json(&out)["price"];
-    assert_eq!(price["with_crossings"].as_f64(), Some(375.0));
-    let percent = price["percent"].as_f64().unwrap();
-    assert!((percent - 100.0 * 7.0 / 375.0).abs() < 1e-9, "{percent}");
+    let (plan, told) = solve(&[]);
+    assert_eq!(plan["total_distance"].as_f64(), Some(382.0), "{told}");
     assert!(
         told.contains("price of crossing-free routes: 1.87% (382 against 375,"),
         "{told}"
     );
+    let price = &plan["price"];
+    assert_eq!(price["with_crossings"].as_f64(), Some(375.0));
+    let percent = price["percent"].as_f64().unwrap();
+    assert!((percent - 100.0 * 7.0 / 375.0).abs() < 1e-9, "{percent}");
     for other in [
         &["--crossings", "allow"][..],
         &["--objective", "makespan"],
         &["--quiet"],
     ] {
-        let (_, told) = solve(other);
+        let (plan, told) = solve(other);
         assert!(!told.contains("price"), "{other:?}: {told}");
-        let out = rr(&[
-            &["solve", &e22, "--iterations", "300", "--json", "-"][..],
-            other,
-        ]
-        .concat());
         // `--quiet` silences standard error only.
         let quiet = other == ["--quiet"];
-        assert_eq!(json(&out).get("price").is_some(), quiet, "{other:?}");
+        assert_eq!(plan.get("price").is_some(), quiet, "{other:?}");
     }
 }
