@@ -160,6 +160,9 @@ function showPlan(plan) {
   $("proof").textContent = plan.proof || "none (not the exact method)";
   $("total-energy").textContent = fmt(plan.total_energy);
   $("crossings").textContent = plan.crossings === null ? "n/a" : String(plan.crossings);
+  // Against the cheapest plan with crossings the search found (best method, crossings avoided).
+  $("price").textContent = plan.price
+    ? `${fmt(plan.price.percent)}% (against ${fmt(plan.price.with_crossings)})` : "n/a";
   $("unassigned").textContent = plan.unassigned.length
     ? plan.unassigned.map((u) => `${u.site} (${u.reason})`).join(", ") : "none";
   const body = $("energies").tBodies[0];

@@ -187,6 +187,18 @@ fn check_example(example: &str, method: &str) {
         .and_then(|s| s.split('<').next())
         .unwrap();
     assert_eq!(crossings, want["crossings"].to_string());
+    let price = dom
+        .split("id=\"price\">")
+        .nth(1)
+        .and_then(|s| s.split('<').next())
+        .unwrap();
+    match want.get("price") {
+        Some(p) => assert!(
+            price.starts_with(&format!("{}%", shown(p["percent"].as_f64().unwrap()))),
+            "{price}"
+        ),
+        None => assert_eq!(price, "n/a"),
+    }
     let pre = dom
         .split("id=\"plan-json\">")
         .nth(1)
