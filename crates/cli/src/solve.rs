@@ -217,15 +217,24 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
     if let Some(price) = report.crossing_free_price(with_crossings)
         && !a.quiet
     {
+        // The exact method's tables give the optimum with crossings: a proved reference.
+        let (cheapest, caveat) = if opts.method == Method::Exact {
+            ("the optimum with crossings", "")
+        } else {
+            (
+                "the cheapest plan with crossings this run found",
+                "; --crossings allow may find a cheaper one",
+            )
+        };
         let w = with_crossings.unwrap_or_default();
         if price == 0.0 {
             eprintln!(
-                "price of crossing-free routes: none (no plan with crossings this run found is cheaper)"
+                "price of crossing-free routes: none (no cheaper plan: {cheapest} costs {})",
+                number(w)
             );
         } else {
             eprintln!(
-                "price of crossing-free routes: {price:.2}% ({} against {}, the cheapest plan with crossings \
-             this run found; --crossings allow may find a cheaper one)",
+                "price of crossing-free routes: {price:.2}% ({} against {}, {cheapest}{caveat})",
                 number(report.cost()),
                 number(w)
             );

@@ -202,7 +202,7 @@ fn exact(
         iterations: out.steps,
         fraction: 1.0,
         best: report.unassigned.is_empty().then_some(report.cost()),
-        with_crossings: None,
+        with_crossings: out.with_crossings,
         proof: Some(out.proof),
     });
     Ok(out.plan)

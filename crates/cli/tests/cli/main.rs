@@ -423,4 +423,15 @@ fn a_crossing_free_plan_tells_its_price_against_the_cheapest_plan_with_crossings
         let quiet = other == ["--quiet"];
         assert_eq!(plan.get("price").is_some(), quiet, "{other:?}");
     }
+    // The exact method proves both optima: P-n16-k8's is 450 with crossings, 466 without.
+    let p16 = fixture("P-n16-k8.vrp");
+    let out = rr(&["solve", &p16, "--method", "exact", "--json", "-"]);
+    let told = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        told.contains(
+            "price of crossing-free routes: 3.56% (466 against 450, the optimum with crossings)"
+        ),
+        "{told}"
+    );
+    assert_eq!(json(&out)["price"]["with_crossings"].as_f64(), Some(450.0));
 }

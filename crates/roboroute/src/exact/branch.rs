@@ -46,6 +46,8 @@ pub(super) struct Branch<'a> {
     stop: Option<Arc<AtomicBool>>,
     /// Stopped before the proof.
     out: bool,
+    /// Whether `lower` was computed for every subset (no deadline or stop came first).
+    lower_done: bool,
 }
 
 impl<'a> Branch<'a> {
@@ -98,7 +100,15 @@ impl<'a> Branch<'a> {
             deadline,
             stop,
             out,
+            lower_done: !out,
         }
+    }
+
+    /// The cheapest plan of all the sites with crossings and the fleet's size ignored (its
+    /// length), when every subset's was computed.
+    pub fn cheapest_ignoring_crossings(&self) -> Option<f64> {
+        let all = self.lower.last().copied().filter(|l| l.is_finite());
+        all.filter(|_| self.lower_done)
     }
 
     /// Polylines that no route may cross, besides the routes chosen (under `Avoid` only).

@@ -134,6 +134,10 @@ pub struct Outcome {
     pub proof: Proof,
     /// Nodes of the branch and bound visited.
     pub steps: u64,
+    /// Under `Crossings::Avoid` with an unlimited fleet: the cost (as `Report::cost`) of the
+    /// optimum with crossings allowed, which the tables give on the way (`None` when they were
+    /// stopped before it). Against it the crossing-free optimum's price is proved.
+    pub with_crossings: Option<f64>,
 }
 
 /// A proven optimal plan of `inst` (identical robots, at most `MAX_SITES` sites).
@@ -167,6 +171,7 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
             plan: Plan::default(),
             proof: Proof::Optimal,
             steps: 0,
+            with_crossings: None,
         });
     }
     let task: Vec<f64> = (1..=n).map(|i| inst.task(i)).collect();
@@ -212,6 +217,18 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
             bb.offer(routes);
         }
     }
+    // Identical robots: the total energy is the task energy plus alpha times the length.
+    let with_crossings = bb
+        .cheapest_ignoring_crossings()
+        .filter(|_| avoid && inst.fleet.is_unlimited())
+        .map(|len| {
+            let alpha = robot.travel_energy_rate;
+            if alpha > 0.0 {
+                (1..=n).map(|i| inst.task(i)).sum::<f64>() + alpha * len
+            } else {
+                len
+            }
+        });
     let complete = bb.run();
     let proof = match (complete, &bb.best) {
         (true, Some(_)) => Proof::Optimal,
@@ -231,6 +248,7 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
         plan,
         proof,
         steps: bb.steps,
+        with_crossings,
     })
 }
 

@@ -176,6 +176,15 @@ proptest! {
                 }
                 None => prop_assert_eq!(out.proof, Proof::NoPlan),
             }
+            // Under `Avoid` with an unlimited fleet the optimum with crossings comes too, as a
+            // cost: the task energy plus alpha times the length.
+            let cheapest = enumerated(&inst, false).filter(|_| avoid && robots.is_none());
+            let task: f64 = (1..=inst.n_sites()).map(|i| inst.task(i)).sum();
+            let want = cheapest.map(|len| if alpha > 0 { task + alpha as f64 / 4.0 * len } else { len });
+            match (out.with_crossings, want) {
+                (Some(w), Some(want)) => prop_assert!(close(w, want), "{w} against {want}"),
+                (got, want) => prop_assert_eq!(got, want),
+            }
         }
     }
 }
