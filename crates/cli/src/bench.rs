@@ -105,7 +105,7 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
         None => println!("{line}"),
     };
     say(format!(
-        "{:<14} {:>6} {:>12} {:>12} {:>8} {:>6} {:>9} {:>9} {:>8} {:>6}",
+        "{:<14} {:>6} {:>12} {:>12} {:>8} {:>6} {:>9} {:>9} {:>8} {:>8} {:>6}",
         "instance",
         "sites",
         "cost",
@@ -114,6 +114,7 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
         "routes",
         "longest",
         "crossings",
+        "price %",
         "seconds",
         "check"
     ));
@@ -142,7 +143,7 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
         let ok = r.violations == 0 && r.unassigned == 0;
         broken += usize::from(!ok);
         say(format!(
-            "{:<14} {:>6} {:>12.2} {:>12} {:>8} {:>6} {:>9.1} {:>9} {:>8.2} {:>6}",
+            "{:<14} {:>6} {:>12.2} {:>12} {:>8} {:>6} {:>9.1} {:>9} {:>8} {:>8.2} {:>6}",
             r.name,
             r.sites,
             r.cost,
@@ -151,6 +152,8 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
             r.routes,
             r.longest,
             r.crossings.map_or("-".into(), |c| c.to_string()),
+            r.with_crossings
+                .map_or("-".into(), |w| format!("{:.3}", w.1)),
             r.seconds,
             if ok { "valid" } else { "FAILED" }
         ));

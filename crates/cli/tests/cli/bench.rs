@@ -56,3 +56,33 @@ fn bench_skips_what_the_method_cannot_plan_and_goes_on() {
     let zero = rr(&["bench", dir.to_str().unwrap(), "--jobs", "0"]);
     assert_eq!(zero.status.code(), Some(1));
 }
+
+#[test]
+fn bench_tells_the_price_of_crossing_free_routes() {
+    // E-n22-k4: 382 crossing free against 375 with crossings, both found within 300 offspring.
+    let out = rr(&["bench", &fixture("E-n22-k4.vrp"), "--iterations", "300"]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    let header = text.lines().next().unwrap();
+    let row = text.lines().find(|l| l.starts_with("E-n22-k4")).unwrap();
+    let at = header
+        .split_whitespace()
+        .position(|w| w == "price")
+        .unwrap();
+    // The header's "gap %" is two words, the row's gap one ("-": no best-known cost here).
+    assert_eq!(row.split_whitespace().nth(at - 1), Some("1.867"), "{text}");
+    assert!(
+        text.contains("price of crossing-free routes 1.867% on average over 1 instances"),
+        "{text}"
+    );
+    let allow = rr(&[
+        "bench",
+        &fixture("E-n22-k4.vrp"),
+        "--iterations",
+        "300",
+        "--crossings",
+        "allow",
+    ]);
+    let text = String::from_utf8_lossy(&allow.stdout);
+    assert!(!text.contains("price of crossing-free routes"), "{text}");
+}
