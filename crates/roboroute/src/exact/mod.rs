@@ -175,6 +175,7 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
         });
     }
     let task: Vec<f64> = (1..=n).map(|i| inst.task(i)).collect();
+    let total_task: f64 = task.iter().sum();
     let admissible =
         |mask: usize| robot.fits(mask.count_ones() as usize, task_of(&task, mask), 0.0);
     let Some(tables) = tours::Tables::new(n, |a, b| inst.d(a, b), admissible, MAX_ENTRIES) else {
@@ -224,7 +225,7 @@ pub fn solve(inst: &Instance, settings: &Settings) -> crate::Result<Outcome> {
         .map(|len| {
             let alpha = robot.travel_energy_rate;
             if alpha > 0.0 {
-                (1..=n).map(|i| inst.task(i)).sum::<f64>() + alpha * len
+                total_task + alpha * len
             } else {
                 len
             }

@@ -24,7 +24,7 @@ pub(crate) struct Keeper<'a> {
     avoid: bool,
     /// Whether the status tells the cost of the cheapest plan with crossings (under
     /// `Crossings::Avoid` and the energy objective: `Status::with_crossings`).
-    pub price: bool,
+    price: bool,
     /// Times `best` or `crossfree` changed (see `Sink::changes`).
     changes: u64,
     /// `plan_cost` of `best`, of `crossfree` and of `fewest`, computed when they change: the
@@ -34,7 +34,8 @@ pub(crate) struct Keeper<'a> {
 }
 
 impl<'a> Keeper<'a> {
-    pub(super) fn new(inst: &'a Instance, data: &'a data::Data, avoid: bool) -> Self {
+    /// A keeper for `Crossings::Avoid` when `avoid`; `price`: see `Keeper::price`.
+    pub(super) fn new(inst: &'a Instance, data: &'a data::Data, avoid: bool, price: bool) -> Self {
         Keeper {
             inst,
             data,
@@ -44,7 +45,7 @@ impl<'a> Keeper<'a> {
             fewest: None,
             elite: None,
             avoid,
-            price: avoid,
+            price,
             changes: 0,
             costs: (None, None, None),
         }

@@ -278,8 +278,7 @@ pub fn run(
         seeds.push(routes.clone());
         (routes, untangled)
     });
-    let mut keep = Keeper::new(inst, &data, avoid);
-    keep.price = avoid && !makespan;
+    let mut keep = Keeper::new(inst, &data, avoid, avoid && !makespan);
     if avoid && let Some(geo) = uncross::Geo::new(inst) {
         let mut elite = uncross::Elite::new(&data, geo, makespan, params.seed);
         elite.budget_from(&clock);
