@@ -12,6 +12,10 @@ use std::time::Duration;
 
 pub use search::{Crossings, Objective, Status};
 
+#[path = "solve_net.rs"]
+mod net;
+use net::{constructions, safety_net};
+
 /// Share of the time limit that the conflict phase gets after the search on a network under
 /// `Crossings::Avoid` (the search gets the rest).
 pub const CONFLICT_SHARE: f64 = 0.4;
@@ -122,11 +126,22 @@ pub fn solve_observed(
                     (None, None) => Some(search::default_time_limit(sub.n_sites())),
                     (t, _) => t,
                 };
+                // Only a fixed fleet can leave sites unserved (the others are screened out),
+                // so only there are the safety net's constructions needed. They are made
+                // first, and the search gets what is left of the budget.
+                let others = if sub.fleet.size().is_some() {
+                    constructions(&sub)
+                } else {
+                    Vec::new()
+                };
                 let params = search::Params {
                     seed: opts.seed,
                     time_limit: match limit {
-                        Some(l) if paths => Some(l.mul_f64(1.0 - CONFLICT_SHARE)),
-                        l => l,
+                        Some(l) if paths => Some(
+                            l.mul_f64(1.0 - CONFLICT_SHARE)
+                                .saturating_sub(started.elapsed()),
+                        ),
+                        l => l.map(|l| l.saturating_sub(started.elapsed())),
                     },
                     iterations: opts.iterations,
                     crossings: if paths {
@@ -139,7 +154,7 @@ pub fn solve_observed(
                 };
                 let searched =
                     search::run_threads(&sub, &params, opts.threads, initial.as_ref(), observer);
-                let best = safety_net(&sub, opts, searched);
+                let best = safety_net(&sub, opts, searched, others);
                 if paths {
                     let settings = conflicts::Settings {
                         makespan: opts.objective == Objective::Makespan,
@@ -206,68 +221,6 @@ fn exact(
         proof: Some(out.proof),
     });
     Ok(out.plan)
-}
-
-/// The best of the searches' plans (one per thread, the first winning ties) on what matters
-/// first: fewer unassigned sites, then (with `Crossings::Avoid`) fewer crossings, then the
-/// objective. When the best leaves sites unassigned, the constructions (savings, sweep, the
-/// paper's) are tried too, for a plan that serves more sites.
-///
-/// A plan that serves every site but crosses is not compared with the constructions: the
-/// search has already started from the savings and the sweep (`search::run`), and that cost a
-/// run up to 0.4 s past its time limit on X-n1001-k43 with 43 robots (sweep 0.24 s, savings
-/// 0.07 s, paper 0.03 s). None of them won there: `bench A|B|E|P --time-limit 1` and the ten X
-/// instances at 3 s, with the fleets in their names, compared them with the search's plan 13
-/// times and took a construction once, for fewer unassigned sites (X-n153-k22).
-///
-/// On a network crossings are left to the conflict phase (`conflicts`), which keeps the price in
-/// distance bounded: a construction would trade any distance for fewer crossings.
-fn safety_net(inst: &Instance, opts: &Options, searched: Vec<Plan>) -> Plan {
-    let avoid = opts.crossings == Crossings::Avoid && inst.network.is_none();
-    let key = |p: &Plan| {
-        let r = crate::plan::Report::new(inst, p);
-        let crossings = if avoid { r.crossings.unwrap_or(0) } else { 0 };
-        let (first, second) = match opts.objective {
-            Objective::Energy => (r.total_energy, r.total_distance),
-            Objective::Makespan => (r.max_route_distance, r.total_energy),
-        };
-        (r.unassigned.len(), crossings, first, second)
-    };
-    let mut searched = searched.into_iter();
-    let mut best = searched.next().unwrap_or_default();
-    let rest: Vec<Plan> = searched.collect();
-    if rest.is_empty() && !avoid && best.unassigned.is_empty() && inst.excluded.is_empty() {
-        return best; // what `key` would find, without expanding every path
-    }
-    let mut best_key = key(&best);
-    for p in rest {
-        let k = key(&p);
-        if k < best_key {
-            best = p;
-            best_key = k;
-        }
-    }
-    if best_key.0 == 0 {
-        return best;
-    }
-    // The paper's method rebuilds a tour per candidate site, so its time grows with the
-    // routes' length: 0.03 s on X-n1001-k43, 3.7 s on Leuven2 (4000 sites), 46 s on
-    // Flanders2 (30,000). Beyond `search::SAVINGS_MAX` sites it is left out.
-    let mut others = vec![construct::savings(inst)];
-    if inst.has_positions() {
-        others.push(construct::sweep(inst));
-        if inst.n_sites() <= search::SAVINGS_MAX {
-            others.push(construct::paper(inst));
-        }
-    }
-    for p in others {
-        let k = key(&p);
-        if k < best_key {
-            best = p;
-            best_key = k;
-        }
-    }
-    best
 }
 
 /// Sites that no robot can serve even alone on a route, with the limit that stops the first
@@ -371,32 +324,6 @@ mod tests {
                 prop_assert_eq!(solve(&inst, &o).unwrap(), plan);
             }
         }
-    }
-
-    #[test]
-    fn the_safety_net_serves_the_sites_a_search_left_and_keeps_a_plan_that_serves_all() {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/E-n22-k4.vrp");
-        let inst = crate::formats::load(std::path::Path::new(path), &Overrides::default()).unwrap();
-        let o = Options::method(Method::Best);
-        // A search that served nothing: a construction serves every site.
-        let nothing = Plan {
-            routes: Vec::new(),
-            unassigned: (1..=inst.n_sites())
-                .map(|s| (s, Reason::FleetFull))
-                .collect(),
-        };
-        let served = safety_net(&inst, &o, vec![nothing]);
-        assert!(Report::new(&inst, &served).feasible);
-        // A plan that serves every site is kept, crossings and all (the search has already
-        // started from the constructions, whose sweep crosses nothing).
-        let mut allow = o.clone();
-        allow.crossings = Crossings::Allow;
-        allow.iterations = Some(200);
-        let crossing = solve(&inst, &allow).unwrap();
-        let r = Report::new(&inst, &crossing);
-        assert!(r.feasible && r.crossings.unwrap() > 0);
-        let kept = safety_net(&inst, &o, vec![crossing.clone()]);
-        assert_eq!(kept, crossing);
     }
 
     #[test]

@@ -164,23 +164,115 @@ pub(super) fn from_plan(data: &data::Data, plan: &Plan) -> Vec<Vec<u32>> {
             }
         }
     }
-    for (s, &served) in seen.iter().enumerate().skip(1) {
-        if !served {
-            let (mut best, mut at) = (i64::MAX, (0, 0));
-            for (k, r) in routes.iter().enumerate() {
-                for i in 0..=r.len() {
-                    let a = if i == 0 { 0 } else { r[i - 1] as usize };
-                    let b = r.get(i).map_or(0, |&x| x as usize);
-                    let g = data.d(a, s) + data.d(s, b) - data.d(a, b);
-                    if g < best {
-                        (best, at) = (g, (k, i));
-                    }
-                }
-            }
-            routes[at.0].insert(at.1, s as u32);
+    insert_unserved(data, &mut routes, &seen);
+    routes
+}
+
+/// Puts each site that `seen` leaves out at its cheapest position next to one of its granular
+/// neighbours on a route (or in the first empty route), in passes over the sites in index
+/// order; a site none of whose neighbours is served yet waits for the next pass, and when a
+/// pass serves none the first site left goes to its cheapest position anywhere. Measuring every
+/// position for each site took 5 of the 5 s of `solve Flanders2.vrp --robots 50
+/// --time-limit 5` (30,000 sites, the sweep's 50 routes leaving 24,000 out), so that the
+/// search made no step. The routes are linked lists while the sites go in.
+fn insert_unserved(data: &data::Data, routes: &mut [Vec<u32>], seen: &[bool]) {
+    const DEPOT: u32 = 0;
+    let mut waiting: Vec<usize> = (1..seen.len()).filter(|&s| !seen[s]).collect();
+    if waiting.is_empty() {
+        return;
+    }
+    // Per node: the nodes before and after it (the depot at a route's ends) and its route.
+    let mut prev = vec![DEPOT; data.nodes];
+    let mut next = vec![DEPOT; data.nodes];
+    let mut route = vec![u32::MAX; data.nodes];
+    let mut head = vec![DEPOT; routes.len()];
+    for (k, r) in routes.iter().enumerate() {
+        head[k] = r.first().copied().unwrap_or(DEPOT);
+        for (i, &s) in r.iter().enumerate() {
+            prev[s as usize] = if i == 0 { DEPOT } else { r[i - 1] };
+            next[s as usize] = r.get(i + 1).copied().unwrap_or(DEPOT);
+            route[s as usize] = k as u32;
         }
     }
-    routes
+    let gain = |a: u32, s: usize, b: u32| {
+        data.d(a as usize, s) + data.d(s, b as usize) - data.d(a as usize, b as usize)
+    };
+    let mut first_empty = head.iter().position(|&h| h == DEPOT);
+    let mut anywhere = false;
+    while !waiting.is_empty() {
+        let mut later = Vec::new();
+        let mut served = false;
+        for &s in &waiting {
+            if anywhere && served {
+                later.push(s);
+                continue;
+            }
+            // (cost, route, node before, node after)
+            let mut best: Option<(i64, usize, u32, u32)> = None;
+            let consider = |best: &mut Option<(i64, usize, u32, u32)>, g: i64, k, a, b| {
+                if best.is_none_or(|c| g < c.0) {
+                    *best = Some((g, k, a, b));
+                }
+            };
+            if anywhere {
+                for (k, &h) in head.iter().enumerate() {
+                    let (mut a, mut b) = (DEPOT, h);
+                    loop {
+                        consider(&mut best, gain(a, s, b), k, a, b);
+                        if b == DEPOT {
+                            break;
+                        }
+                        (a, b) = (b, next[b as usize]);
+                    }
+                }
+            } else {
+                for &v in &data.near[s] {
+                    let k = route[v as usize];
+                    if k != u32::MAX {
+                        let (before, after) = (prev[v as usize], next[v as usize]);
+                        consider(&mut best, gain(before, s, v), k as usize, before, v);
+                        consider(&mut best, gain(v, s, after), k as usize, v, after);
+                    }
+                }
+                if best.is_some()
+                    && let Some(e) = first_empty
+                {
+                    consider(&mut best, gain(DEPOT, s, DEPOT), e, DEPOT, DEPOT);
+                }
+            }
+            let Some((_, k, a, b)) = best else {
+                later.push(s);
+                continue;
+            };
+            let s32 = s as u32;
+            (prev[s], next[s], route[s]) = (a, b, k as u32);
+            if a == DEPOT {
+                head[k] = s32;
+            } else {
+                next[a as usize] = s32;
+            }
+            if b != DEPOT {
+                prev[b as usize] = s32;
+            }
+            if first_empty == Some(k) {
+                first_empty = head.iter().position(|&h| h == DEPOT);
+            }
+            served = true;
+        }
+        if anywhere && !served {
+            break; // no route at all (a search always has one)
+        }
+        anywhere = !served;
+        waiting = later;
+    }
+    for (k, r) in routes.iter_mut().enumerate() {
+        r.clear();
+        let mut v = head[k];
+        while v != DEPOT {
+            r.push(v);
+            v = next[v as usize];
+        }
+    }
 }
 
 /// The plan of a solution, made to keep every limit on exact measures.
@@ -202,5 +294,76 @@ pub(super) fn to_plan(inst: &Instance, data: &data::Data, indiv: Option<Indiv>) 
             .map(|(robot, sites)| Route { robot, sites })
             .collect(),
         unassigned,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::tests::instance;
+    use super::*;
+    use crate::model::{Convention, Id, Robot};
+    use proptest::prelude::*;
+
+    /// The insertion `insert_unserved` replaced: every position of every route, for each site
+    /// in index order.
+    fn insert_anywhere(data: &data::Data, routes: &mut [Vec<u32>], seen: &[bool]) {
+        for (s, &served) in seen.iter().enumerate().skip(1) {
+            if !served {
+                let (mut best, mut at) = (i64::MAX, (0, 0));
+                for (k, r) in routes.iter().enumerate() {
+                    for i in 0..=r.len() {
+                        let a = if i == 0 { 0 } else { r[i - 1] as usize };
+                        let b = r.get(i).map_or(0, |&x| x as usize);
+                        let g = data.d(a, s) + data.d(s, b) - data.d(a, b);
+                        if g < best {
+                            (best, at) = (g, (k, i));
+                        }
+                    }
+                }
+                routes[at.0].insert(at.1, s as u32);
+            }
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        /// Where every site is a granular neighbour of every other (at most 21 sites), the
+        /// insertion next to neighbours places each site where the scan of every position
+        /// does; on more sites, each site once, the served ones in their order.
+        #[test]
+        fn unserved_sites_go_where_the_full_scan_puts_them(
+            pts in proptest::collection::vec((0.0..100.0f64, 0.0..100.0f64, 1.0..9.0f64), 1..60),
+            slots in 1..6usize,
+            cuts in proptest::collection::vec(0..8usize, 60),
+        ) {
+            let robots = (0..slots).map(|k| Robot::new(Id::Num(k as u64 + 1), 50.0, 0.0)).collect();
+            let inst = instance(&pts, robots, false, Convention::Exact);
+            let data = data::Data::new(&inst, slots, 20);
+            let n = pts.len();
+            // A route per cut below `slots`; the other sites unserved.
+            let mut routes = vec![Vec::new(); slots];
+            let mut seen = vec![false; n + 1];
+            for s in 1..=n {
+                if cuts[s - 1] < slots {
+                    routes[cuts[s - 1]].push(s as u32);
+                    seen[s] = true;
+                }
+            }
+            let mut fast = routes.clone();
+            insert_unserved(&data, &mut fast, &seen);
+            let mut count = vec![0; n + 1];
+            fast.iter().flatten().for_each(|&s| count[s as usize] += 1);
+            prop_assert!(count[1..].iter().all(|&c| c == 1));
+            for (k, r) in routes.iter().enumerate() {
+                let kept: Vec<u32> = fast[k].iter().copied().filter(|&s| seen[s as usize]).collect();
+                prop_assert_eq!(&kept, r);
+            }
+            if n <= 21 {
+                let mut slow = routes.clone();
+                insert_anywhere(&data, &mut slow, &seen);
+                prop_assert_eq!(fast, slow);
+            }
+        }
     }
 }
