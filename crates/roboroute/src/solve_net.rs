@@ -13,9 +13,10 @@ use crate::search;
 /// first: fewer unassigned sites, then (with `Crossings::Avoid`) fewer crossings, then the
 /// objective. The constructions are compared only when the best of the searches leaves sites
 /// unassigned; where none were made, they are made then (an unlimited fleet, whose sites the
-/// search always serves). They win often there: with `--robots 22` on X-n153-k22 at 1 s the
-/// savings serve one site more than the search (5 against 6 left out), and on E-n76-k14 with
-/// 13 robots the same number with 19 crossings against 47.
+/// search always serves). With a fleet too small they often win: with `--robots 22` on
+/// X-n153-k22 at 1 s the savings serve one site more than the search (5 against 6 left out),
+/// and on E-n76-k14 with 13 robots as many with 19 crossings against 47 (with 21 robots on
+/// X-n153-k22, 41 against 122).
 ///
 /// Made after the search, they ran past its time limit: 1.4 s on Flanders2 (30,000 sites,
 /// `--robots 50 --time-limit 5`), 0.3 s on X-n1001-k43 (sweep 0.24 s, savings 0.07 s, the

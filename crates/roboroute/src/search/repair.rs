@@ -63,12 +63,14 @@ fn trim(inst: &Instance, r: &Robot, sites: &mut Vec<usize>, out: &mut Vec<usize>
                 break;
             }
         }
-        let Some((_, Reverse(i), v)) = heap.pop() else {
+        // The highest score still current (a site's entries before its neighbours changed are
+        // stale).
+        let Some(i) = std::iter::from_fn(|| heap.pop())
+            .find(|&(_, Reverse(i), v)| !gone[i] && v == version[i])
+            .map(|(_, Reverse(i), _)| i)
+        else {
             break;
         };
-        if gone[i] || v != version[i] {
-            continue;
-        }
         let (_, g) = score(i, &prev, &next);
         gone[i] = true;
         out.push(sites[i]);
