@@ -77,8 +77,9 @@ pub struct SearchArgs {
     /// Planning method.
     #[arg(long, value_enum, default_value = "best")]
     pub method: MethodArg,
-    /// Stop the search after SECONDS (with the best plan so far); with `--iterations`, only a
-    /// stop: the iterations shape the run.
+    /// Stop the search after SECONDS (with the best plan so far), counted once the instance and
+    /// its distances are read (on a map, its shortest paths); with `--iterations`, only a stop:
+    /// the iterations shape the run.
     #[arg(long = "time-limit", value_name = "SECONDS")]
     pub time_limit: Option<f64>,
     /// Stop the search after N iterations: offspring of the genetic search up to 100 sites,

@@ -45,7 +45,9 @@ pub struct Options {
     pub method: Method,
     /// Seed of every random choice; the same seed and iteration limit give the same plan.
     pub seed: u64,
-    /// Stop the search after this long (with the best plan so far).
+    /// Stop the search after this long (with the best plan so far), counted from the call:
+    /// the instance is read by then. For a fixed fleet the constructions of the safety net
+    /// (`solve_net`) are made first, within it.
     pub time_limit: Option<Duration>,
     /// Stop the search after this many iterations (`Method::Exact`: the iterations of the
     /// search that gives its starting plan).
