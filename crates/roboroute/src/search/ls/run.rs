@@ -155,7 +155,11 @@ impl Ls<'_> {
                     let a = self.route_order[ri] as usize;
                     let last = self.routes[a].tested_swapstar;
                     self.routes[a].tested_swapstar = self.moves;
-                    self.swap_star_pairs(a, last, loop_id == 0);
+                    if self.swap_star_pairs(a, last, loop_id == 0, stop) {
+                        // Stopped among `a`'s pairs: `a` is not tested since `last`.
+                        self.routes[a].tested_swapstar = last;
+                        return;
+                    }
                 }
             }
             debug_assert!(
@@ -174,9 +178,19 @@ impl Ls<'_> {
     /// `route_order` order: every pair when `all` or once `a` is modified after `last`, else
     /// only the routes modified after `last` (the others cannot pass the test), found from the
     /// routes by last modification. The same pairs in the same order as testing every pair.
-    fn swap_star_pairs(&mut self, a: usize, last: u64, all: bool) {
+    /// `stop` is asked before each pair it tests, and whether it said stop is returned: on long
+    /// routes one route's pairs took more than a second (Ghent1 with 50 robots, whose plans
+    /// beyond the limits have routes of hundreds of sites, ended 1.4 s after a 5 s limit).
+    fn swap_star_pairs(
+        &mut self,
+        a: usize,
+        last: u64,
+        all: bool,
+        stop: &mut dyn FnMut() -> bool,
+    ) -> bool {
         let m = self.route_order.len();
-        let test = |ls: &mut Self, b: usize| {
+        // Whether `stop` said stop before the pair (a, b) was tested.
+        let mut test = |ls: &mut Self, b: usize| {
             let (ra, rb) = (&ls.routes[a], &ls.routes[b]);
             if ra.sites > 0
                 && rb.sites > 0
@@ -184,8 +198,12 @@ impl Ls<'_> {
                 && (all || ra.modified.max(rb.modified) > last)
                 && ra.sector.overlap(&rb.sector)
             {
+                if stop() {
+                    return true;
+                }
                 ls.swap_star(a, b);
             }
+            false
         };
         let mut from = 0;
         if !all && self.routes[a].modified <= last {
@@ -203,19 +221,25 @@ impl Ls<'_> {
             while i < pairs.len() && self.routes[a].modified <= last {
                 let b = pairs[i] as usize;
                 from = self.route_pos[b] as usize + 1;
-                test(self, b);
+                if test(self, b) {
+                    self.pairs = pairs;
+                    return true;
+                }
                 i += 1;
             }
             let done = self.routes[a].modified <= last;
             self.pairs = pairs;
             if done {
-                return;
+                return false;
             }
         }
         for rj in from..m {
             let b = self.route_order[rj] as usize;
-            test(self, b);
+            if test(self, b) {
+                return true;
+            }
         }
+        false
     }
 
     /// Stamps the sites of routes modified after move count `since` and their neighbours, and
