@@ -138,13 +138,14 @@ pub fn solve_observed(
                 };
                 let params = search::Params {
                     seed: opts.seed,
-                    time_limit: match limit {
-                        Some(l) if paths => Some(
+                    time_limit: limit.map(|l| {
+                        let search = if paths {
                             l.mul_f64(1.0 - CONFLICT_SHARE)
-                                .saturating_sub(started.elapsed()),
-                        ),
-                        l => l.map(|l| l.saturating_sub(started.elapsed())),
-                    },
+                        } else {
+                            l
+                        };
+                        search.saturating_sub(started.elapsed())
+                    }),
                     iterations: opts.iterations,
                     crossings: if paths {
                         Crossings::Allow

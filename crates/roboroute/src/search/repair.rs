@@ -38,7 +38,8 @@ fn fits(inst: &Instance, robot: usize, sites: &[usize]) -> bool {
 fn trim(inst: &Instance, r: &Robot, sites: &mut Vec<usize>, out: &mut Vec<usize>) {
     const NONE: usize = usize::MAX;
     let n = sites.len();
-    if n == 0 || r.fits(n, inst.route_task(sites), inst.route_distance(sites)) {
+    let (mut task, mut dist) = (inst.route_task(sites), inst.route_distance(sites));
+    if n == 0 || r.fits(n, task, dist) {
         return;
     }
     let mut prev: Vec<usize> = (0..n).map(|i| i.wrapping_sub(1)).collect();
@@ -53,7 +54,7 @@ fn trim(inst: &Instance, r: &Robot, sites: &mut Vec<usize>, out: &mut Vec<usize>
     let mut heap: BinaryHeap<(Score, Reverse<usize>, u32)> = (0..n)
         .map(|i| (Score(score(i, &prev, &next).0), Reverse(i), 0))
         .collect();
-    let (mut count, mut task, mut dist) = (n, inst.route_task(sites), inst.route_distance(sites));
+    let mut count = n;
     let left =
         |gone: &[bool]| -> Vec<usize> { (0..n).filter(|&i| !gone[i]).map(|i| sites[i]).collect() };
     while count > 0 {
@@ -131,20 +132,24 @@ pub(crate) fn repair(
     // is not measured. Only a position cheaper than the best so far is measured exactly. Each
     // site used to measure every position of every route: `solve Flanders2.vrp --robots 50
     // --time-limit 5` (30,000 sites, 23,797 left out) ran 225 s.
-    let mut measures: Vec<(f64, f64)> = routes
+    let measure = |robot: usize, sites: &[usize]| {
+        let r = inst.fleet.robot(robot);
+        (r, inst.route_task(sites), inst.route_distance(sites))
+    };
+    let mut measures: Vec<(Option<Robot>, f64, f64)> = routes
         .iter()
-        .map(|(_, sites)| (inst.route_task(sites), inst.route_distance(sites)))
+        .map(|(robot, sites)| measure(*robot, sites))
         .collect();
     let mut left = Vec::new();
     let mut trial = Vec::new();
     for s in out {
         let task = inst.task(s);
         let mut best: Option<(f64, usize, usize)> = None;
-        for (k, (robot, sites)) in routes.iter().enumerate() {
-            let Some(r) = inst.fleet.robot(*robot) else {
+        for (k, (_, sites)) in routes.iter().enumerate() {
+            let (Some(r), route_task, dist) = &measures[k] else {
                 continue;
             };
-            let (route_task, dist) = measures[k];
+            let (route_task, dist) = (*route_task, *dist);
             if !r.fits(sites.len() + 1, route_task + task, 0.0) {
                 continue;
             }
@@ -160,7 +165,11 @@ pub(crate) fn repair(
                 trial.clear();
                 trial.extend_from_slice(sites);
                 trial.insert(i, s);
-                if fits(inst, *robot, &trial) {
+                if r.fits(
+                    trial.len(),
+                    inst.route_task(&trial),
+                    inst.route_distance(&trial),
+                ) {
                     best = Some((g, k, i));
                 }
             }
@@ -168,10 +177,7 @@ pub(crate) fn repair(
         match best {
             Some((_, k, i)) => {
                 routes[k].1.insert(i, s);
-                measures[k] = (
-                    inst.route_task(&routes[k].1),
-                    inst.route_distance(&routes[k].1),
-                );
+                measures[k] = measure(routes[k].0, &routes[k].1);
             }
             None => {
                 let used: Vec<usize> = routes
@@ -187,13 +193,10 @@ pub(crate) fn repair(
                     Some(k) => {
                         if let Some(at) = routes.iter().position(|r| r.0 == k) {
                             routes[at].1.push(s);
-                            measures[at] = (
-                                inst.route_task(&routes[at].1),
-                                inst.route_distance(&routes[at].1),
-                            );
+                            measures[at] = measure(k, &routes[at].1);
                         } else {
                             routes.push((k, vec![s]));
-                            measures.push((task, inst.route_distance(&[s])));
+                            measures.push(measure(k, &[s]));
                         }
                     }
                     None => left.push((s, Reason::FleetFull)),
