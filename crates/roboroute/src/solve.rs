@@ -132,7 +132,7 @@ pub fn solve_observed(
                 // so only there are the safety net's constructions needed. They are made
                 // first, and the search gets what is left of the budget.
                 let others = if sub.fleet.size().is_some() {
-                    constructions(&sub)
+                    constructions(&sub, opts)
                 } else {
                     Vec::new()
                 };

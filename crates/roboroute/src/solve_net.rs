@@ -34,27 +34,18 @@ pub(super) fn safety_net(
     inst: &Instance,
     opts: &Options,
     searched: Vec<Plan>,
-    others: Vec<Plan>,
+    others: Vec<Keyed>,
 ) -> Plan {
     let avoid = opts.crossings == Crossings::Avoid && inst.network.is_none();
-    let key = |p: &Plan| {
-        let r = crate::plan::Report::new(inst, p);
-        let crossings = if avoid { r.crossings.unwrap_or(0) } else { 0 };
-        let (first, second) = match opts.objective {
-            Objective::Energy => (r.total_energy, r.total_distance),
-            Objective::Makespan => (r.max_route_distance, r.total_energy),
-        };
-        (r.unassigned.len(), crossings, first, second)
-    };
     let mut searched = searched.into_iter();
     let mut best = searched.next().unwrap_or_default();
     let rest: Vec<Plan> = searched.collect();
     if rest.is_empty() && !avoid && best.unassigned.is_empty() && inst.excluded.is_empty() {
         return best; // what `key` would find, without expanding every path
     }
-    let mut best_key = key(&best);
+    let mut best_key = key(inst, opts, &best);
     for p in rest {
-        let k = key(&p);
+        let k = key(inst, opts, &p);
         if k < best_key {
             best = p;
             best_key = k;
@@ -64,12 +55,11 @@ pub(super) fn safety_net(
         return best;
     }
     let others = if others.is_empty() {
-        constructions(inst)
+        constructions(inst, opts)
     } else {
         others
     };
-    for p in others {
-        let k = key(&p);
+    for Keyed(k, p) in others {
         if k < best_key {
             best = p;
             best_key = k;
@@ -78,8 +68,27 @@ pub(super) fn safety_net(
     best
 }
 
-/// The constructions that the safety net compares (savings, sweep, the paper's).
-pub(super) fn constructions(inst: &Instance) -> Vec<Plan> {
+/// What the safety net compares, in order: unassigned sites, crossings (counted only with
+/// `Crossings::Avoid` on the plane), the objective's first and second measure.
+type Key = (usize, usize, f64, f64);
+
+/// A construction with its key, measured when it is made: counting the crossings of a plan of
+/// 30,000 sites takes about 50 ms, which after the search ran past its time limit.
+pub(super) struct Keyed(Key, Plan);
+
+fn key(inst: &Instance, opts: &Options, p: &Plan) -> Key {
+    let avoid = opts.crossings == Crossings::Avoid && inst.network.is_none();
+    let r = crate::plan::Report::new(inst, p);
+    let crossings = if avoid { r.crossings.unwrap_or(0) } else { 0 };
+    let (first, second) = match opts.objective {
+        Objective::Energy => (r.total_energy, r.total_distance),
+        Objective::Makespan => (r.max_route_distance, r.total_energy),
+    };
+    (r.unassigned.len(), crossings, first, second)
+}
+
+/// The constructions that the safety net compares (savings, sweep, the paper's), measured.
+pub(super) fn constructions(inst: &Instance, opts: &Options) -> Vec<Keyed> {
     // The paper's method rebuilds a tour per candidate site, so its time grows with the
     // routes' length: 0.03 s on X-n1001-k43, 3.7 s on Leuven2 (4000 sites), 46 s on
     // Flanders2 (30,000). Beyond `search::SAVINGS_MAX` sites it is left out.
@@ -91,6 +100,9 @@ pub(super) fn constructions(inst: &Instance) -> Vec<Plan> {
         }
     }
     others
+        .into_iter()
+        .map(|p| Keyed(key(inst, opts, &p), p))
+        .collect()
 }
 
 #[cfg(test)]

@@ -88,7 +88,10 @@ pub(crate) fn run(
         ls.run(&mut rng, pen, &mut || clock.reported_out());
         let total = ls.total();
         let routes = ls.export();
-        if ls.feasible() {
+        // Out of time, a repair would not start: the plan is offered as it is, without
+        // making the repair's local search (0.1 s on Flanders2, whose 30,000 sites and 50
+        // robots leave the time limit to the start's local search).
+        if ls.feasible() || clock.out_of_time() {
             offer(data, &mut ls, sink, clock);
         } else {
             // Under the first penalties the local search may end beyond the limits: on

@@ -15,6 +15,9 @@ use super::{Ls, MAX_LOOPS};
 /// of every run is HGS-CVRP's.
 pub(crate) const SPARSE_FROM: usize = 2000;
 
+/// Moves applied by the local search after which it asks its stop, whatever the visits since.
+const STOP_MOVES: u64 = 8;
+
 impl Ls<'_> {
     /// Runs the local search to a local optimum (or until `stop` says so) under `pen`.
     pub(crate) fn run(&mut self, rng: &mut Rng, pen: Penalty, stop: &mut dyn FnMut() -> bool) {
@@ -70,6 +73,7 @@ impl Ls<'_> {
         let mut loop_id = if full { 0 } else { 1 };
         let mut done = false;
         let mut ticks = 0u32;
+        let mut checked = self.moves;
         let mut since = self.settled;
         while !done {
             // Every applied move lowers the penalised cost by more than `eps`, so the loops end;
@@ -112,9 +116,17 @@ impl Ls<'_> {
                 if !full && self.stamp[u as usize] != self.stamp_id {
                     continue;
                 }
+                // `stop` every 64 visits, or sooner after `STOP_MOVES` applied moves: a move
+                // rewrites its routes, and on a plan beyond the limits with a route of 20,000
+                // sites (`solve Flanders2.vrp --robots 50 --objective makespan`, whose start
+                // put the sweep's unserved sites on one route) 64 visits applied 1,900 moves
+                // in 0.5 s.
                 ticks += 1;
-                if ticks.is_multiple_of(64) && stop() {
-                    return;
+                if ticks.is_multiple_of(64) || self.moves >= checked + STOP_MOVES {
+                    checked = self.moves;
+                    if stop() {
+                        return;
+                    }
                 }
                 let last = self.nodes[u as usize].tested;
                 self.nodes[u as usize].tested = self.moves;
