@@ -3,7 +3,7 @@
 //!
 //! Exit codes: 0 complete plan (or valid, complete check); 3 plan written (or checked valid)
 //! but some sites unassigned; 4 `check` found violations; 1 bad input (the message names the file, the line and what is
-//! wrong); 2 usage error.
+//! wrong); 2 usage error; 130 `solve` stopped by Ctrl-C (its plan so far written).
 
 mod args;
 mod bench;
@@ -27,7 +27,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Plan routes for an instance (`.vrp` or JSON mission).
+    /// Plan routes for an instance (`.vrp` or JSON mission); Ctrl-C stops the search and writes
+    /// the best plan so far.
     Solve(solve::SolveArgs),
     /// Check a plan (JSON plan or `.sol`) against an instance, recomputing everything.
     Check(check::CheckArgs),

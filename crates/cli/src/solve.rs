@@ -9,6 +9,8 @@ use roboroute::formats::{self, plan_json, sol, summary, svg};
 use roboroute::plan::Report;
 use roboroute::solve::{self as planner, Crossings, Method, Objective, Options};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum MethodArg {
@@ -182,9 +184,30 @@ fn proof_text(p: Proof) -> &'static str {
     }
 }
 
+/// Exit status of a run stopped by Ctrl-C (128 + SIGINT, as a shell reports it), after the
+/// plan found so far is written. A second Ctrl-C ends the process at once, with it.
+const INTERRUPTED: i32 = 130;
+
+/// A stop flag that the first Ctrl-C sets (the search then returns its best plan so far, which
+/// `run` writes as usual); a second Ctrl-C ends the process at once. `None` where the handler
+/// cannot be installed (one is already): Ctrl-C then ends the process as it would anyway.
+fn interrupt_flag() -> Option<Arc<AtomicBool>> {
+    let flag = Arc::new(AtomicBool::new(false));
+    let set = flag.clone();
+    ctrlc::set_handler(move || {
+        if set.swap(true, Ordering::SeqCst) {
+            std::process::exit(INTERRUPTED);
+        }
+    })
+    .ok()?;
+    Some(flag)
+}
+
 pub fn run(a: &SolveArgs) -> Result<i32> {
     let inst = formats::load(&a.instance, &a.inst.overrides())?;
     let mut opts = a.search.options()?;
+    let interrupted = interrupt_flag();
+    opts.stop = interrupted.clone();
     if let Some(p) = &a.initial {
         opts.initial = Some(formats::to_plan(&inst, &formats::read_plan(p)?)?);
     }
@@ -196,6 +219,10 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
         progress.update(s)
     })?;
     progress.finish();
+    let interrupted = interrupted.is_some_and(|f| f.load(Ordering::SeqCst));
+    if interrupted && !a.quiet {
+        eprintln!("interrupted: the plan is the best found before Ctrl-C");
+    }
     if let Some(p) = proof
         && !a.quiet
     {
@@ -269,5 +296,11 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
             print!("{table}");
         }
     }
-    Ok(if report.unassigned.is_empty() { 0 } else { 3 })
+    Ok(if interrupted {
+        INTERRUPTED
+    } else if report.unassigned.is_empty() {
+        0
+    } else {
+        3
+    })
 }

@@ -3,6 +3,7 @@
 
 mod bench;
 mod check;
+mod interrupt;
 mod threads;
 
 use std::path::{Path, PathBuf};

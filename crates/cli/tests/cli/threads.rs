@@ -6,7 +6,7 @@ use roboroute::search::thread_seed;
 
 /// A `.vrp` of 120 sites at pseudo-random places, large enough that seeds end apart after a few
 /// iterations.
-fn scattered() -> String {
+pub(super) fn scattered() -> String {
     let mut x = 12345u64;
     let mut next = || {
         x = x
