@@ -3,6 +3,7 @@
 //! the mean gap; optionally write the rows as CSV.
 
 use crate::args::{DistanceArg, InstanceArgs};
+use crate::interrupt;
 use crate::solve::SearchArgs;
 use anyhow::{Context, Result};
 use clap::Args;
@@ -73,6 +74,8 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
     }
     anyhow::ensure!(a.jobs >= 1, "--jobs must be at least 1");
     let mut solve = a.search.options()?;
+    let interrupted = interrupt::flag();
+    solve.stop = interrupted.clone();
     if solve.time_limit.is_none() && solve.iterations.is_none() && a.time_per_site.is_none() {
         solve.time_limit = Some(std::time::Duration::from_secs(2));
     }
@@ -123,6 +126,10 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
     let mut skipped = 0;
     let mut failed = None;
     bench::run_parallel(&instances, &opts, a.jobs, &mut |path, r| {
+        // A run that ends after Ctrl-C was cut short: it is not a row.
+        if interrupt::happened(&interrupted) {
+            return false;
+        }
         if let Some(b) = &bar {
             b.inc(1);
         }
@@ -136,7 +143,9 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
                 return true;
             }
             Err(e) => {
-                failed = Some((path.to_path_buf(), e));
+                failed = Some(
+                    anyhow::Error::new(e).context(format!("while planning {}", path.display())),
+                );
                 return false;
             }
         };
@@ -158,13 +167,29 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
             if ok { "valid" } else { "FAILED" }
         ));
         rows.push(r);
+        // The CSV holds every row done so far, so that a long bench that is stopped (or
+        // fails) keeps them.
+        if let Some(p) = &a.csv
+            && let Err(e) = write_csv(p, &rows)
+        {
+            failed = Some(e);
+            return false;
+        }
         true
     });
-    if let Some((path, e)) = failed {
-        return Err(e).with_context(|| format!("while planning {}", path.display()));
-    }
     if let Some(b) = bar {
         b.finish_and_clear();
+    }
+    if let Some(e) = failed {
+        return Err(e);
+    }
+    let interrupted = interrupt::happened(&interrupted);
+    if interrupted {
+        println!(
+            "interrupted: {} of {} instances planned; the figures below are theirs",
+            rows.len() + skipped,
+            instances.len()
+        );
     }
     let mean = bench::mean_gap(&rows);
     println!(
@@ -185,8 +210,17 @@ pub fn run(a: &BenchArgs) -> Result<i32> {
         );
     }
     if let Some(p) = &a.csv {
-        std::fs::write(p, bench::to_csv(&rows))
-            .with_context(|| format!("cannot write {}", p.display()))?;
+        write_csv(p, &rows)?;
     }
-    Ok(if broken == 0 { 0 } else { 4 })
+    Ok(if interrupted {
+        interrupt::INTERRUPTED
+    } else if broken == 0 {
+        0
+    } else {
+        4
+    })
+}
+
+fn write_csv(p: &std::path::Path, rows: &[bench::Row]) -> Result<()> {
+    std::fs::write(p, bench::to_csv(rows)).with_context(|| format!("cannot write {}", p.display()))
 }

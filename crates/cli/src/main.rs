@@ -3,13 +3,15 @@
 //!
 //! Exit codes: 0 complete plan (or valid, complete check); 3 plan written (or checked valid)
 //! but some sites unassigned; 4 `check` found violations; 1 bad input (the message names the file, the line and what is
-//! wrong); 2 usage error; 130 `solve` stopped by Ctrl-C (its plan so far written).
+//! wrong); 2 usage error; 130 `solve` or `bench` stopped by Ctrl-C (the plan so far, or the rows
+//! so far, written).
 
 mod args;
 mod bench;
 mod check;
 mod demo;
 mod generate;
+mod interrupt;
 mod progress;
 mod serve;
 mod solve;
@@ -34,7 +36,8 @@ enum Command {
     Check(check::CheckArgs),
     /// Run the seed paper's Eil22 scenarios on the embedded instance and draw them.
     Demo(demo::DemoArgs),
-    /// Plan every `.vrp` under the paths and compare with the best-known costs.
+    /// Plan every `.vrp` under the paths and compare with the best-known costs; Ctrl-C ends it
+    /// with the rows of the instances done.
     Bench(bench::BenchArgs),
     /// Write a random mission on a grid map or a warehouse roadmap.
     Generate(generate::GenerateArgs),

@@ -1,6 +1,7 @@
 //! `roboroute solve`: plan an instance and write the plan (JSON, `.sol`, SVG, summary).
 
 use crate::args::InstanceArgs;
+use crate::interrupt;
 use crate::progress::Progress;
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
@@ -9,8 +10,6 @@ use roboroute::formats::{self, plan_json, sol, summary, svg};
 use roboroute::plan::Report;
 use roboroute::solve::{self as planner, Crossings, Method, Objective, Options};
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum MethodArg {
@@ -184,29 +183,10 @@ fn proof_text(p: Proof) -> &'static str {
     }
 }
 
-/// Exit status of a run stopped by Ctrl-C (128 + SIGINT, as a shell reports it), after the
-/// plan found so far is written. A second Ctrl-C ends the process at once, with it.
-const INTERRUPTED: i32 = 130;
-
-/// A stop flag that the first Ctrl-C sets (the search then returns its best plan so far, which
-/// `run` writes as usual); a second Ctrl-C ends the process at once. `None` where the handler
-/// cannot be installed (one is already): Ctrl-C then ends the process as it would anyway.
-fn interrupt_flag() -> Option<Arc<AtomicBool>> {
-    let flag = Arc::new(AtomicBool::new(false));
-    let set = flag.clone();
-    ctrlc::set_handler(move || {
-        if set.swap(true, Ordering::SeqCst) {
-            std::process::exit(INTERRUPTED);
-        }
-    })
-    .ok()?;
-    Some(flag)
-}
-
 pub fn run(a: &SolveArgs) -> Result<i32> {
     let inst = formats::load(&a.instance, &a.inst.overrides())?;
     let mut opts = a.search.options()?;
-    let interrupted = interrupt_flag();
+    let interrupted = interrupt::flag();
     opts.stop = interrupted.clone();
     if let Some(p) = &a.initial {
         opts.initial = Some(formats::to_plan(&inst, &formats::read_plan(p)?)?);
@@ -219,7 +199,7 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
         progress.update(s)
     })?;
     progress.finish();
-    let interrupted = interrupted.is_some_and(|f| f.load(Ordering::SeqCst));
+    let interrupted = interrupt::happened(&interrupted);
     if interrupted && !a.quiet {
         eprintln!("interrupted: the plan is the best found before Ctrl-C");
     }
@@ -297,7 +277,7 @@ pub fn run(a: &SolveArgs) -> Result<i32> {
         }
     }
     Ok(if interrupted {
-        INTERRUPTED
+        interrupt::INTERRUPTED
     } else if report.unassigned.is_empty() {
         0
     } else {

@@ -25,8 +25,13 @@ pub(super) fn scattered() -> String {
         "NAME : scattered\nTYPE : CVRP\nDIMENSION : {n}\nEDGE_WEIGHT_TYPE : EUC_2D\nCAPACITY : 100\n\
          NODE_COORD_SECTION\n{coords}DEMAND_SECTION\n{demands}DEPOT_SECTION\n1\n-1\nEOF\n"
     );
-    let f = tmp("scattered.vrp");
-    std::fs::write(&f, text).unwrap();
+    // Tests run at once and each writes the file: written aside and renamed (atomic), so that
+    // none reads it half written.
+    static WRITES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = WRITES.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+    let (f, aside) = (tmp("scattered.vrp"), tmp(&format!("scattered.vrp.{n}")));
+    std::fs::write(&aside, text).unwrap();
+    std::fs::rename(&aside, &f).unwrap();
     f.display().to_string()
 }
 
