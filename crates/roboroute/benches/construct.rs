@@ -1,10 +1,15 @@
 //! Speed of parsing and of the constructions (`paper`, `sweep`, `savings`, `nested`) on
 //! X-n1001-k43 and on Leuven2 (XXL, 4000 sites), and of `sweep`, `savings` and `nested` on
-//! Flanders2 (XXL, 30,000 sites). Run: `cargo bench -p roboroute --bench construct`.
-//! Needs `shared/data/cvrplib` beside the repository (skips what is missing).
+//! Flanders2 (XXL, 30,000 sites); and of counting the crossings of the nested plans of Ghent1,
+//! Flanders2 and 60,000 random sites around a central depot (thousands of legs by the depot).
+//! Run: `cargo bench -p roboroute --bench construct`. Needs `shared/data/cvrplib` beside the
+//! repository (skips what is missing).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use roboroute::formats::{self, Overrides, vrp};
+use roboroute::geometry::count_crossings;
+use roboroute::model::{Instance, Point};
+use roboroute::plan::Plan;
 use roboroute::solve::{Method, Options, solve};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -57,5 +62,69 @@ fn benches(c: &mut Criterion) {
     }
 }
 
-criterion_group!(construct, benches);
+/// 60,000 sites at pseudo-random places of a square, the depot in the middle, capacity for
+/// about ten sites a route: crossing-free plans of thousands of routes.
+fn random_sites() -> String {
+    let mut x = 0x2545_f491_4f6c_dd1du64;
+    let mut next = || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        x >> 44
+    };
+    let n = 60_000;
+    let mut t = format!(
+        "NAME : R60000\nTYPE : CVRP\nDIMENSION : {}\nEDGE_WEIGHT_TYPE : EUC_2D\nCAPACITY : 100\n\
+         NODE_COORD_SECTION\n1 500000 500000\n",
+        n + 1
+    );
+    (2..=n + 1).for_each(|i| t += &format!("{i} {} {}\n", next() % 1_000_000, next() % 1_000_000));
+    t += "DEMAND_SECTION\n1 0\n";
+    (2..=n + 1).for_each(|i| t += &format!("{i} {}\n", 1 + next() % 19));
+    t + "DEPOT_SECTION\n1\n-1\nEOF\n"
+}
+
+/// Each route of `plan` as its points from the depot to the depot.
+fn lines(inst: &Instance, plan: &Plan) -> Vec<Vec<Point>> {
+    let pos = |i: usize| inst.nodes[i].pos.unwrap();
+    plan.routes
+        .iter()
+        .map(|r| {
+            std::iter::once(0)
+                .chain(r.sites.iter().copied())
+                .chain([0])
+                .map(pos)
+                .collect()
+        })
+        .collect()
+}
+
+fn crossings(c: &mut Criterion) {
+    let mut instances: Vec<Instance> = ["XXL/Instances/Ghent1.vrp", "XXL/Instances/Flanders2.vrp"]
+        .iter()
+        .filter_map(|rel| data(rel))
+        .map(|p| formats::load(&p, &Overrides::default()).unwrap())
+        .collect();
+    let random = formats::load_text(&random_sites(), "R60000.vrp", None, &Overrides::default());
+    instances.push(random.unwrap());
+    let mut g = c.benchmark_group("count_crossings");
+    g.sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(3));
+    for inst in &instances {
+        let plan = solve(inst, &Options::method(Method::Nested)).unwrap();
+        let lines = lines(inst, &plan);
+        let depot = inst.nodes[0].pos.unwrap();
+        eprintln!(
+            "{}: nested plan of {} routes, {} crossings",
+            inst.name,
+            lines.len(),
+            count_crossings(depot, &lines)
+        );
+        g.bench_function(&inst.name, |b| b.iter(|| count_crossings(depot, &lines)));
+    }
+    g.finish();
+}
+
+criterion_group!(construct, benches, crossings);
 criterion_main!(construct);

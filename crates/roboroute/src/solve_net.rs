@@ -36,12 +36,13 @@ pub(super) fn safety_net(
     searched: Vec<Plan>,
     others: Vec<Keyed>,
 ) -> Plan {
-    let avoid = opts.crossings == Crossings::Avoid && inst.network.is_none();
     let mut searched = searched.into_iter();
     let mut best = searched.next().unwrap_or_default();
     let rest: Vec<Plan> = searched.collect();
-    if rest.is_empty() && !avoid && best.unassigned.is_empty() && inst.excluded.is_empty() {
-        return best; // what `key` would find, without expanding every path
+    // What `key` would find, without measuring the plan (expanding every path on a network,
+    // counting the crossings of 60,000 sites' plan on the plane: 1 s past the time limit).
+    if rest.is_empty() && best.unassigned.is_empty() && inst.excluded.is_empty() {
+        return best;
     }
     let mut best_key = key(inst, opts, &best);
     for p in rest {

@@ -9,6 +9,10 @@
 //! improved tours are quick either way (`roboroute check` of `allow` plans of Flanders1, Ghent1
 //! and Brussels1, 14,000-16,000 crossings each: 0.1-0.2 s with either).
 //!
+//! Legs, the segments with an end at the depot, are paired in the cells only with other
+//! segments, and with each other by direction (two legs share a point but the depot only when
+//! collinear).
+//!
 //! The pairs come out in the sweep's order, so that its callers see the same sequence: the later
 //! segment of a pair in the x-order (`rank`) first, by that segment, then by the other.
 
@@ -33,6 +37,11 @@ const MAX_SIDE: usize = 2048;
 /// pathological plan (a few very long segments over very many short ones) costs no more than
 /// the sweep it replaces.
 const MAX_ENTRIES_PER_SEGMENT: usize = 64;
+
+/// Angle (radians) between the directions of two legs beyond which they share no point but the
+/// depot: far above the rounding of `atan2` and of `segments_cross`'s orientation tests, which
+/// are exactly zero only for collinear points.
+const LEGS_APART: f64 = 1e-9;
 
 /// The grid over the segments' end points.
 struct Grid {
@@ -140,38 +149,111 @@ pub(super) fn crossing_pairs<B>(
             fill[c] += 1;
         });
     }
+    // Legs (segments with an end at the depot) all share the depot, so two of them cross only
+    // where they are collinear and overlap. Thousands of routes put thousands of legs in the
+    // cells by the depot, and there the tests of their pairs took most of a count. So the
+    // cells pair legs only with other segments, and legs are paired with legs of nearly the
+    // same direction, found by sorting them by direction (`cargo bench --bench construct --
+    // count_crossings`: the nested plan of 60,000 random sites, 6412 routes, 0.49 s a count
+    // against 3.25 s; Ghent1's, 509 routes, 13.3 ms against 24.7 ms).
+    let leg: Vec<Option<f64>> = segs
+        .iter()
+        .map(|s| {
+            let far = if s.a == depot {
+                s.b
+            } else if s.b == depot {
+                s.a
+            } else {
+                return None;
+            };
+            Some((far.y - depot.y).atan2(far.x - depot.x))
+        })
+        .collect();
     let ends = |later: usize, earlier: usize| {
         let (s, t) = (&segs[later], &segs[earlier]);
         ((s.route, s.index), (t.route, t.index))
     };
     let mut found: Vec<u64> = Vec::new();
+    // Tests the pair of ranks `e` and `o` (of different routes): a crossing is kept in
+    // `found` (`ordered`) or handed to `f` at once.
+    let mut test = |e: u32, o: u32, found: &mut Vec<u64>| {
+        let (j, i) = (e.max(o), e.min(o));
+        let (s, t) = (&segs[j as usize], &segs[i as usize]);
+        // The sweep's tests, in its order of arguments (the later segment first).
+        if t.xmax < s.xmin
+            || t.a.y.max(t.b.y) < s.a.y.min(s.b.y)
+            || t.a.y.min(t.b.y) > s.a.y.max(s.b.y)
+            || !segments_cross(s.a, s.b, t.a, t.b, depot)
+        {
+            return ControlFlow::Continue(());
+        }
+        if ordered {
+            found.push(((j as u64) << 32) | i as u64);
+            ControlFlow::Continue(())
+        } else {
+            let (x, y) = ends(j as usize, i as usize);
+            f(x, y)
+        }
+    };
+    let (mut others, mut legs) = (Vec::new(), Vec::new());
     for c in 0..cells {
         let list = &items[start[c] as usize..start[c + 1] as usize];
-        // `list[..group]`: the segments of the routes before the current one.
+        others.clear();
+        legs.clear();
+        for &e in list {
+            if leg[e as usize].is_some() {
+                legs.push(e);
+            } else {
+                others.push(e);
+            }
+        }
+        // `others[..group]`: the segments of the routes before the current one.
         let mut group = 0;
-        for (k, &e) in list.iter().enumerate() {
-            if k > 0 && segs[list[k - 1] as usize].route != segs[e as usize].route {
+        for (k, &e) in others.iter().enumerate() {
+            if k > 0 && segs[others[k - 1] as usize].route != segs[e as usize].route {
                 group = k;
             }
-            for &o in &list[..group] {
-                let (j, i) = (e.max(o), e.min(o));
-                let (s, t) = (&segs[j as usize], &segs[i as usize]);
-                // The sweep's tests, in its order of arguments (the later segment first).
-                if t.xmax < s.xmin
-                    || t.a.y.max(t.b.y) < s.a.y.min(s.b.y)
-                    || t.a.y.min(t.b.y) > s.a.y.max(s.b.y)
-                    || !segments_cross(s.a, s.b, t.a, t.b, depot)
+            for &o in &others[..group] {
+                if let ControlFlow::Break(b) = test(e, o, &mut found) {
+                    return Some(ControlFlow::Break(b));
+                }
+            }
+        }
+        for &e in &legs {
+            for &o in &others {
+                if segs[e as usize].route != segs[o as usize].route
+                    && let ControlFlow::Break(b) = test(e, o, &mut found)
                 {
-                    continue;
+                    return Some(ControlFlow::Break(b));
                 }
-                if ordered {
-                    found.push(((j as u64) << 32) | i as u64);
-                } else {
-                    let (x, y) = ends(j as usize, i as usize);
-                    if let ControlFlow::Break(b) = f(x, y) {
-                        return Some(ControlFlow::Break(b));
-                    }
-                }
+            }
+        }
+    }
+    // Legs by direction: a pair that shares a point but the depot is collinear, so its two
+    // directions are equal up to the rounding of `atan2` (far below `LEGS_APART`), also across
+    // the turn's end at -pi and pi. The directions are finite: the grid applies only where
+    // every coordinate difference is.
+    let mut by_angle: Vec<(f64, u32)> = (0..segs.len())
+        .filter_map(|r| leg[r].map(|a| (a, r as u32)))
+        .collect();
+    by_angle.sort_unstable_by(|p, q| p.0.total_cmp(&q.0));
+    let m = by_angle.len();
+    for a in 0..m {
+        let (angle, e) = by_angle[a];
+        for step in 1..m {
+            let (other, o) = by_angle[(a + step) % m];
+            let gap = if a + step >= m {
+                other + std::f64::consts::TAU - angle
+            } else {
+                other - angle
+            };
+            if gap > LEGS_APART {
+                break;
+            }
+            if segs[e as usize].route != segs[o as usize].route
+                && let ControlFlow::Break(b) = test(e, o, &mut found)
+            {
+                return Some(ControlFlow::Break(b));
             }
         }
     }
