@@ -73,8 +73,9 @@ pub(super) fn safety_net(
 /// `Crossings::Avoid` on the plane), the objective's first and second measure.
 type Key = (usize, usize, f64, f64);
 
-/// A construction with its key, measured when it is made: counting the crossings of a plan of
-/// 30,000 sites takes about 50 ms, which after the search ran past its time limit.
+/// A construction with its key, measured when it is made (before the search for a fixed
+/// fleet, within the time limit): measured after the search, the constructions' crossing
+/// counts ran past the limit.
 pub(super) struct Keyed(Key, Plan);
 
 fn key(inst: &Instance, opts: &Options, p: &Plan) -> Key {

@@ -89,8 +89,9 @@ pub(crate) fn run(
         let total = ls.total();
         let routes = ls.export();
         // Out of time, a repair would not start: the plan is offered as it is, without
-        // making the repair's local search (0.1 s on Flanders2, whose 30,000 sites and 50
-        // robots leave the time limit to the start's local search).
+        // making the repair's local search (about 30 ms on Flanders2, whose 30,000 sites
+        // and 50 robots under the makespan objective leave the whole time limit to the
+        // start's local search).
         if ls.feasible() || clock.out_of_time() {
             offer(data, &mut ls, sink, clock);
         } else {
