@@ -8,8 +8,8 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use roboroute::formats::{self, Overrides, vrp};
 use roboroute::geometry::count_crossings;
-use roboroute::model::{Instance, Point};
-use roboroute::plan::Plan;
+use roboroute::model::Instance;
+use roboroute::plan::route_lines;
 use roboroute::solve::{Method, Options, solve};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -84,21 +84,6 @@ fn random_sites() -> String {
     t + "DEPOT_SECTION\n1\n-1\nEOF\n"
 }
 
-/// Each route of `plan` as its points from the depot to the depot.
-fn lines(inst: &Instance, plan: &Plan) -> Vec<Vec<Point>> {
-    let pos = |i: usize| inst.nodes[i].pos.unwrap();
-    plan.routes
-        .iter()
-        .map(|r| {
-            std::iter::once(0)
-                .chain(r.sites.iter().copied())
-                .chain([0])
-                .map(pos)
-                .collect()
-        })
-        .collect()
-}
-
 fn crossings(c: &mut Criterion) {
     let mut instances: Vec<Instance> = ["XXL/Instances/Ghent1.vrp", "XXL/Instances/Flanders2.vrp"]
         .iter()
@@ -113,8 +98,8 @@ fn crossings(c: &mut Criterion) {
         .measurement_time(Duration::from_secs(3));
     for inst in &instances {
         let plan = solve(inst, &Options::method(Method::Nested)).unwrap();
-        let lines = lines(inst, &plan);
-        let depot = inst.nodes[0].pos.unwrap();
+        let (depot, lines) =
+            route_lines(inst, plan.routes.iter().map(|r| r.sites.as_slice())).expect("positions");
         eprintln!(
             "{}: nested plan of {} routes, {} crossings",
             inst.name,

@@ -139,7 +139,8 @@ impl Report {
                 (Some(c), Some(s))
             }
             None => (
-                plane(inst, &routes).map(|(depot, lines)| count_crossings(depot, &lines)),
+                route_lines(inst, routes.iter().map(|r| r.sites.as_slice()))
+                    .map(|(depot, lines)| count_crossings(depot, &lines)),
                 None,
             ),
         };
@@ -192,17 +193,21 @@ impl Report {
     }
 }
 
-/// The depot's position and each route's polyline through its stops, when positions exist.
-fn plane(inst: &Instance, routes: &[RouteReport]) -> Option<(Point, Vec<Vec<Point>>)> {
+/// The depot's position and each route (its sites) as its points from the depot to the depot,
+/// as crossings are counted; `None` where the instance has no positions.
+pub fn route_lines<'a>(
+    inst: &Instance,
+    routes: impl IntoIterator<Item = &'a [usize]>,
+) -> Option<(Point, Vec<Vec<Point>>)> {
     if !inst.has_positions() {
         return None;
     }
     let pos = |i: usize| inst.nodes[i].pos.unwrap_or(Point::new(0.0, 0.0));
     let lines = routes
-        .iter()
+        .into_iter()
         .map(|r| {
             std::iter::once(0)
-                .chain(r.sites.iter().copied())
+                .chain(r.iter().copied())
                 .chain([0])
                 .map(pos)
                 .collect()
