@@ -73,8 +73,9 @@ fn ctrl_c_stops_solve_which_writes_the_plan_so_far_and_exits_130() {
 fn ctrl_c_stops_bench_which_keeps_the_rows_done_and_exits_130() {
     let dir = tmp("bench-interrupted");
     std::fs::create_dir_all(&dir).unwrap();
+    let vrp = scattered();
     for name in ["a", "b", "c"] {
-        std::fs::copy(scattered(), dir.join(format!("{name}.vrp"))).unwrap();
+        std::fs::copy(&vrp, dir.join(format!("{name}.vrp"))).unwrap();
     }
     let csv = tmp("bench-interrupted.csv");
     let _ = std::fs::remove_file(&csv);
