@@ -2,7 +2,10 @@
 //! route of a wedge, first improvement, taking only moves whose new segments cross no other
 //! route of the wedge. `improve_tour` improves a tour alone; here the other routes fence it in
 //! (`Fence`: their segments by the polar angles they cover, so that a new segment is tested
-//! only against those that share a direction from the depot with it).
+//! only against those that share a direction from the depot with it). Each route is improved
+//! in local numbers, with its distances in a table (`TABLE_MAX`); in long routes Or-opt moves a
+//! chain only next to the nearest sites of its ends (`Near`, the neighbour lists of Or-opt in
+//! the manner of Bentley 1992, "Fast algorithms for geometric traveling salesman problems").
 
 use crate::geometry::{Bbox, overlap, segment_box, segments_cross};
 use crate::model::{Instance, Point};
@@ -20,20 +23,98 @@ const EPS: f64 = 1e-9;
 /// taken whole most often crosses the routes nested inside it.
 pub(super) fn improve(pos: &[Point], angle: &[f64], inst: &Instance, routes: &mut [Vec<usize>]) {
     let symmetric = inst.dist.is_symmetric();
-    let d = |a: usize, b: usize| inst.d(a, b);
-    let lb = |a: usize, b: usize| inst.dist.lower_bound(a, b);
     let mut fence = Fence::new(pos, angle, routes);
+    let mut table = Vec::new();
     for k in 0..routes.len() {
         fence.around(routes, k);
-        let clear = |a: usize, b: usize| fence.clear(a, b);
-        let mut t = closed(&routes[k]);
-        for _ in 0..IMPROVE_ROUNDS {
-            let reversed = symmetric && two_opt(&mut t, (&d, &lb), &clear);
-            if !or_opt(&mut t, (&d, &lb), &clear) && !reversed {
-                break;
+        // The tour in local numbers: 0 the depot, `i` the route's `i`-th site.
+        let nodes: Vec<usize> = std::iter::once(0)
+            .chain(routes[k].iter().copied())
+            .collect();
+        let clear = |a: usize, b: usize| fence.clear(nodes[a], nodes[b]);
+        let mut t = closed(&(1..nodes.len()).collect::<Vec<usize>>());
+        let m = nodes.len();
+        if m <= TABLE_MAX {
+            // The route's distances in a table: a look-up instead of a square root, and its
+            // own exact lower bound.
+            table.clear();
+            table.extend((0..m * m).map(|x| inst.d(nodes[x / m], nodes[x % m])));
+            let d = |a: usize, b: usize| table[a * m + b];
+            improve_fenced(&mut t, (&d, &d), symmetric, &clear);
+        } else {
+            let d = |a: usize, b: usize| inst.d(nodes[a], nodes[b]);
+            let lb = |a: usize, b: usize| inst.dist.lower_bound(nodes[a], nodes[b]);
+            improve_fenced(&mut t, (&d, &lb), symmetric, &clear);
+        }
+        routes[k] = t[1..t.len() - 1].iter().map(|&a| nodes[a]).collect();
+    }
+}
+
+/// Most nodes of a route (its sites and the depot) whose distances `improve` puts in a table
+/// (8 bytes each: 18 MB at most).
+const TABLE_MAX: usize = 1500;
+
+/// 2-opt (symmetric distances only) and Or-opt on tour `t` in local numbers (0 the depot at
+/// both ends, 1 to `t.len() - 2` the sites) until neither gains or `IMPROVE_ROUNDS` passes.
+fn improve_fenced(
+    t: &mut Vec<usize>,
+    (d, lb): (&impl Fn(usize, usize) -> f64, &impl Fn(usize, usize) -> f64),
+    symmetric: bool,
+    clear: &impl Fn(usize, usize) -> bool,
+) {
+    let near = Near::new(t.len() - 2, d);
+    for _ in 0..IMPROVE_ROUNDS {
+        let reversed = symmetric && two_opt(t, (d, lb), clear);
+        if !or_opt(t, (d, lb), &near, clear) && !reversed {
+            break;
+        }
+    }
+}
+
+/// Nearest sites of each site of a route kept for Or-opt's insertion points.
+const OR_NEAR: usize = 10;
+
+/// Fewest sites of a route for which Or-opt keeps to the nearest sites; in shorter routes it
+/// tries every position (on Flanders1, 28 sites to a route, the lists cost more than they
+/// saved: 1.09-1.53 s against 0.85-1.26 s for `solve --method nested`).
+const NEAR_FROM: usize = 4 * OR_NEAR;
+
+/// For each site of a tour in local numbers (1 to `sites`; 0 the depot), its `OR_NEAR` nearest
+/// other sites in each direction: those it is nearest to be reached from (`into`) and to
+/// reach (`out`); none below `NEAR_FROM` sites (`k` 0: every position is tried). Or-opt moves
+/// a chain only next to a site near one of its ends, or next to the depot: a scan of every
+/// position was most of `solve Flanders2.vrp --method nested`.
+struct Near {
+    k: usize,
+    into: Vec<usize>,
+    out: Vec<usize>,
+}
+
+impl Near {
+    fn new(sites: usize, d: &impl Fn(usize, usize) -> f64) -> Near {
+        let k = if sites < NEAR_FROM { 0 } else { OR_NEAR };
+        let (mut into, mut out) = (vec![0; (sites + 1) * k], vec![0; (sites + 1) * k]);
+        let mut by: Vec<(f64, usize)> = Vec::with_capacity(sites);
+        for a in (1..=sites).filter(|_| k > 0) {
+            for (list, inward) in [(&mut into, true), (&mut out, false)] {
+                by.clear();
+                by.extend((1..=sites).filter(|&v| v != a).map(|v| {
+                    let dist = if inward { d(v, a) } else { d(a, v) };
+                    (dist, v)
+                }));
+                by.select_nth_unstable_by(k, |x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+                for (slot, &(_, v)) in list[a * k..(a + 1) * k].iter_mut().zip(&by) {
+                    *slot = v;
+                }
             }
         }
-        routes[k] = t[1..t.len() - 1].to_vec();
+        Near { k, into, out }
+    }
+
+    /// The sites nearest to be reached from, or to reach, site `a`.
+    fn of(&self, a: usize, inward: bool) -> &[usize] {
+        let list = if inward { &self.into } else { &self.out };
+        &list[a * self.k..(a + 1) * self.k]
     }
 }
 
@@ -201,16 +282,31 @@ fn edges(t: &[usize], d: &impl Fn(usize, usize) -> f64) -> Vec<f64> {
     t.windows(2).map(|w| d(w[0], w[1])).collect()
 }
 
-/// One pass of Or-opt over `t` (the depot at both ends): chains of 1-3 sites moved elsewhere,
-/// direction kept, first improvement, under `clear` for the three new segments; whether it
-/// gained. `lb` as for `two_opt`.
+/// One pass of Or-opt over `t` (a tour in local numbers, the depot 0 at both ends): chains of
+/// 1-3 sites moved elsewhere, direction kept, first improvement, under `clear` for the three
+/// new segments; whether it gained. A chain `f`..`l` goes only after a site of `near`'s
+/// `into` list of `f`, before one of the `out` list of `l`, or next to the depot (anywhere in
+/// short routes). `lb` as for `two_opt`.
 fn or_opt(
     t: &mut Vec<usize>,
     (d, lb): (&impl Fn(usize, usize) -> f64, &impl Fn(usize, usize) -> f64),
+    near: &Near,
     clear: &impl Fn(usize, usize) -> bool,
 ) -> bool {
     let mut gained = false;
     let mut edge = edges(t, d);
+    // The place of each site in `t` (with the nearest sites only).
+    let mut at = vec![0; if near.k > 0 { t.len() - 1 } else { 0 }];
+    let place = |t: &[usize], at: &mut [usize]| {
+        for (p, &a) in t.iter().enumerate().take(t.len() - 1).skip(1) {
+            at[a] = p;
+        }
+    };
+    if near.k > 0 {
+        place(t, &mut at);
+    }
+    // The edges `t[p]`-`t[p + 1]` a chain may go into: every one in short routes.
+    let mut cands: Vec<usize> = (0..t.len() - 1).collect();
     for len in 1..=3 {
         let mut i = 1;
         while i + len < t.len() {
@@ -218,9 +314,15 @@ fn or_opt(
             let cut = edge[i - 1] + edge[i + len - 1] - d(a, b);
             // Whether the chain's shortcut a-b crosses nothing, asked once per chain.
             let mut shortcut: Option<bool> = None;
+            if near.k > 0 {
+                cands.clear();
+                cands.extend(near.of(f, true).iter().map(|&x| at[x]));
+                cands.extend(near.of(l, false).iter().map(|&y| at[y] - 1));
+                cands.extend([0, t.len() - 2]);
+            }
             // One try per chain position and pass: with rounding at extreme coordinates two
             // moves could each seem to gain and undo each other.
-            for p in 0..t.len() - 1 {
+            for &p in &cands {
                 if p + 1 >= i && p < i + len {
                     continue;
                 }
@@ -235,9 +337,12 @@ fn or_opt(
                     && clear(l, y)
                 {
                     let chain: Vec<usize> = t.drain(i..i + len).collect();
-                    let at = if p < i { p + 1 } else { p + 1 - len };
-                    t.splice(at..at, chain);
+                    let to = if p < i { p + 1 } else { p + 1 - len };
+                    t.splice(to..to, chain);
                     edge = edges(t, d);
+                    if near.k > 0 {
+                        place(t, &mut at);
+                    }
                     gained = true;
                     break;
                 }
@@ -249,78 +354,5 @@ fn or_opt(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The depot and three sites at the corners of a square, toured along both diagonals.
-    const SQUARE: [(f64, f64); 4] = [(0.0, 0.0), (0.0, 10.0), (10.0, 0.0), (10.0, 10.0)];
-
-    fn d(a: usize, b: usize) -> f64 {
-        let (p, q) = (SQUARE[a], SQUARE[b]);
-        (p.0 - q.0).hypot(p.1 - q.1)
-    }
-
-    #[test]
-    fn the_fence_by_angles_answers_as_a_scan_of_every_segment() {
-        // Sites in a wedge of 2.5 radians around a depot at (5, 5), some on one ray, cut into
-        // routes of three to seven sites.
-        let mut next = crate::testdata::draws(3);
-        let depot = Point::new(5.0, 5.0);
-        let mut pos = vec![depot];
-        for k in 0..60 {
-            let a = if k % 10 == 0 { 0.7 } else { 0.3 + 2.5 * next() };
-            let r = 1.0 + 20.0 * next();
-            pos.push(Point::new(depot.x + r * a.cos(), depot.y + r * a.sin()));
-        }
-        let angle: Vec<f64> = pos
-            .iter()
-            .map(|&p| crate::geometry::polar_angle(depot, p))
-            .collect();
-        let mut routes = Vec::new();
-        let mut s = 1;
-        while s < pos.len() {
-            let len = (3 + (next() * 5.0) as usize).min(pos.len() - s);
-            routes.push((s..s + len).collect::<Vec<usize>>());
-            s += len;
-        }
-        let mut fence = Fence::new(&pos, &angle, &routes);
-        assert!(fence.angular);
-        let (mut crossing, mut free) = (0, 0);
-        for k in 0..routes.len() {
-            fence.around(&routes, k);
-            for a in 0..pos.len() {
-                for b in 0..pos.len() {
-                    let want = fence.clear_scan(a, b);
-                    assert_eq!(fence.clear(a, b), want, "route {k}, segment {a}-{b}");
-                    if want { free += 1 } else { crossing += 1 }
-                }
-            }
-        }
-        assert!(
-            crossing > 1000 && free > 40,
-            "{crossing} crossing, {free} free"
-        );
-    }
-
-    #[test]
-    fn two_opt_untangles_a_tour_unless_a_new_segment_is_fenced() {
-        let mut t = vec![0, 1, 2, 3, 0];
-        assert!(two_opt(&mut t, (&d, &d), &|_, _| true));
-        assert_eq!(t, [0, 1, 3, 2, 0]);
-        let mut t = vec![0, 1, 2, 3, 0];
-        assert!(!two_opt(&mut t, (&d, &d), &|a, b| (a, b) != (1, 3)));
-        assert_eq!(t, [0, 1, 2, 3, 0]);
-    }
-
-    #[test]
-    fn or_opt_moves_a_site_unless_a_new_segment_is_fenced() {
-        let mut t = vec![0, 1, 2, 3, 0];
-        assert!(or_opt(&mut t, (&d, &d), &|_, _| true));
-        // Site 1 moved to the end: the square's perimeter, the other way round.
-        assert_eq!(t, [0, 2, 3, 1, 0]);
-        assert_eq!(t.windows(2).map(|w| d(w[0], w[1])).sum::<f64>(), 40.0);
-        let mut t = vec![0, 1, 2, 3, 0];
-        assert!(!or_opt(&mut t, (&d, &d), &|_, _| false));
-        assert_eq!(t, [0, 1, 2, 3, 0]);
-    }
-}
+#[path = "fenced_tour_tests.rs"]
+mod tests;
