@@ -201,6 +201,10 @@ struct Polar {
     /// Rank of each site in `order`.
     rank: Vec<usize>,
     order: Vec<usize>,
+    /// Whether every coordinate is a whole number of at most 2^25 in size, so that
+    /// orientations (`orient`) are exact: the hull is then kept as vertices leave it
+    /// (`hull_without`), with the same vertices as one renewed whole.
+    exact: bool,
 }
 
 impl Polar {
@@ -223,12 +227,15 @@ impl Polar {
         for (k, &s) in order.iter().enumerate() {
             rank[s] = k;
         }
+        let whole = |v: f64| v.fract() == 0.0 && v.abs() <= (1u64 << 25) as f64;
+        let exact = pos.iter().all(|p| whole(p.x) && whole(p.y));
         Polar {
             pos,
             angle,
             radius,
             rank,
             order,
+            exact,
         }
     }
 
@@ -266,6 +273,8 @@ impl Polar {
         let mut xy = self.by_xy(&rest);
         let mut routes = Vec::new();
         let (mut hull, mut full) = (Vec::new(), Vec::new());
+        // The hull of the sites left as a cycle (see `hull_without`), while it can be kept so.
+        let mut cycle = Vec::new();
         let mut tried = Vec::new();
         while !rest.is_empty() {
             if fits(inst, robot, &rest) {
@@ -288,9 +297,26 @@ impl Polar {
             xy.retain(|&s| s == 0 || !taken(s));
             tried.clear();
             let mut renew = true;
+            // The vertex that left the hull last; none when the route took its whole hull.
+            let mut left: Option<usize> = None;
+            // Where orientations may round, the hull is renewed whole: kept up to date, it
+            // could differ from that by a site nearly on its edges.
+            let mut cycled = false;
             loop {
                 if renew {
-                    self.hull(&xy, &mut full);
+                    cycled = self.exact
+                        && (left.is_some_and(|q| cycled && self.hull_without(&xy, &mut cycle, q))
+                            || self.hull_cycle(&xy, &mut cycle));
+                    if cycled {
+                        full.clear();
+                        full.extend(cycle.iter().copied().filter(|&s| s != 0));
+                    } else {
+                        self.hull(&xy, &mut full);
+                    }
+                    debug_assert!(
+                        cycled_as_renewed(self, &xy, &full),
+                        "{left:?} {cycled} {cycle:?} {full:?} {xy:?}"
+                    );
                     renew = false;
                 }
                 hull.clear();
@@ -318,6 +344,7 @@ impl Polar {
                 xy.retain(|&x| x != q);
                 tried.clear();
                 renew = true;
+                left = Some(q);
             }
             if !fits(inst, robot, &chain) {
                 return None;
@@ -380,6 +407,16 @@ impl Polar {
             .collect();
         crosses(self.pos[0], &lines)
     }
+}
+
+/// Whether `hull` holds the vertices of the hull of `xy` that `Polar::hull` gives, in any order.
+fn cycled_as_renewed(polar: &Polar, xy: &[usize], hull: &[usize]) -> bool {
+    let mut want = Vec::new();
+    polar.hull(xy, &mut want);
+    want.sort_unstable();
+    let mut got = hull.to_vec();
+    got.sort_unstable();
+    got == want
 }
 
 /// Task energy of the sites of `r`.

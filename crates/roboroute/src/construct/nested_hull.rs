@@ -1,6 +1,7 @@
 //! The plane geometry of the nested routes' peeling (`nested`): the convex hull of a wedge's
-//! sites left and the depot (Andrew's monotone chain, collinear points kept), and whether a
-//! site lies in the dent a new hull vertex makes in a route (`dented`).
+//! sites left and the depot (Andrew's monotone chain, collinear points kept), kept up to date
+//! as vertices leave it (`hull_without`), and whether a site lies in the dent a new hull vertex
+//! makes in a route (`dented`).
 
 use super::Polar;
 
@@ -26,7 +27,16 @@ impl Polar {
             out.extend(pts.iter().copied().filter(|&s| s != 0));
             return;
         }
-        // The lower chain left to right, then the upper chain right to left.
+        let mut chain = self.chain(pts).0;
+        chain.sort_unstable();
+        chain.dedup();
+        out.extend(chain.into_iter().filter(|&s| s != 0));
+    }
+
+    /// Andrew's monotone chain over `pts` (in the order of `by_xy`), collinear points kept: the
+    /// lower chain left to right, then the upper chain right to left, and where the upper one
+    /// starts.
+    fn chain(&self, pts: &[usize]) -> (Vec<usize>, usize) {
         let mut chain: Vec<usize> = Vec::with_capacity(2 * pts.len());
         let push = |chain: &mut Vec<usize>, base: usize, p: usize| {
             while chain.len() >= base + 2
@@ -43,9 +53,72 @@ impl Polar {
         for &p in pts.iter().rev() {
             push(&mut chain, base, p);
         }
-        chain.sort_unstable();
-        chain.dedup();
-        out.extend(chain.into_iter().filter(|&s| s != 0));
+        (chain, base)
+    }
+
+    /// The convex hull of `pts` (sites and the depot in the order of `by_xy`) as a cycle,
+    /// counter-clockwise, with the points on its edges, into `out`; false (and `out` unusable)
+    /// where it visits a point twice: all points on one line, or a position repeated at an end
+    /// of the chains.
+    pub(super) fn hull_cycle(&self, pts: &[usize], out: &mut Vec<usize>) -> bool {
+        out.clear();
+        if pts.len() < 3 {
+            return false;
+        }
+        let (chain, base) = self.chain(pts);
+        // The upper chain starts where the lower one ends, and ends where it starts.
+        out.extend_from_slice(&chain[..base]);
+        out.extend_from_slice(&chain[base + 1..chain.len() - 1]);
+        let mut seen = out.clone();
+        seen.sort_unstable();
+        seen.dedup();
+        seen.len() == out.len() && out.len() >= 3
+    }
+
+    /// `cycle`, the `hull_cycle` of `xy` and `q`, made that of `xy` (sites left and the depot,
+    /// in the order of `by_xy`) once vertex `q` has left it: the points of the closed triangle
+    /// of `q` and its two neighbours on the cycle, `a` and `b`, are all that may join it, so
+    /// the cycle's stretch from `a` to `b` becomes that of their own hull, which faces where `q`
+    /// was. False (and `cycle` unusable) where it cannot tell: a flat triangle, or a hull of
+    /// the triangle's points that visits a point twice. Renewing a wedge's whole hull after
+    /// each vertex a route took was a fifth of `solve Flanders2.vrp --method nested`.
+    pub(super) fn hull_without(&self, xy: &[usize], cycle: &mut Vec<usize>, q: usize) -> bool {
+        let n = cycle.len();
+        let Some(k) = cycle.iter().position(|&s| s == q) else {
+            return false;
+        };
+        let (a, b) = (cycle[(k + n - 1) % n], cycle[(k + 1) % n]);
+        if n < 3 || self.orient(a, q, b) <= 0.0 {
+            return false;
+        }
+        let x = |s: usize| self.pos[s].x;
+        let (lo, hi) = (x(a).min(x(q)).min(x(b)), x(a).max(x(q)).max(x(b)));
+        let from = xy.partition_point(|&s| x(s) < lo);
+        let inside: Vec<usize> = xy[from..]
+            .iter()
+            .copied()
+            .take_while(|&s| x(s) <= hi)
+            .filter(|&s| s == a || s == b || self.in_triangle(s, a, q, b))
+            .collect();
+        if inside.len() == 2 {
+            // No point in the triangle but `a` and `b`: the cycle goes from one to the other.
+            cycle.remove(k);
+            return true;
+        }
+        let mut around = Vec::new();
+        if !self.hull_cycle(&inside, &mut around) {
+            return false;
+        }
+        // Counter-clockwise from `a`, the triangle's hull goes by where `q` was to `b`.
+        let Some(at_a) = around.iter().position(|&s| s == a) else {
+            return false;
+        };
+        around.rotate_left(at_a);
+        let Some(at_b) = around.iter().position(|&s| s == b) else {
+            return false;
+        };
+        cycle.splice(k..=k, around[1..at_b].iter().copied());
+        true
     }
 
     fn orient(&self, a: usize, b: usize, c: usize) -> f64 {

@@ -171,3 +171,66 @@ fn the_cheapest_is_the_shortest_crossing_free_plan_of_the_numbers_of_bands() {
         );
     }
 }
+
+#[test]
+fn the_hull_kept_as_vertices_leave_is_the_hull_renewed() {
+    // Sites at distinct points of a grid of 13 by 13 around the depot (many on one line), and
+    // at random; the vertex farthest from the depot leaves, one after another.
+    for (seed, grid) in [(1, true), (2, false), (3, true), (4, false)] {
+        let mut rng = SplitMix64::new(seed);
+        let sites: Vec<(i32, i32, u32)> = (0..130u64)
+            .map(|k| (k * 37 + seed * 11) % 169)
+            .filter(|&p| p != 84)
+            .take(120)
+            .map(|p| {
+                let (x, y) = if grid {
+                    ((p % 13) as i32 * 10 - 60, (p / 13) as i32 * 10 - 60)
+                } else {
+                    (rng.below(2001) as i32 - 1000, rng.below(2001) as i32 - 1000)
+                };
+                (x, y, 1)
+            })
+            .collect();
+        let text = format!(
+            r#"{{"depot": {{"id": 0, "x": 0, "y": 0}}, "sites": [{}],
+                "robots": [{{"count": 9, "capacity": 100}}]}}"#,
+            crate::testdata::sites_json(&sites)
+        );
+        let inst = load_text(&text, "m.json", None, &Default::default()).unwrap();
+        let polar = Polar::new(&inst);
+        let mut xy = polar.by_xy(&(1..=120).collect::<Vec<_>>());
+        let (mut cycle, mut full) = (Vec::new(), Vec::new());
+        let (mut kept, mut renewed) = (0, 0);
+        let mut cycled = polar.hull_cycle(&xy, &mut cycle);
+        while xy.len() > 1 {
+            polar.hull(&xy, &mut full);
+            full.sort_unstable();
+            if cycled {
+                let mut got: Vec<usize> = cycle.iter().copied().filter(|&s| s != 0).collect();
+                got.sort_unstable();
+                assert_eq!(
+                    got,
+                    full,
+                    "seed {seed}, {} sites left, cycle {cycle:?}, xy {xy:?} {:?}",
+                    xy.len() - 1,
+                    xy.iter().map(|&s| polar.pos[s]).collect::<Vec<_>>()
+                );
+            }
+            let Some(&q) = full
+                .iter()
+                .max_by(|&&a, &&b| polar.radius[a].total_cmp(&polar.radius[b]).then(b.cmp(&a)))
+            else {
+                break;
+            };
+            xy.retain(|&s| s != q);
+            cycled = if cycled && polar.hull_without(&xy, &mut cycle, q) {
+                kept += 1;
+                true
+            } else {
+                renewed += 1;
+                polar.hull_cycle(&xy, &mut cycle)
+            };
+        }
+        assert!(kept > 60, "seed {seed}: {kept} kept, {renewed} renewed");
+    }
+}
