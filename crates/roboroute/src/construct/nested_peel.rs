@@ -1,0 +1,114 @@
+//! The peeling of a wedge's sites into nested routes (`nested`, see its module header): each
+//! route takes the convex hull of the sites left, then the farthest hull vertices that fit and
+//! make no dent with a site in it.
+
+use super::{Polar, fits, task};
+use crate::model::{Instance, Robot};
+
+impl Polar {
+    /// The wedge's routes, peeled from the outside in (see the module header), or `None` where
+    /// a hull takes more than a robot may or a route breaks a limit.
+    pub(super) fn peel(
+        &self,
+        inst: &Instance,
+        robot: &Robot,
+        wedge: &[usize],
+    ) -> Option<Vec<Vec<usize>>> {
+        let mut rest: Vec<usize> = wedge.to_vec();
+        // The sites left and the depot in the hull's order, kept sorted as sites leave (a sort
+        // for every hull took a quarter of the construction on Flanders2), and the hull of the
+        // sites left, renewed only when a site leaves.
+        let mut xy = self.by_xy(&rest);
+        let mut routes = Vec::new();
+        let (mut hull, mut full) = (Vec::new(), Vec::new());
+        // The hull of the sites left as a cycle (see `hull_without`), while it can be kept so.
+        let mut cycle = Vec::new();
+        let mut tried = Vec::new();
+        while !rest.is_empty() {
+            if fits(inst, robot, &rest) {
+                routes.push(rest);
+                break;
+            }
+            self.hull(&xy, &mut hull);
+            let mut chain: Vec<usize> = hull.clone();
+            chain.sort_by_key(|&s| self.rank[s]);
+            let mut load = task(inst, &chain);
+            if load > robot.usable() {
+                return None;
+            }
+            let taken = |s: usize| {
+                chain
+                    .binary_search_by_key(&self.rank[s], |&c| self.rank[c])
+                    .is_ok()
+            };
+            rest.retain(|&s| !taken(s));
+            xy.retain(|&s| s == 0 || !taken(s));
+            tried.clear();
+            let mut renew = true;
+            // The vertex that left the hull last; none when the route took its whole hull.
+            let mut left: Option<usize> = None;
+            // Where orientations may round, the hull is renewed whole: kept up to date, it
+            // could differ from that by a site nearly on its edges.
+            let mut cycled = false;
+            loop {
+                if renew {
+                    cycled = self.exact
+                        && (left.is_some_and(|q| cycled && self.hull_without(&xy, &mut cycle, q))
+                            || self.hull_cycle(&xy, &mut cycle));
+                    if cycled {
+                        full.clear();
+                        full.extend(cycle.iter().copied().filter(|&s| s != 0));
+                    } else {
+                        self.hull(&xy, &mut full);
+                    }
+                    debug_assert!(
+                        cycled_as_renewed(self, &xy, &full),
+                        "{left:?} {cycled} {cycle:?} {full:?} {xy:?}"
+                    );
+                    renew = false;
+                }
+                hull.clear();
+                hull.extend(
+                    full.iter()
+                        .copied()
+                        .filter(|s| !tried.contains(s) && load + inst.task(*s) <= robot.usable()),
+                );
+                let Some(&q) = hull
+                    .iter()
+                    .max_by(|&&a, &&b| self.radius[a].total_cmp(&self.radius[b]).then(b.cmp(&a)))
+                else {
+                    break;
+                };
+                tried.push(q);
+                let k = chain.partition_point(|&c| self.rank[c] < self.rank[q]);
+                let u = if k == 0 { 0 } else { chain[k - 1] };
+                let v = chain.get(k).copied().unwrap_or(0);
+                if self.dented(&xy, u, q, v) {
+                    continue;
+                }
+                chain.insert(k, q);
+                load += inst.task(q);
+                rest.retain(|&x| x != q);
+                xy.retain(|&x| x != q);
+                tried.clear();
+                renew = true;
+                left = Some(q);
+            }
+            if !fits(inst, robot, &chain) {
+                return None;
+            }
+            routes.push(chain);
+        }
+        Some(routes)
+    }
+}
+
+/// Whether `hull` holds the vertices of the hull of `xy` that `Polar::hull` gives, in any order.
+fn cycled_as_renewed(polar: &Polar, xy: &[usize], hull: &[usize]) -> bool {
+    let mut want = Vec::new();
+    polar.hull(xy, &mut want);
+    want.sort_unstable();
+    let mut got = hull.to_vec();
+    got.sort_unstable();
+    got == want
+}
