@@ -72,7 +72,15 @@ pub(crate) fn neighbours(inst: &Instance, k: usize) -> Vec<Vec<u32>> {
             }
             ring += 1;
         }
-        cand.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        // The `k` nearest first, then only they in order (a sort of every candidate was a
+        // fifth of this function on Flanders2's 30,000 sites); the order is total, so the
+        // lists are those of a whole sort.
+        let by = |a: &(f64, u32), b: &(f64, u32)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
+        if cand.len() > k && k > 0 {
+            cand.select_nth_unstable_by(k - 1, by);
+            cand.truncate(k);
+        }
+        cand.sort_unstable_by(by);
         near[i] = cand.iter().take(k).map(|c| c.1).collect();
     }
     near
