@@ -38,7 +38,17 @@ pub(super) fn improve(pos: &[Point], angle: &[f64], inst: &Instance, routes: &mu
             // The route's distances in a table: a look-up instead of a square root, and its
             // own exact lower bound.
             table.clear();
-            table.extend((0..m * m).map(|x| inst.d(nodes[x / m], nodes[x % m])));
+            table.resize(m * m, 0.0);
+            for a in 0..m {
+                // Symmetric distances are computed once a pair (the same number either way).
+                for b in if symmetric { a..m } else { 0..m } {
+                    table[a * m + b] = inst.d(nodes[a], nodes[b]);
+                    if symmetric {
+                        table[b * m + a] = table[a * m + b];
+                    }
+                }
+            }
+            debug_assert!((0..m * m).all(|x| table[x] == inst.d(nodes[x / m], nodes[x % m])));
             let d = |a: usize, b: usize| table[a * m + b];
             improve_fenced(&mut t, (&d, &d), symmetric, &clear);
         } else {
@@ -62,7 +72,7 @@ fn improve_fenced(
     symmetric: bool,
     clear: &impl Fn(usize, usize) -> bool,
 ) {
-    let near = Near::new(t.len() - 2, d);
+    let near = Near::new(t.len() - 2, d, symmetric);
     for _ in 0..IMPROVE_ROUNDS {
         let reversed = symmetric && two_opt(t, (d, lb), clear);
         if !or_opt(t, (d, lb), &near, clear) && !reversed {
@@ -81,22 +91,23 @@ const NEAR_FROM: usize = 4 * OR_NEAR;
 
 /// For each site of a tour in local numbers (1 to `sites`; 0 the depot), its `OR_NEAR` nearest
 /// other sites in each direction: those it is nearest to be reached from (`into`) and to
-/// reach (`out`); none below `NEAR_FROM` sites (`k` 0: every position is tried). Or-opt moves
-/// a chain only next to a site near one of its ends, or next to the depot: a scan of every
-/// position was most of `solve Flanders2.vrp --method nested`.
+/// reach (`out`, none where distances are symmetric: `into` serves both); none below
+/// `NEAR_FROM` sites (`k` 0: every position is tried). Or-opt moves a chain only next to a
+/// site near one of its ends, or next to the depot: a scan of every position was most of
+/// `solve Flanders2.vrp --method nested`.
 struct Near {
     k: usize,
     into: Vec<usize>,
-    out: Vec<usize>,
+    out: Option<Vec<usize>>,
 }
 
 impl Near {
-    fn new(sites: usize, d: &impl Fn(usize, usize) -> f64) -> Near {
+    fn new(sites: usize, d: &impl Fn(usize, usize) -> f64, symmetric: bool) -> Near {
         let k = if sites < NEAR_FROM { 0 } else { OR_NEAR };
-        let (mut into, mut out) = (vec![0; (sites + 1) * k], vec![0; (sites + 1) * k]);
         let mut by: Vec<(f64, usize)> = Vec::with_capacity(sites);
-        for a in (1..=sites).filter(|_| k > 0) {
-            for (list, inward) in [(&mut into, true), (&mut out, false)] {
+        let mut list = |inward: bool| {
+            let mut list = vec![0; (sites + 1) * k];
+            for a in (1..=sites).filter(|_| k > 0) {
                 by.clear();
                 by.extend((1..=sites).filter(|&v| v != a).map(|v| {
                     let dist = if inward { d(v, a) } else { d(a, v) };
@@ -107,13 +118,19 @@ impl Near {
                     *slot = v;
                 }
             }
-        }
+            list
+        };
+        let into = list(true);
+        let out = (!symmetric).then(|| list(false));
         Near { k, into, out }
     }
 
     /// The sites nearest to be reached from, or to reach, site `a`.
     fn of(&self, a: usize, inward: bool) -> &[usize] {
-        let list = if inward { &self.into } else { &self.out };
+        let list = match &self.out {
+            Some(out) if !inward => out,
+            _ => &self.into,
+        };
         &list[a * self.k..(a + 1) * self.k]
     }
 }

@@ -66,12 +66,22 @@ fn two_opt_untangles_a_tour_unless_a_new_segment_is_fenced() {
 #[test]
 fn or_opt_moves_a_site_unless_a_new_segment_is_fenced() {
     let mut t = vec![0, 1, 2, 3, 0];
-    assert!(or_opt(&mut t, (&d, &d), &Near::new(3, &d), &|_, _| true));
+    assert!(or_opt(
+        &mut t,
+        (&d, &d),
+        &Near::new(3, &d, true),
+        &|_, _| true
+    ));
     // Site 1 moved to the end: the square's perimeter, the other way round.
     assert_eq!(t, [0, 2, 3, 1, 0]);
     assert_eq!(t.windows(2).map(|w| d(w[0], w[1])).sum::<f64>(), 40.0);
     let mut t = vec![0, 1, 2, 3, 0];
-    assert!(!or_opt(&mut t, (&d, &d), &Near::new(3, &d), &|_, _| false));
+    assert!(!or_opt(
+        &mut t,
+        (&d, &d),
+        &Near::new(3, &d, true),
+        &|_, _| false
+    ));
     assert_eq!(t, [0, 1, 2, 3, 0]);
 }
 
@@ -87,7 +97,7 @@ fn the_nearest_sites_are_the_nearest_in_each_direction() {
     // Asymmetric: reaching a site costs its number more.
     let sym = random_points(5);
     let d = |a: usize, b: usize| sym(a, b) + b as f64;
-    let near = Near::new(60, &d);
+    let near = Near::new(60, &d, false);
     assert_eq!(near.k, OR_NEAR);
     for a in 1..=60 {
         let mut others: Vec<usize> = (1..=60).filter(|&v| v != a).collect();
@@ -100,10 +110,18 @@ fn the_nearest_sites_are_the_nearest_in_each_direction() {
         }
     }
     assert_eq!(
-        Near::new(NEAR_FROM - 1, &d).k,
+        Near::new(NEAR_FROM - 1, &d, false).k,
         0,
         "short routes try every position"
     );
+    // With symmetric distances one list serves both directions.
+    let (one, two) = (Near::new(60, &sym, true), Near::new(60, &sym, false));
+    assert!(one.out.is_none());
+    for a in 1..=60 {
+        for inward in [true, false] {
+            assert_eq!(one.of(a, inward), two.of(a, inward), "site {a}");
+        }
+    }
 }
 
 #[test]
@@ -112,7 +130,7 @@ fn or_opt_on_the_nearest_sites_shortens_a_long_tour_and_keeps_its_sites() {
     let len = |t: &[usize]| t.windows(2).map(|w| d(w[0], w[1])).sum::<f64>();
     let mut t: Vec<usize> = std::iter::once(0).chain(1..80).chain([0]).collect();
     let before = len(&t);
-    let near = Near::new(79, &d);
+    let near = Near::new(79, &d, true);
     let mut passes = 0;
     while or_opt(&mut t, (&d, &d), &near, &|_, _| true) {
         passes += 1;
