@@ -285,9 +285,25 @@ function highlight(ks) {
 // Pairs of routes that cross listed one by one (as `roboroute check` does); the rest are counted.
 const SHOWN_PAIRS = 20;
 
+// The pair whose routes stay highlighted (clicked, or chosen with the keyboard), or null.
+let pinned = null;
+
+// Pair `li` (of routes `ks`) pinned, or unpinned when it was; the map highlights the pinned
+// pair's routes, or none.
+function pin(li, ks) {
+  const again = pinned === li;
+  if (pinned) pinned.classList.remove("pinned");
+  pinned = again ? null : li;
+  if (pinned) pinned.classList.add("pinned");
+  highlight(pinned ? ks : []);
+}
+
 // The pairs of routes that cross, `{routes: [k, l], crossings}` by the routes' places in the
-// plan, by robot, each pair highlighted on the map while the pointer is on it.
+// plan, by robot. A pair's routes stand out on the map while the pointer or the keyboard's focus
+// is on it, and stay so once it is clicked (or Enter pressed on it) until it is clicked again.
 function showCrossingPairs(pairs) {
+  pinned = null;
+  highlight([]);
   const list = $("crossing-pairs");
   list.replaceChildren();
   list.hidden = pairs.length === 0;
@@ -297,12 +313,20 @@ function showCrossingPairs(pairs) {
   for (const p of pairs.slice(0, SHOWN_PAIRS)) {
     const ks = p.routes;
     const li = html("li", { class: "crossing-pair", "data-routes": ks.join(" "),
-      "data-crossings": String(p.crossings) }, list);
+      "data-crossings": String(p.crossings), tabindex: "0" }, list);
     const sw = (k) => html("span", { class: "swatch",
       style: `background: ${k >= 0 ? colour(k) : "#bbb"}` });
     li.append(sw(ks[0]), `robot ${robot(ks[0])} and `, sw(ks[1]), `robot ${robot(ks[1])}: ${p.crossings}`);
-    li.onmouseenter = () => highlight(ks);
-    li.onmouseleave = () => highlight([]);
+    const back = () => highlight(pinned ? pinned.dataset.routes.split(" ").map(Number) : []);
+    li.onmouseenter = li.onfocus = () => highlight(ks);
+    li.onmouseleave = li.onblur = back;
+    li.onclick = () => pin(li, ks);
+    li.onkeydown = (ev) => {
+      if (ev.key === "Enter" || ev.key === " ") {
+        ev.preventDefault();
+        pin(li, ks);
+      }
+    };
   }
   if (pairs.length > SHOWN_PAIRS) {
     html("li", {}, list).textContent = `and ${pairs.length - SHOWN_PAIRS} more pairs of routes`;
@@ -364,6 +388,9 @@ async function init() {
     await loadExample(q.get("example"));
     if (q.get("plan") === "1") await plan();
     if (q.get("plan") === "1" && q.get("check") === "1") await check();
+    // `pair=N`: the N-th pair of routes that cross (from 0) pinned, for a link to it.
+    const pair = document.querySelectorAll("#crossing-pairs .crossing-pair")[Number(q.get("pair"))];
+    if (q.has("pair") && pair) pin(pair, pair.dataset.routes.split(" ").map(Number));
   }
 }
 

@@ -8,8 +8,9 @@
 //! of that file name: its size and its obstacle cells as runs `[x, y, length]`, row by row from
 //! the top).
 //!
-//! The page reads `?example=NAME&method=M&time_limit=T&plan=1` so that a test (or a link) can
-//! open an example and plan it without clicking.
+//! The page reads `?example=NAME&method=M&time_limit=T&plan=1` (and `&check=1`, `&pair=N`) so
+//! that a test (or a link) can open an example, plan it, check it and bring out a pair of routes
+//! that cross without clicking.
 
 use crate::Service;
 use axum::Router;

@@ -356,6 +356,47 @@ fn viewer_names_the_routes_that_cross() {
 
 #[test]
 #[ignore = "needs chromium; run by .ci/browser-test"]
+fn viewer_pins_a_pair_of_routes_that_cross_on_the_map() {
+    let base = start_service();
+    let example = "warehouse-1-50.json";
+    let want = plan_reference(&base, example, "paper");
+    let pairs = want["crossing_routes"].as_array().unwrap();
+    let routes = want["routes"].as_array().unwrap().len();
+    assert!(pairs.len() >= 2 && routes > 3, "{want}");
+    let url = format!("{base}/?example={example}&method=paper&time_limit=1&plan=1");
+    // `pair=1`: the second pair pinned, its two routes highlighted and every other one dimmed.
+    let dom = dump_dom(&format!("{url}&pair=1"));
+    assert_eq!(attrs(&dom, "id=\"status\"", "data-state"), vec!["done"]);
+    let second = format!("{} {}", pairs[1]["routes"][0], pairs[1]["routes"][1]);
+    let pinned = attrs(&dom, "class=\"crossing-pair pinned\"", "data-routes");
+    assert_eq!(pinned, vec![second.clone()]);
+    let mut lit = attrs(&dom, "class=\"route highlight\"", "data-index");
+    lit.sort_by_key(|k| k.parse::<usize>().unwrap());
+    assert_eq!(lit.join(" "), second);
+    assert_eq!(
+        attrs(&dom, "class=\"route dim\"", "data-index").len(),
+        routes - 2
+    );
+    // The pins hold after the checker's pairs replace the plan's.
+    let dom = dump_dom(&format!("{url}&check=1&pair=0"));
+    let first = format!("{} {}", pairs[0]["routes"][0], pairs[0]["routes"][1]);
+    let pinned = attrs(&dom, "class=\"crossing-pair pinned\"", "data-routes");
+    assert_eq!(pinned, vec![first]);
+    assert_eq!(
+        attrs(&dom, "class=\"route highlight\"", "data-index").len(),
+        2
+    );
+    // No such pair: nothing pinned, every route as drawn.
+    let dom = dump_dom(&format!("{url}&pair={}", pairs.len()));
+    assert_eq!(attrs(&dom, "id=\"status\"", "data-state"), vec!["done"]);
+    assert!(
+        !dom.contains("pinned") && !dom.contains("route highlight") && !dom.contains("route dim")
+    );
+    assert_eq!(attrs(&dom, "class=\"route\"", "data-index").len(), routes);
+}
+
+#[test]
+#[ignore = "needs chromium; run by .ci/browser-test"]
 fn viewer_lists_the_first_20_pairs_and_counts_the_rest() {
     let base = start_service();
     // Savings on this warehouse gives paths that cross in more than 20 pairs of routes.
