@@ -70,15 +70,31 @@ pub fn nested(inst: &Instance, bands: usize) -> Option<Plan> {
 /// (Antwerp1, Flanders1) or 16 (Leuven2).
 pub const NESTED_BANDS: [usize; 6] = [3, 4, 6, 8, 12, 16];
 
+/// How many of the plans of `NESTED_BANDS` get their tours improved in `nested_cheapest` from
+/// `IMPROVED_FROM` sites: those shortest before it (below, all of them). Improved, the peeled
+/// routes lose a half to nine tenths of their length, and the order changes: on the ten XXL
+/// instances (3000 to 30,000 sites) the shortest after it was the shortest before it on six,
+/// and among the three shortest on all ten (Flanders1: 8 bands, the second shortest before;
+/// Flanders2: 3 bands, the third), so that their plans are the same. Improving three of six
+/// plans took `solve Flanders2.vrp --method nested` from 1.62-1.70 s to 1.08-1.14 s. On fewer
+/// sites, and fewer and longer routes, the order changes more: with three, X-n120-k6's plan
+/// cost 16665 against 15325, E-n101-k8's 882 against 844.
+const IMPROVED: usize = 3;
+
+/// Fewest sites for which `nested_cheapest` improves only `IMPROVED` plans.
+const IMPROVED_FROM: usize = 2500;
+
 /// The shortest crossing-free plan of `nested` over `NESTED_BANDS` (the robots are alike, so
 /// the shortest spends the least energy), or `None` when there is none.
 pub fn nested_cheapest(inst: &Instance) -> Option<Plan> {
     nested_cheapest_until(inst, &mut || false)
 }
 
-/// `nested_cheapest`, asking `stop` after each number of `NESTED_BANDS`: when it answers true,
-/// the shortest crossing-free plan so far (a caller's deadline, or a chance to report progress:
-/// the six plans take seconds on 30,000 sites).
+/// `nested_cheapest`, asking `stop` after each number of `NESTED_BANDS` has its routes, and
+/// before improving the tours of each plan but the first: when it answers true, the shortest
+/// crossing-free plan of those improved so far, the first from the routes shortest before
+/// improvement (a caller's deadline, or a chance to report progress: the six plans take a
+/// second on 30,000 sites).
 ///
 /// ```
 /// use roboroute::{construct, formats};
@@ -98,7 +114,8 @@ pub fn nested_cheapest(inst: &Instance) -> Option<Plan> {
 /// assert_eq!(first.unwrap().routes, construct::nested(&inst, 3).unwrap().routes);
 /// let mut asked = 0;
 /// let all = construct::nested_cheapest_until(&inst, &mut || { asked += 1; false });
-/// assert_eq!(asked, construct::NESTED_BANDS.len());
+/// // Six numbers of bands, then five more plans improved.
+/// assert_eq!(asked, 2 * construct::NESTED_BANDS.len() - 1);
 /// assert_eq!(all.unwrap().routes, construct::nested_cheapest(&inst).unwrap().routes);
 /// ```
 pub fn nested_cheapest_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) -> Option<Plan> {
@@ -108,23 +125,45 @@ pub fn nested_cheapest_until(inst: &Instance, stop: &mut dyn FnMut() -> bool) ->
     // check of a whole plan is the dearest part on many sites (a third of `solve --method
     // nested` on 60,000 sites, when it ran on each plan shorter than the best so far), and
     // the shortest plan passes it nearly always. The plan kept is the same: the shortest that
-    // passes, the first of equals (the sort is stable).
-    let mut made: Vec<(f64, Plan)> = Vec::new();
-    for bands in NESTED_BANDS {
-        if let Some(plan) = nested_with(inst, &polar, &robot, bands) {
-            let length: f64 = plan
-                .routes
+    // passes, the first of equals. On many sites only the tours of the `IMPROVED` plans
+    // shortest before improvement are improved.
+    let mut peeled: Vec<(f64, usize, Wedges)> = Vec::new();
+    for (k, bands) in NESTED_BANDS.into_iter().enumerate() {
+        if let Some(wedges) = wedges_with(inst, &polar, &robot, bands) {
+            let length = wedges
                 .iter()
-                .map(|r| inst.route_distance(&r.sites))
+                .flatten()
+                .map(|r| inst.route_distance(r))
                 .sum();
-            made.push((length, plan));
+            peeled.push((length, k, wedges));
         }
         if stop() {
             break;
         }
     }
-    made.sort_by(|a, b| a.0.total_cmp(&b.0));
-    made.into_iter().map(|m| m.1).find(|plan| {
+    let kept = if inst.n_sites() >= IMPROVED_FROM {
+        IMPROVED
+    } else {
+        NESTED_BANDS.len()
+    };
+    // The shortest before improvement first; `stop` is asked again before each but the first.
+    peeled.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let mut made: Vec<(f64, usize, Plan)> = Vec::new();
+    for (_, k, wedges) in peeled.into_iter().take(kept) {
+        if !made.is_empty() && stop() {
+            break;
+        }
+        let plan = improved(inst, &polar, wedges);
+        let length = plan
+            .routes
+            .iter()
+            .map(|r| inst.route_distance(&r.sites))
+            .sum();
+        made.push((length, k, plan));
+    }
+    // Of plans of equal length, the first in the order of `NESTED_BANDS`.
+    made.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    made.into_iter().map(|m| m.2).find(|plan| {
         let routes: Vec<Vec<usize>> = plan.routes.iter().map(|r| r.sites.clone()).collect();
         !polar.cross(&routes)
     })
@@ -140,6 +179,18 @@ fn usable_robot(inst: &Instance) -> Option<Robot> {
 
 /// `nested` on the instance's `polar` order, every route for `robot`.
 fn nested_with(inst: &Instance, polar: &Polar, robot: &Robot, bands: usize) -> Option<Plan> {
+    Some(improved(
+        inst,
+        polar,
+        wedges_with(inst, polar, robot, bands)?,
+    ))
+}
+
+/// The routes of each wedge of a plan, wedge by wedge.
+type Wedges = Vec<Vec<Vec<usize>>>;
+
+/// The routes of each wedge of `nested_with`, before their tours are improved.
+fn wedges_with(inst: &Instance, polar: &Polar, robot: &Robot, bands: usize) -> Option<Wedges> {
     if bands == 0 {
         return None;
     }
@@ -164,12 +215,12 @@ fn nested_with(inst: &Instance, polar: &Polar, robot: &Robot, bands: usize) -> O
         from = to;
     }
     let mut fewest_after: usize = wedges.iter().map(|w| w.2).sum();
-    let mut routes = Vec::new();
+    let (mut built, mut routes) = (0, Vec::new());
     for &(from, to, least) in &wedges {
         let wedge = &polar.order[from..to];
         fewest_after -= least;
         let too_many = |built: usize| inst.fleet.size().is_some_and(|m| built + fewest_after > m);
-        if too_many(routes.len() + least) {
+        if too_many(built + least) {
             return None;
         }
         let spans = polar.angle[wedge[wedge.len() - 1]] - polar.angle[wedge[0]];
@@ -178,17 +229,25 @@ fn nested_with(inst: &Instance, polar: &Polar, robot: &Robot, bands: usize) -> O
         } else {
             None
         };
-        let mut rs = match peeled.filter(|rs| !polar.cross(rs)) {
+        let rs = match peeled.filter(|rs| !polar.cross(rs)) {
             Some(rs) => rs,
             None => polar.sectors(inst, robot, wedge)?,
         };
-        if too_many(routes.len() + rs.len()) {
+        built += rs.len();
+        if too_many(built) {
             return None;
         }
-        improve(&polar.pos, &polar.angle, inst, &mut rs);
-        routes.extend(rs);
+        routes.push(rs);
     }
-    Some(Plan::from_routes(routes))
+    Some(routes)
+}
+
+/// The plan of the routes of `wedges`, their tours improved within each wedge.
+fn improved(inst: &Instance, polar: &Polar, mut wedges: Wedges) -> Plan {
+    for rs in &mut wedges {
+        improve(&polar.pos, &polar.angle, inst, rs);
+    }
+    Plan::from_routes(wedges.into_iter().flatten().collect())
 }
 
 /// Positions and polar angles around the depot, and the sites in polar order from the widest
