@@ -113,7 +113,8 @@ const NESTED_FLOOR_UNTIL: f64 = 0.5;
 /// whole budget the six plans of Flanders2 (30,000 sites, 0.7 s each) left a 5 s run 0.7 s of
 /// search: `bench XXL/Instances --time-limit 5`, seeds 1 and 2 side by side, Flanders2 5306310
 /// and 5298185 against 5453750 and 5548230; the nine others level (-1.1% to +1.7%, +0.07% on
-/// average). From about 9 s the budget is no bound there.
+/// average). From about 9 s the budget was no bound there; since the nested routes' faster
+/// tours and hulls (3febbfb) the six plans take 1.1 s, within the share from about 2.2 s.
 const NESTED_SEED_UNTIL: f64 = 0.5;
 
 /// Under `Crossings::Avoid`, the fraction of the budget by which the elite's repair of the
