@@ -17,7 +17,8 @@ impl Polar {
         let mut rest: Vec<usize> = wedge.to_vec();
         // The sites left and the depot in the hull's order, kept sorted as sites leave (a sort
         // for every hull took a quarter of the construction on Flanders2), and the hull of the
-        // sites left, renewed only when a site leaves.
+        // sites left, renewed only when a site leaves, and then only near it where the cycle of
+        // its vertices can be kept (`hull_without`).
         let mut xy = self.by_xy(&rest);
         let mut routes = Vec::new();
         let (mut hull, mut full) = (Vec::new(), Vec::new());
