@@ -288,14 +288,17 @@ const SHOWN_PAIRS = 20;
 // The pair whose routes stay highlighted (clicked, or chosen with the keyboard), or null.
 let pinned = null;
 
-// Pair `li` (of routes `ks`) pinned, or unpinned when it was; the map highlights the pinned
-// pair's routes, or none.
-function pin(li, ks) {
+// The routes (indices in the plan) of a listed pair `li`.
+const routesOf = (li) => li.dataset.routes.split(" ").map(Number);
+
+// Pair `li` pinned, or unpinned when it was; the map highlights the pinned pair's routes, or
+// none.
+function pin(li) {
   const again = pinned === li;
   if (pinned) pinned.classList.remove("pinned");
   pinned = again ? null : li;
   if (pinned) pinned.classList.add("pinned");
-  highlight(pinned ? ks : []);
+  highlight(pinned ? routesOf(pinned) : []);
 }
 
 // The pairs of routes that cross, `{routes: [k, l], crossings}` by the routes' places in the
@@ -317,14 +320,13 @@ function showCrossingPairs(pairs) {
     const sw = (k) => html("span", { class: "swatch",
       style: `background: ${k >= 0 ? colour(k) : "#bbb"}` });
     li.append(sw(ks[0]), `robot ${robot(ks[0])} and `, sw(ks[1]), `robot ${robot(ks[1])}: ${p.crossings}`);
-    const back = () => highlight(pinned ? pinned.dataset.routes.split(" ").map(Number) : []);
     li.onmouseenter = li.onfocus = () => highlight(ks);
-    li.onmouseleave = li.onblur = back;
-    li.onclick = () => pin(li, ks);
+    li.onmouseleave = li.onblur = () => highlight(pinned ? routesOf(pinned) : []);
+    li.onclick = () => pin(li);
     li.onkeydown = (ev) => {
       if (ev.key === "Enter" || ev.key === " ") {
         ev.preventDefault();
-        pin(li, ks);
+        pin(li);
       }
     };
   }
@@ -389,8 +391,10 @@ async function init() {
     if (q.get("plan") === "1") await plan();
     if (q.get("plan") === "1" && q.get("check") === "1") await check();
     // `pair=N`: the N-th pair of routes that cross (from 0) pinned, for a link to it.
-    const pair = document.querySelectorAll("#crossing-pairs .crossing-pair")[Number(q.get("pair"))];
-    if (q.has("pair") && pair) pin(pair, pair.dataset.routes.split(" ").map(Number));
+    if (q.has("pair")) {
+      const pair = document.querySelectorAll("#crossing-pairs .crossing-pair")[Number(q.get("pair"))];
+      if (pair) pin(pair);
+    }
   }
 }
 

@@ -32,8 +32,8 @@ pub(super) fn improve(pos: &[Point], angle: &[f64], inst: &Instance, routes: &mu
             .chain(routes[k].iter().copied())
             .collect();
         let clear = |a: usize, b: usize| fence.clear(nodes[a], nodes[b]);
-        let mut t = closed(&(1..nodes.len()).collect::<Vec<usize>>());
         let m = nodes.len();
+        let mut t: Vec<usize> = (0..m).chain([0]).collect();
         if m <= TABLE_MAX {
             // The route's distances in a table: a look-up instead of a square root, and its
             // own exact lower bound.
@@ -312,16 +312,14 @@ fn or_opt(
 ) -> bool {
     let mut gained = false;
     let mut edge = edges(t, d);
-    // The place of each site in `t` (with the nearest sites only).
-    let mut at = vec![0; if near.k > 0 { t.len() - 1 } else { 0 }];
+    // The place of each site in `t`, for the nearest sites' edges.
+    let mut at = vec![0; t.len() - 1];
     let place = |t: &[usize], at: &mut [usize]| {
         for (p, &a) in t.iter().enumerate().take(t.len() - 1).skip(1) {
             at[a] = p;
         }
     };
-    if near.k > 0 {
-        place(t, &mut at);
-    }
+    place(t, &mut at);
     // The edges `t[p]`-`t[p + 1]` a chain may go into: every one in short routes.
     let mut cands: Vec<usize> = (0..t.len() - 1).collect();
     for len in 1..=3 {
@@ -357,9 +355,7 @@ fn or_opt(
                     let to = if p < i { p + 1 } else { p + 1 - len };
                     t.splice(to..to, chain);
                     edge = edges(t, d);
-                    if near.k > 0 {
-                        place(t, &mut at);
-                    }
+                    place(t, &mut at);
                     gained = true;
                     break;
                 }

@@ -91,13 +91,8 @@ impl Polar {
         if n < 3 || self.orient(a, q, b) <= 0.0 {
             return false;
         }
-        let x = |s: usize| self.pos[s].x;
-        let (lo, hi) = (x(a).min(x(q)).min(x(b)), x(a).max(x(q)).max(x(b)));
-        let from = xy.partition_point(|&s| x(s) < lo);
-        let inside: Vec<usize> = xy[from..]
-            .iter()
-            .copied()
-            .take_while(|&s| x(s) <= hi)
+        let inside: Vec<usize> = self
+            .in_x_range(xy, a, q, b)
             .filter(|&s| s == a || s == b || self.in_triangle(s, a, q, b))
             .collect();
         if inside.len() == 2 {
@@ -121,6 +116,46 @@ impl Polar {
         true
     }
 
+    /// `kept` made the hull of `xy` (sites left and the depot, in the order of `by_xy`) once
+    /// vertex `left` has left it (`None`: renewed whole), its vertices but the depot in
+    /// `kept.vertices`: kept up to date by `hull_without` where orientations are exact
+    /// (`Polar::exact`) and the cycle could be kept, else renewed whole. Whether it was kept up
+    /// to date.
+    pub(super) fn renew_hull(
+        &self,
+        xy: &[usize],
+        kept: &mut KeptHull,
+        left: Option<usize>,
+    ) -> bool {
+        let updated = self.exact
+            && kept.cycled
+            && left.is_some_and(|q| self.hull_without(xy, &mut kept.cycle, q));
+        kept.cycled = updated || (self.exact && self.hull_cycle(xy, &mut kept.cycle));
+        kept.vertices.clear();
+        if kept.cycled {
+            kept.vertices
+                .extend(kept.cycle.iter().copied().filter(|&s| s != 0));
+        } else {
+            self.hull(xy, &mut kept.vertices);
+        }
+        debug_assert!(
+            self.same_hull(xy, &kept.vertices),
+            "{left:?} {:?} {:?} {xy:?}",
+            kept.cycle,
+            kept.vertices
+        );
+        updated
+    }
+
+    /// Whether `vertices` are those of the hull of `xy` that `hull` gives, in any order.
+    pub(super) fn same_hull(&self, xy: &[usize], vertices: &[usize]) -> bool {
+        let (mut want, mut got) = (Vec::new(), vertices.to_vec());
+        self.hull(xy, &mut want);
+        want.sort_unstable();
+        got.sort_unstable();
+        got == want
+    }
+
     fn orient(&self, a: usize, b: usize, c: usize) -> f64 {
         let (a, b, c) = (self.pos[a], self.pos[b], self.pos[c]);
         (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)
@@ -136,13 +171,21 @@ impl Polar {
         if self.orient(a, b, c) == 0.0 {
             return xy.iter().any(|&x| dent(x));
         }
+        self.in_x_range(xy, a, b, c).any(dent)
+    }
+
+    /// The points of `xy` (in the order of `by_xy`) within the range of x of `a`, `b` and `c`.
+    fn in_x_range(
+        &self,
+        xy: &[usize],
+        a: usize,
+        b: usize,
+        c: usize,
+    ) -> impl Iterator<Item = usize> {
         let x = |s: usize| self.pos[s].x;
         let (lo, hi) = (x(a).min(x(b)).min(x(c)), x(a).max(x(b)).max(x(c)));
         let from = xy.partition_point(|&s| x(s) < lo);
-        xy[from..]
-            .iter()
-            .take_while(|&&s| x(s) <= hi)
-            .any(|&s| dent(s))
+        xy[from..].iter().copied().take_while(move |&s| x(s) <= hi)
     }
 
     /// Whether site `x` lies in the closed triangle `a b c`.
@@ -156,4 +199,15 @@ impl Polar {
         let pos = d1 > 0.0 || d2 > 0.0 || d3 > 0.0;
         !(neg && pos)
     }
+}
+
+/// The hull of a wedge's sites left as the peeling keeps it (`Polar::renew_hull`): its
+/// vertices, and while it can be kept up to date, their cycle.
+#[derive(Default)]
+pub(super) struct KeptHull {
+    /// The vertices, the depot excepted, in no particular order.
+    pub(super) vertices: Vec<usize>,
+    cycle: Vec<usize>,
+    /// Whether `cycle` is the hull's.
+    cycled: bool,
 }

@@ -2,6 +2,7 @@
 //! route takes the convex hull of the sites left, then the farthest hull vertices that fit and
 //! make no dent with a site in it.
 
+use super::hull::KeptHull;
 use super::{Polar, fits, task};
 use crate::model::{Instance, Robot};
 
@@ -21,9 +22,7 @@ impl Polar {
         // its vertices can be kept (`hull_without`).
         let mut xy = self.by_xy(&rest);
         let mut routes = Vec::new();
-        let (mut hull, mut full) = (Vec::new(), Vec::new());
-        // The hull of the sites left as a cycle (see `hull_without`), while it can be kept so.
-        let mut cycle = Vec::new();
+        let (mut hull, mut full) = (Vec::new(), KeptHull::default());
         let mut tried = Vec::new();
         while !rest.is_empty() {
             if fits(inst, robot, &rest) {
@@ -48,29 +47,15 @@ impl Polar {
             let mut renew = true;
             // The vertex that left the hull last; none when the route took its whole hull.
             let mut left: Option<usize> = None;
-            // Where orientations may round, the hull is renewed whole: kept up to date, it
-            // could differ from that by a site nearly on its edges.
-            let mut cycled = false;
             loop {
                 if renew {
-                    cycled = self.exact
-                        && (left.is_some_and(|q| cycled && self.hull_without(&xy, &mut cycle, q))
-                            || self.hull_cycle(&xy, &mut cycle));
-                    if cycled {
-                        full.clear();
-                        full.extend(cycle.iter().copied().filter(|&s| s != 0));
-                    } else {
-                        self.hull(&xy, &mut full);
-                    }
-                    debug_assert!(
-                        cycled_as_renewed(self, &xy, &full),
-                        "{left:?} {cycled} {cycle:?} {full:?} {xy:?}"
-                    );
+                    self.renew_hull(&xy, &mut full, left);
                     renew = false;
                 }
                 hull.clear();
                 hull.extend(
-                    full.iter()
+                    full.vertices
+                        .iter()
                         .copied()
                         .filter(|s| !tried.contains(s) && load + inst.task(*s) <= robot.usable()),
                 );
@@ -102,14 +87,4 @@ impl Polar {
         }
         Some(routes)
     }
-}
-
-/// Whether `hull` holds the vertices of the hull of `xy` that `Polar::hull` gives, in any order.
-fn cycled_as_renewed(polar: &Polar, xy: &[usize], hull: &[usize]) -> bool {
-    let mut want = Vec::new();
-    polar.hull(xy, &mut want);
-    want.sort_unstable();
-    let mut got = hull.to_vec();
-    got.sort_unstable();
-    got == want
 }

@@ -199,37 +199,29 @@ fn the_hull_kept_as_vertices_leave_is_the_hull_renewed() {
         let inst = load_text(&text, "m.json", None, &Default::default()).unwrap();
         let polar = Polar::new(&inst);
         let mut xy = polar.by_xy(&(1..=120).collect::<Vec<_>>());
-        let (mut cycle, mut full) = (Vec::new(), Vec::new());
+        let mut hull = hull::KeptHull::default();
         let (mut kept, mut renewed) = (0, 0);
-        let mut cycled = polar.hull_cycle(&xy, &mut cycle);
+        let mut left = None;
         while xy.len() > 1 {
-            polar.hull(&xy, &mut full);
-            full.sort_unstable();
-            if cycled {
-                let mut got: Vec<usize> = cycle.iter().copied().filter(|&s| s != 0).collect();
-                got.sort_unstable();
-                assert_eq!(
-                    got,
-                    full,
-                    "seed {seed}, {} sites left, cycle {cycle:?}, xy {xy:?} {:?}",
-                    xy.len() - 1,
-                    xy.iter().map(|&s| polar.pos[s]).collect::<Vec<_>>()
-                );
+            if polar.renew_hull(&xy, &mut hull, left) {
+                kept += 1;
+            } else {
+                renewed += 1;
             }
-            let Some(&q) = full
+            assert!(
+                polar.same_hull(&xy, &hull.vertices),
+                "seed {seed}, {} sites left",
+                xy.len() - 1
+            );
+            let Some(&q) = hull
+                .vertices
                 .iter()
                 .max_by(|&&a, &&b| polar.radius[a].total_cmp(&polar.radius[b]).then(b.cmp(&a)))
             else {
                 break;
             };
             xy.retain(|&s| s != q);
-            cycled = if cycled && polar.hull_without(&xy, &mut cycle, q) {
-                kept += 1;
-                true
-            } else {
-                renewed += 1;
-                polar.hull_cycle(&xy, &mut cycle)
-            };
+            left = Some(q);
         }
         assert!(kept > 60, "seed {seed}: {kept} kept, {renewed} renewed");
     }
