@@ -20,6 +20,11 @@ use net::{constructions, safety_net};
 /// `Crossings::Avoid` (the search gets the rest).
 pub const CONFLICT_SHARE: f64 = 0.4;
 
+/// Share of the time limit by which a fixed fleet's safety net (`solve_net`) stops making
+/// constructions, before the search: the sweep's trials end there, and the paper's method is
+/// left out once it has passed.
+const NET_SHARE: f64 = 0.25;
+
 /// A planning method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
@@ -47,7 +52,7 @@ pub struct Options {
     pub seed: u64,
     /// Stop the search after this long (with the best plan so far), counted from the call:
     /// the instance is read by then. For a fixed fleet the constructions of the safety net
-    /// (`solve_net`) are made first, within it.
+    /// (`solve_net`) are made first, by a quarter of it (`NET_SHARE`).
     pub time_limit: Option<Duration>,
     /// Stop the search after this many iterations (`Method::Exact`: the iterations of the
     /// search that gives its starting plan).
@@ -132,7 +137,13 @@ pub fn solve_observed(
                 // so only there are the safety net's constructions needed. They are made
                 // first, and the search gets what is left of the budget.
                 let others = if sub.fleet.size().is_some() {
-                    constructions(&sub, opts)
+                    // A run shaped by its iterations makes every construction, whatever the
+                    // machine's speed.
+                    let until = match opts.iterations {
+                        None => limit.and_then(|l| started.checked_add(l.mul_f64(NET_SHARE))),
+                        Some(_) => None,
+                    };
+                    constructions(&sub, opts, until)
                 } else {
                     Vec::new()
                 };

@@ -7,13 +7,14 @@ use crate::construct;
 use crate::model::Instance;
 use crate::plan::Plan;
 use crate::search;
+use std::time::Instant;
 
 /// The best of the searches' plans (one per thread, the first winning ties) and the plans of
 /// `others` (the constructions, made before the search for a fixed fleet) on what matters
 /// first: fewer unassigned sites, then (with `Crossings::Avoid`) fewer crossings, then the
-/// objective. The constructions are compared only when the best of the searches leaves sites
-/// unassigned; where none were made, they are made then (an unlimited fleet, whose sites the
-/// search always serves). With a fleet too small they often win: with `--robots 22` on
+/// objective. Where none were made (an unlimited fleet, whose sites the search always serves),
+/// they are made and compared only when the best of the searches leaves sites unassigned. With
+/// a fleet too small they often win: with `--robots 22` on
 /// X-n153-k22 at 1 s the savings serve one site more than the search (5 against 6 left out),
 /// and on E-n76-k14 with 13 robots as many with 19 crossings against 47 (with 21 robots on
 /// X-n153-k22, 41 against 122).
@@ -22,11 +23,15 @@ use crate::search;
 /// `--robots 50 --time-limit 5`), 0.3 s on X-n1001-k43 (sweep 0.24 s, savings 0.07 s, the
 /// paper's 0.03 s).
 ///
-/// A plan that serves every site but crosses is not compared with the constructions: the
-/// search has already started from the savings and the sweep (`search::run`). None of them won
-/// there: `bench A|B|E|P --time-limit 1` and the ten X instances at 3 s, with the fleets in
-/// their names, compared them with the search's plan 13 times and took a construction once,
-/// for fewer unassigned sites (X-n153-k22).
+/// Made before the search, they are compared with a plan that serves every site too: a search
+/// short of time can end above them. On a warehouse map of 3000 sites with 40 robots
+/// (`generate --sites 3000 --robots 40`), where the search beyond `search::SAVINGS_MAX` sites
+/// starts from nested routes, `--time-limit 5` under load returned 19456-22028 units of
+/// distance before the conflict phase against the sweep's 18754. Where the search started from
+/// the savings and the sweep they seldom win: `bench A|B|E|P --time-limit 1` and the ten X
+/// instances at 3 s, with the fleets in their names, compared them with the search's plan 13
+/// times, when it left sites unassigned, and took a construction once, for fewer unassigned
+/// sites (X-n153-k22).
 ///
 /// On a network crossings are left to the conflict phase (`conflicts`), which keeps the price in
 /// distance bounded: a construction would trade any distance for fewer crossings.
@@ -41,7 +46,8 @@ pub(super) fn safety_net(
     let rest: Vec<Plan> = searched.collect();
     // What `key` would find, without measuring the plan (expanding every path on a network,
     // counting the crossings of 60,000 sites' plan on the plane: 1 s past the time limit).
-    if rest.is_empty() && best.unassigned.is_empty() && inst.excluded.is_empty() {
+    let made = !others.is_empty();
+    if !made && rest.is_empty() && best.unassigned.is_empty() && inst.excluded.is_empty() {
         return best;
     }
     let mut best_key = key(inst, opts, &best);
@@ -52,13 +58,13 @@ pub(super) fn safety_net(
             best_key = k;
         }
     }
-    if best_key.0 == 0 {
+    if best_key.0 == 0 && !made {
         return best;
     }
-    let others = if others.is_empty() {
-        constructions(inst, opts)
-    } else {
+    let others = if made {
         others
+    } else {
+        constructions(inst, opts, None)
     };
     for Keyed(k, p) in others {
         if k < best_key {
@@ -90,14 +96,19 @@ fn key(inst: &Instance, opts: &Options, p: &Plan) -> Key {
 }
 
 /// The constructions that the safety net compares (savings, sweep, the paper's), measured.
-pub(super) fn constructions(inst: &Instance, opts: &Options) -> Vec<Keyed> {
+/// Past `until` the sweep makes no more trials (`construct::sweep_until`) and the paper's
+/// method is left out, so that the search keeps its budget: on a warehouse map of 3000 sites
+/// with travel energy, whose sweep improves a tour each time a site does not fit, the whole
+/// sweep took 7.6 s, and `--time-limit 2` and `10` left the search nothing and 1.5 s.
+pub(super) fn constructions(inst: &Instance, opts: &Options, until: Option<Instant>) -> Vec<Keyed> {
+    let out = || until.is_some_and(|t| Instant::now() >= t);
     // The paper's method rebuilds a tour per candidate site, so its time grows with the
     // routes' length: 0.03 s on X-n1001-k43, 3.7 s on Leuven2 (4000 sites), 46 s on
     // Flanders2 (30,000). Beyond `search::SAVINGS_MAX` sites it is left out.
     let mut others = vec![construct::savings(inst)];
     if inst.has_positions() {
-        others.push(construct::sweep(inst));
-        if inst.n_sites() <= search::SAVINGS_MAX {
+        others.push(construct::sweep_until(inst, &mut || out()));
+        if inst.n_sites() <= search::SAVINGS_MAX && !out() {
             others.push(construct::paper(inst));
         }
     }
@@ -139,5 +150,55 @@ mod tests {
         assert!(r.feasible && r.crossings.unwrap() > 0);
         let kept = safety_net(&inst, &o, vec![crossing.clone()], Vec::new());
         assert_eq!(kept, crossing);
+    }
+
+    #[test]
+    fn past_their_time_the_constructions_stop_the_sweep_and_leave_the_paper_out() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/E-n22-k4.vrp");
+        let inst = crate::formats::load(std::path::Path::new(path), &Overrides::default()).unwrap();
+        let o = Options::method(Method::Best);
+        let plans = |until| -> Vec<Plan> {
+            constructions(&inst, &o, until)
+                .into_iter()
+                .map(|Keyed(_, p)| p)
+                .collect()
+        };
+        let all = plans(None);
+        assert_eq!(all.len(), 3);
+        assert_eq!(all[1], construct::sweep(&inst));
+        assert_eq!(all[2], construct::paper(&inst));
+        // The sweep's first group of trials alone gives another plan here (42 trials).
+        let first = construct::sweep_until(&inst, &mut || true);
+        assert_ne!(first, all[1]);
+        let hurried = plans(Some(Instant::now()));
+        assert_eq!(hurried, vec![all[0].clone(), first]);
+    }
+
+    #[test]
+    fn constructions_made_before_the_search_beat_a_dearer_plan_that_serves_every_site() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/E-n22-k4.vrp");
+        let inst = crate::formats::load(std::path::Path::new(path), &Overrides::default()).unwrap();
+        let o = Options::method(Method::Best);
+        // Every site on a route of its own: feasible, crossing free, and dear.
+        let alone = Plan {
+            routes: (1..=inst.n_sites())
+                .map(|s| crate::plan::Route {
+                    robot: s - 1,
+                    sites: vec![s],
+                })
+                .collect(),
+            unassigned: Vec::new(),
+        };
+        assert!(Report::new(&inst, &alone).feasible);
+        let made = constructions(&inst, &o, None);
+        let best = safety_net(&inst, &o, vec![alone.clone()], made);
+        assert!(
+            Report::new(&inst, &best).total_distance < Report::new(&inst, &alone).total_distance
+        );
+        // Where none were made, a plan that serves every site stands.
+        assert_eq!(
+            safety_net(&inst, &o, vec![alone.clone()], Vec::new()),
+            alone
+        );
     }
 }

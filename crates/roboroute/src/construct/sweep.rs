@@ -18,9 +18,9 @@
 use super::fenced_tour::closed;
 use super::paper::sweep_order;
 use super::sweep_rays::{clear_shared_rays, rays};
-use super::tour::improve_tour_bounded;
+use super::tour::{improve_tour_bounded, improve_tour_copied};
 use crate::geometry::{crosses, polar_angle};
-use crate::model::{Instance, Point, Reason};
+use crate::model::{Distances, Instance, Point, Reason};
 use crate::plan::{Plan, Route};
 use rayon::prelude::*;
 use std::f64::consts::PI;
@@ -51,8 +51,13 @@ fn cheapest(inst: &Instance, tour: &[usize], edges: &[f64], c: usize) -> (f64, u
     best
 }
 
-/// `tour` improved by 2-opt and Or-opt (`improve_tour`, with the distances' lower bound).
+/// `tour` improved by 2-opt and Or-opt (`improve_tour`, with the distances' lower bound; on a
+/// distance matrix, on a copy of the tour's distances).
 fn improve(inst: &Instance, tour: &mut [usize], symmetric: bool) {
+    if matches!(inst.dist, Distances::Matrix { .. }) {
+        improve_tour_copied(tour, |i, j| inst.d(i, j), symmetric);
+        return;
+    }
     let lb = |i, j| inst.dist.lower_bound(i, j);
     improve_tour_bounded(tour, |i, j| inst.d(i, j), lb, symmetric);
 }

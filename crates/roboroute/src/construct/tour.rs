@@ -130,6 +130,27 @@ pub(crate) fn improve_tour_bounded(
     before - after
 }
 
+/// `improve_tour` on a copy of the tour's distances, `d` read once for each ordered pair of
+/// its nodes (the depot and `tour`'s sites): the same moves and gain, where reading `d` itself
+/// is slow. A network's distance matrix of 3000 sites (72 MB) misses the cache on nearly every
+/// read; the sweep of such a mission (tours of about 80 sites) took 7.6 s, most of it here.
+pub(crate) fn improve_tour_copied(
+    tour: &mut [usize],
+    d: impl Fn(usize, usize) -> f64,
+    symmetric: bool,
+) -> f64 {
+    let nodes: Vec<usize> = std::iter::once(0).chain(tour.iter().copied()).collect();
+    let k = nodes.len();
+    let table: Vec<f64> = (0..k * k).map(|x| d(nodes[x / k], nodes[x % k])).collect();
+    let mut local: Vec<usize> = (1..k).collect();
+    let copied = |i: usize, j: usize| table[i * k + j];
+    let gain = improve_tour_bounded(&mut local, copied, copied, symmetric);
+    for (s, &i) in tour.iter_mut().zip(&local) {
+        *s = nodes[i];
+    }
+    gain
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -167,6 +188,29 @@ mod tests {
             let g1 = improve_tour(&mut plain, d, true);
             let g2 = improve_tour_bounded(&mut bounded, d, |i, j| dist.lower_bound(i, j), true);
             prop_assert_eq!(&plain, &bounded);
+            prop_assert_eq!(g1, g2);
+        }
+
+        /// On a copy of the distances the moves are the same, on a shuffled tour of sites in
+        /// any order of their indices, symmetric or not.
+        #[test]
+        fn the_copy_changes_no_move(
+            pts in prop::collection::vec((0i32..30, 0i32..30), 2..40),
+            order in prop::collection::vec(any::<u32>(), 40),
+            symmetric in any::<bool>(),
+        ) {
+            // One-way: going right costs a third more.
+            let d = |i: usize, j: usize| {
+                let (p, q) = (pts[i], pts[j]);
+                let e = f64::from(p.0 - q.0).hypot(f64::from(p.1 - q.1));
+                if symmetric || q.0 <= p.0 { e } else { e * 4.0 / 3.0 }
+            };
+            let mut start: Vec<usize> = (1..pts.len()).collect();
+            start.sort_by_key(|&s| order[s]);
+            let (mut plain, mut copied) = (start.clone(), start);
+            let g1 = improve_tour(&mut plain, d, symmetric);
+            let g2 = improve_tour_copied(&mut copied, d, symmetric);
+            prop_assert_eq!(&plain, &copied);
             prop_assert_eq!(g1, g2);
         }
     }
