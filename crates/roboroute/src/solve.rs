@@ -166,8 +166,16 @@ pub fn solve_observed(
                     objective: opts.objective,
                     stop: opts.stop.clone(),
                 };
-                let searched =
-                    search::run_threads(&sub, &params, opts.threads, initial.as_ref(), observer);
+                // On a network beyond `search::SAVINGS_MAX` sites the search starts from nested
+                // routes alone; the best construction that serves every site starts it there
+                // instead (see `net::start`).
+                let start = match &initial {
+                    None if sub.network.is_some() && sub.n_sites() > search::SAVINGS_MAX => {
+                        net::start(&others)
+                    }
+                    given => given.as_ref(),
+                };
+                let searched = search::run_threads(&sub, &params, opts.threads, start, observer);
                 let best = safety_net(&sub, opts, searched, others);
                 if paths {
                     let settings = conflicts::Settings {
