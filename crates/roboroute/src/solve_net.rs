@@ -138,10 +138,15 @@ mod tests {
     use crate::model::Reason;
     use crate::plan::Report;
 
+    /// The paper's Eil22, from the fixtures.
+    fn e_n22_k4(o: &Overrides) -> Instance {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/E-n22-k4.vrp");
+        crate::formats::load(std::path::Path::new(path), o).unwrap()
+    }
+
     #[test]
     fn the_safety_net_serves_the_sites_a_search_left_and_keeps_a_plan_that_serves_all() {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/E-n22-k4.vrp");
-        let inst = crate::formats::load(std::path::Path::new(path), &Overrides::default()).unwrap();
+        let inst = e_n22_k4(&Overrides::default());
         let o = Options::method(Method::Best);
         // A search that served nothing: a construction serves every site.
         let nothing = Plan {
@@ -166,8 +171,7 @@ mod tests {
 
     #[test]
     fn past_their_time_the_constructions_stop_the_sweep_and_leave_the_paper_out() {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/E-n22-k4.vrp");
-        let inst = crate::formats::load(std::path::Path::new(path), &Overrides::default()).unwrap();
+        let inst = e_n22_k4(&Overrides::default());
         let o = Options::method(Method::Best);
         let plans = |until| -> Vec<Plan> {
             constructions(&inst, &o, until)
@@ -188,8 +192,7 @@ mod tests {
 
     #[test]
     fn constructions_made_before_the_search_beat_a_dearer_plan_that_serves_every_site() {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/E-n22-k4.vrp");
-        let inst = crate::formats::load(std::path::Path::new(path), &Overrides::default()).unwrap();
+        let inst = e_n22_k4(&Overrides::default());
         let o = Options::method(Method::Best);
         // Every site on a route of its own: feasible, crossing free, and dear.
         let alone = Plan {
@@ -216,12 +219,8 @@ mod tests {
 
     #[test]
     fn the_search_starts_from_the_best_construction_only_where_it_serves_every_site() {
-        let path = std::path::Path::new(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/fixtures/E-n22-k4.vrp"
-        ));
         let o = Options::method(Method::Best);
-        let inst = crate::formats::load(path, &Overrides::default()).unwrap();
+        let inst = e_n22_k4(&Overrides::default());
         let made = constructions(&inst, &o, None);
         // Under `avoid` the savings (387, two crossings) come after the sweep (397, none) and
         // the paper's method (399, none).
@@ -234,7 +233,7 @@ mod tests {
             robots: Some(3),
             ..Overrides::default()
         };
-        let small = crate::formats::load(path, &three).unwrap();
+        let small = e_n22_k4(&three);
         let made = constructions(&small, &o, None);
         assert!(made.iter().all(|k| !k.1.unassigned.is_empty()));
         assert_eq!(start(&made), None);
