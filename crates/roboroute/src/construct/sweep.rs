@@ -52,7 +52,8 @@ fn cheapest(inst: &Instance, tour: &[usize], edges: &[f64], c: usize) -> (f64, u
 }
 
 /// `tour` improved by 2-opt and Or-opt (`improve_tour`, with the distances' lower bound; on a
-/// distance matrix, on a copy of the tour's distances).
+/// distance matrix, on a copy of the tour's distances, whose reads miss the cache where
+/// coordinates' do not, and whose bound is the distance itself).
 fn improve(inst: &Instance, tour: &mut [usize], symmetric: bool) {
     if matches!(inst.dist, Distances::Matrix { .. }) {
         improve_tour_copied(tour, |i, j| inst.d(i, j), symmetric);

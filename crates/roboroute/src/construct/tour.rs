@@ -143,8 +143,7 @@ pub(crate) fn improve_tour_copied(
     let k = nodes.len();
     let table: Vec<f64> = (0..k * k).map(|x| d(nodes[x / k], nodes[x % k])).collect();
     let mut local: Vec<usize> = (1..k).collect();
-    let copied = |i: usize, j: usize| table[i * k + j];
-    let gain = improve_tour_bounded(&mut local, copied, copied, symmetric);
+    let gain = improve_tour(&mut local, |i, j| table[i * k + j], symmetric);
     for (s, &i) in tour.iter_mut().zip(&local) {
         *s = nodes[i];
     }
