@@ -1,10 +1,13 @@
 //! Speed of the improvement search: one local search from a random giant tour to a local
 //! optimum on X-n101-k25 and X-n1001-k43 (granular neighbourhoods, SWAP*), and the rate of
 //! evaluated moves, printed once per instance; one local search under the crossing guard from a
-//! crossing-free start on X-n401-k29 and X-n1001-k43. Run with `cargo bench -p roboroute --bench search`.
+//! crossing-free start on X-n401-k29 and X-n1001-k43. X-n1001-k43 is measured twice: numbered
+//! as CVRPLIB gives it, and along a Hilbert curve (`geometry::hilbert_order`), as `solve`
+//! numbers the sites of instances that large. Run with `cargo bench -p roboroute --bench search`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use roboroute::formats::{self, Overrides};
+use roboroute::geometry::hilbert_order;
 use roboroute::search::LocalSearchBench;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -21,10 +24,25 @@ fn cvrplib() -> Option<PathBuf> {
     }
 }
 
-/// The search data of X instance `name`.
+/// The search data of X instance `name`; with a name ending in `@curve`, of that instance with
+/// its sites numbered along a Hilbert curve.
 fn prepare(lib: &Path, name: &str) -> LocalSearchBench {
-    let path = lib.join("X/Instances").join(format!("{name}.vrp"));
-    let inst = formats::load(&path, &Overrides::default()).expect("instance");
+    let (file, curve) = match name.strip_suffix("@curve") {
+        Some(file) => (file, true),
+        None => (name, false),
+    };
+    let path = lib.join("X/Instances").join(format!("{file}.vrp"));
+    let mut inst = formats::load(&path, &Overrides::default()).expect("instance");
+    if curve {
+        let pos: Vec<_> = inst.nodes[1..]
+            .iter()
+            .map(|n| n.pos.expect("position"))
+            .collect();
+        let order: Vec<usize> = std::iter::once(0)
+            .chain(hilbert_order(&pos).into_iter().map(|k| k + 1))
+            .collect();
+        inst = inst.subset(&order, &[]);
+    }
     LocalSearchBench::new(&inst)
 }
 
@@ -35,7 +53,7 @@ fn local_search(c: &mut Criterion) {
     };
     let mut group = c.benchmark_group("local_search");
     group.sample_size(10);
-    for name in ["X-n101-k25", "X-n1001-k43"] {
+    for name in ["X-n101-k25", "X-n1001-k43", "X-n1001-k43@curve"] {
         let bench = prepare(&lib, name);
         // Moves per second over a few runs, for the record.
         let t = Instant::now();
@@ -66,7 +84,7 @@ fn guarded_local_search(c: &mut Criterion) {
     };
     let mut group = c.benchmark_group("guarded_local_search");
     group.sample_size(10);
-    for name in ["X-n401-k29", "X-n1001-k43"] {
+    for name in ["X-n401-k29", "X-n1001-k43", "X-n1001-k43@curve"] {
         let bench = prepare(&lib, name);
         let mut seed = 0;
         group.bench_function(name, |b| {

@@ -5,7 +5,8 @@
 //! The search plans on the terminal-by-terminal distance matrix and knows nothing of the paths
 //! behind it; two routes whose stops are far apart may still drive the same aisle. This phase
 //! takes the search's plan and applies first-improvement moves (relocate, swap, 2-opt* between
-//! routes; relocate and 2-opt within one, see `moves`) for each site and its nearest sites, on the
+//! routes; relocate and 2-opt within one, see `moves`) for each site (in a seeded random order,
+//! those of crossing routes first) and its nearest sites, on the
 //! key (crossings, shared nodes, total distance) compared lexicographically, as counted by
 //! `graph::Occupancy` on the paths (see `graph::conflicts` for the definitions). A move is tried
 //! only when every robot it changes keeps all its limits (`Robot::fits`) and the total distance
@@ -155,6 +156,16 @@ pub fn improve(inst: &Instance, plan: &Plan, settings: &Settings) -> Plan {
     let mut at = vec![(usize::MAX, 0); n + 1];
     let mut best = (st.routes.clone(), st.key());
     let mut rng = state::Rng(settings.seed);
+    // The order in which a pass visits the sites (those of crossing routes first, see
+    // `descend`): a shuffle, the same for a seed. A pass that the deadline cuts short then
+    // spreads over the whole map whatever the sites' numbering; in the order of `solve`'s
+    // Hilbert curve one region got the time (the 3000-site warehouse mission of
+    // `docs/performance.md`, `--time-limit 10`, seeds 1 and 2: 486 and 469 crossings against
+    // 350 and 362 in the input's order).
+    let mut visit: Vec<usize> = (1..=n).collect();
+    for i in (1..visit.len()).rev() {
+        visit.swap(i, rng.below(i + 1));
+    }
     let mut kicks = 0;
     // The first descent tries every site; after a kick, the sites of the routes it changed
     // (and of those that later moves change).
@@ -163,6 +174,7 @@ pub fn improve(inst: &Instance, plan: &Plan, settings: &Settings) -> Plan {
         let finished = descend(
             &mut st,
             &near,
+            &visit,
             settings.max_passes,
             &out_of_time,
             &mut focus,
@@ -196,12 +208,13 @@ pub fn improve(inst: &Instance, plan: &Plan, settings: &Settings) -> Plan {
     out
 }
 
-/// First-improvement passes over the sites of the routes in `focus` until none improves
-/// (returns `true`), `passes` passes are done (`true`) or time is out (`false`); routes that a
-/// move changes join the focus.
+/// First-improvement passes over the sites of the routes in `focus`, in the order of `visit`
+/// (every site once), until none improves (returns `true`), `passes` passes are done (`true`)
+/// or time is out (`false`); routes that a move changes join the focus.
 fn descend(
     st: &mut State,
     near: &[Vec<usize>],
+    visit: &[usize],
     passes: usize,
     out_of_time: &dyn Fn() -> bool,
     focus: &mut [bool],
@@ -218,7 +231,11 @@ fn descend(
         let crossing: Vec<bool> = (0..st.routes.len())
             .map(|r| st.occ.crossings_of(r) > 0)
             .collect();
-        let mut order: Vec<usize> = (1..=n).filter(|&u| at[u].0 != usize::MAX).collect();
+        let mut order: Vec<usize> = visit
+            .iter()
+            .copied()
+            .filter(|&u| at[u].0 != usize::MAX)
+            .collect();
         order.sort_by_key(|&u| !crossing[at[u].0]);
         for u in order {
             if at[u].0 == usize::MAX || !focus[at[u].0] {

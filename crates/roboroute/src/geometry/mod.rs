@@ -1,15 +1,18 @@
 //! Plane geometry for plans: polar angles around the depot (the sweep) and crossings between the
-//! routes of different robots (the seed paper's non-intersecting routes).
+//! routes of different robots (the seed paper's non-intersecting routes), and the order of sites
+//! along a Hilbert curve (`hilbert`) in which the search numbers a large instance's sites.
 
 mod cells;
 mod cone;
 mod crossing;
 mod fan;
+mod hilbert;
 mod near;
 
 pub(crate) use cone::{Cone, SLACK as CONE_SLACK};
 pub use crossing::{count_crossings, crosses, for_each_crossing, segments_cross};
 pub use fan::fanned_apart;
+pub use hilbert::hilbert_order;
 pub(crate) use near::neighbours;
 
 use crate::model::Point;

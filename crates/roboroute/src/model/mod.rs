@@ -151,22 +151,27 @@ impl Instance {
             return self.clone();
         }
         let mut gone = vec![false; self.nodes.len()];
-        let mut excluded = self.excluded.clone();
-        for (i, reason) in drop {
-            gone[*i] = true;
-            excluded.push(Excluded {
-                id: self.nodes[*i].id.clone(),
-                reason: reason.clone(),
-            });
-        }
+        drop.iter().for_each(|(i, _)| gone[*i] = true);
         let keep: Vec<usize> = (0..self.nodes.len()).filter(|&i| !gone[i]).collect();
+        self.subset(&keep, drop)
+    }
+
+    /// A copy of the instance with the nodes `keep` only, in that order (`keep[0]` becomes the
+    /// depot, so it should be 0): node `k` of the copy is node `keep[k]` of this one. The sites
+    /// of `drop` move to `excluded` with the given reasons.
+    pub fn subset(&self, keep: &[usize], drop: &[(usize, Reason)]) -> Instance {
+        let mut excluded = self.excluded.clone();
+        excluded.extend(drop.iter().map(|(i, reason)| Excluded {
+            id: self.nodes[*i].id.clone(),
+            reason: reason.clone(),
+        }));
         Instance {
             name: self.name.clone(),
             nodes: keep.iter().map(|&i| self.nodes[i].clone()).collect(),
             fleet: self.fleet.clone(),
-            dist: self.dist.subset(&keep),
+            dist: self.dist.subset(keep),
             excluded,
-            network: self.network.as_ref().map(|e| e.subset(&keep)),
+            network: self.network.as_ref().map(|e| e.subset(keep)),
         }
     }
 
