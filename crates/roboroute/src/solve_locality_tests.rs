@@ -60,3 +60,22 @@ fn the_plan_of_a_renumbered_instance_is_told_in_the_input_numbering() {
         report.total_distance
     );
 }
+
+#[test]
+fn a_plan_to_start_from_is_read_in_the_input_numbering() {
+    let Some(inst) = x701() else { return };
+    let Some(dir) = crate::testdata::cvrplib_or_skip() else {
+        return;
+    };
+    let sol = crate::formats::read_plan(&dir.join("X/Solutions/X-n701-k44.sol")).unwrap();
+    let best_known = crate::formats::to_plan(&inst, &sol).unwrap();
+    assert_eq!(Report::new(&inst, &best_known).total_distance, 81923.0);
+    // The search never returns a plan worse than the one it is given: read in the wrong
+    // numbering, that plan would cost several times as much.
+    let mut o = Options::method(Method::Best);
+    o.iterations = Some(1);
+    o.crossings = Crossings::Allow;
+    o.initial = Some(best_known);
+    let plan = solve(&inst, &o).unwrap();
+    assert!(Report::new(&inst, &plan).total_distance <= 81923.0);
+}
