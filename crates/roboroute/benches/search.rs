@@ -2,13 +2,13 @@
 //! optimum on X-n101-k25 and X-n1001-k43 (granular neighbourhoods, SWAP*), and the rate of
 //! evaluated moves, printed once per instance; one local search under the crossing guard from a
 //! crossing-free start on X-n401-k29 and X-n1001-k43. X-n1001-k43 is measured twice: numbered
-//! as CVRPLIB gives it, and along a Hilbert curve (`geometry::hilbert_order`), as `solve`
+//! as CVRPLIB gives it, and along a Hilbert curve (`solve::locality_order`), as `solve`
 //! numbers the sites of instances that large. Run with `cargo bench -p roboroute --bench search`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use roboroute::formats::{self, Overrides};
-use roboroute::geometry::hilbert_order;
 use roboroute::search::LocalSearchBench;
+use roboroute::solve::locality_order;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -34,13 +34,8 @@ fn prepare(lib: &Path, name: &str) -> LocalSearchBench {
     let path = lib.join("X/Instances").join(format!("{file}.vrp"));
     let mut inst = formats::load(&path, &Overrides::default()).expect("instance");
     if curve {
-        let pos: Vec<_> = inst.nodes[1..]
-            .iter()
-            .map(|n| n.pos.expect("position"))
-            .collect();
-        let order: Vec<usize> = std::iter::once(0)
-            .chain(hilbert_order(&pos).into_iter().map(|k| k + 1))
-            .collect();
+        let mut order: Vec<usize> = (0..inst.nodes.len()).collect();
+        locality_order(&inst, &mut order);
         inst = inst.subset(&order, &[]);
     }
     LocalSearchBench::new(&inst)

@@ -281,7 +281,7 @@ fn screen(inst: &Instance) -> Vec<(usize, Reason)> {
 /// through their positions, from `LOCALITY_MIN` sites: the search then reads a route's sites,
 /// which lie near one another, from nearby memory (rows of its distance matrix, its nodes).
 /// Elsewhere, and on instances without positions, `keep` stays as it is.
-fn locality_order(inst: &Instance, keep: &mut Vec<usize>) {
+pub fn locality_order(inst: &Instance, keep: &mut Vec<usize>) {
     if keep.len() <= LOCALITY_MIN + 1 {
         return;
     }
