@@ -3,7 +3,6 @@
 
 use crate::conflicts;
 use crate::construct;
-use crate::geometry::hilbert_order;
 use crate::model::{Instance, Reason};
 use crate::plan::Plan;
 use crate::search;
@@ -17,6 +16,12 @@ pub use search::{Crossings, Objective, Status};
 mod net;
 use net::{constructions, safety_net};
 
+#[path = "solve_locality.rs"]
+mod locality;
+#[cfg(test)]
+use locality::LOCALITY_MIN;
+pub use locality::locality_order;
+
 /// Share of the time limit that the conflict phase gets after the search on a network under
 /// `Crossings::Avoid` (the search gets the rest).
 pub const CONFLICT_SHARE: f64 = 0.4;
@@ -25,14 +30,6 @@ pub const CONFLICT_SHARE: f64 = 0.4;
 /// constructions, before the search: the sweep's trials end there, and the paper's method is
 /// left out once it has passed.
 const NET_SHARE: f64 = 0.25;
-
-/// Number of sites beyond which `--method best` numbers the sites along a Hilbert curve
-/// (`locality_order`). `solve NAME --iterations 20000 --seed 1 --crossings allow`, one thread,
-/// beside the search in the input's numbering (CPU time): X-n701-k44 51.3 s against 64.7 s,
-/// X-n1001-k43 86.8 s against 101.3 s, the costs level (82450 and 82527, 73146 and 72985);
-/// X-n502-k39, renumbered by hand, 27.3 s against 27.4 s. The 3000-site warehouse mission of
-/// `docs/performance.md` (`--iterations 3000`): 180 s against 281 s, 17172 against 17292.
-const LOCALITY_MIN: usize = 600;
 
 /// A planning method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -275,26 +272,6 @@ fn screen(inst: &Instance) -> Vec<(usize, Reason)> {
         out.push((i, Reason::NoRobotCanServe(why)));
     }
     out
-}
-
-/// Puts the sites of `keep` (node indices, the depot first) in the order of a Hilbert curve
-/// through their positions, from `LOCALITY_MIN` sites: the search then reads a route's sites,
-/// which lie near one another, from nearby memory (rows of its distance matrix, its nodes).
-/// Elsewhere, and on instances without positions, `keep` stays as it is.
-pub fn locality_order(inst: &Instance, keep: &mut Vec<usize>) {
-    if keep.len() <= LOCALITY_MIN + 1 {
-        return;
-    }
-    let Some(pos) = keep[1..]
-        .iter()
-        .map(|&i| inst.nodes[i].pos)
-        .collect::<Option<Vec<_>>>()
-    else {
-        return;
-    };
-    let sites: Vec<usize> = hilbert_order(&pos).iter().map(|&k| keep[1 + k]).collect();
-    keep.truncate(1);
-    keep.extend(sites);
 }
 
 /// `plan` (on the full instance) restricted to the kept nodes, re-indexed.
