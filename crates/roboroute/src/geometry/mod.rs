@@ -1,17 +1,20 @@
 //! Plane geometry for plans: polar angles around the depot (the sweep) and crossings between the
 //! routes of different robots (the seed paper's non-intersecting routes), and the order of sites
-//! along a Hilbert curve (`hilbert`) in which the search numbers a large instance's sites.
+//! along a Hilbert curve (`hilbert`) in which the search numbers a large instance's sites, and
+//! points for nodes known by their distances alone (`fastmap`).
 
 mod cells;
 mod cone;
 mod crossing;
 mod fan;
+mod fastmap;
 mod hilbert;
 mod near;
 
 pub(crate) use cone::{Cone, SLACK as CONE_SLACK};
 pub use crossing::{count_crossings, crosses, for_each_crossing, segments_cross};
 pub use fan::fanned_apart;
+pub use fastmap::fastmap;
 pub use hilbert::hilbert_order;
 pub(crate) use near::neighbours;
 

@@ -1,6 +1,7 @@
 //! The search's view of an instance: fixed-point integer distances, task energies, the robots
 //! behind the route slots, granular neighbour lists (Toth and Vigo's granular search, as in
-//! HGS-CVRP: each site's `k` nearest sites) and polar angles for SWAP*'s sector test.
+//! HGS-CVRP: each site's `k` nearest sites) and polar angles for SWAP*'s sector test (of the
+//! positions, or without them of a FastMap picture of the distances).
 //!
 //! Distances are integers in the hot loop: rounded (TSPLIB) distances as they are, exact or
 //! fractional ones scaled to fixed point by a power of ten. A dense matrix is built when the
@@ -136,8 +137,8 @@ pub(crate) struct Data {
     pub task: Vec<f64>,
     /// For each node, its nearest sites (granular neighbourhood; empty for the depot).
     pub near: Vec<Vec<u32>>,
-    /// Polar angle of each node around the depot in `[0, 65536)`, when positions exist.
-    pub angle: Option<Vec<i32>>,
+    /// Polar angle of each node around the depot in `[0, 65536)` (see `polar_angles`).
+    pub angle: Vec<i32>,
     pub symmetric: bool,
     pub slots: Vec<Slot>,
     /// Whether slots are copies of one robot (the fleet is unlimited).
@@ -193,16 +194,7 @@ impl Data {
             }
         };
         let task: Vec<f64> = (0..nodes).map(|i| inst.task(i)).collect();
-        let angle = inst.has_positions().then(|| {
-            let o = inst.nodes[0].pos.unwrap_or(Point::new(0.0, 0.0));
-            (0..nodes)
-                .map(|i| {
-                    let p = inst.nodes[i].pos.unwrap_or(o);
-                    let a = crate::geometry::polar_angle(o, p);
-                    ((a / std::f64::consts::TAU * 65536.0) as i32).clamp(0, 65535)
-                })
-                .collect()
-        });
+        let angle = polar_angles(inst);
         let near = neighbours(&dist, inst, nodes, k);
         let big_dist = (1..nodes)
             .map(|i| dist.get(0, i).max(dist.get(i, 0)))
@@ -320,6 +312,27 @@ impl Data {
         let b = self.big_dist as f64;
         (b / unit, b)
     }
+}
+
+/// Polar angle of each node around the depot in `[0, 65536)`: of its position, or where the
+/// instance gives none, of its point in a FastMap picture of the distances (averaged both ways),
+/// so that SWAP* pairs routes by their sectors on explicit instances too. Without it they had no
+/// SWAP*: `bench DIR --time-limit 30 --crossings allow` on explicit copies of X-n101-k25 to
+/// X-n401-k29 gave 0.476% and 0.287% above the best-known costs (seeds 1, 2), with these
+/// angles 0.276% and 0.139%, from coordinates 0.221% (seed 1; `docs/performance.md`).
+fn polar_angles(inst: &Instance) -> Vec<i32> {
+    let n = inst.nodes.len();
+    let pos: Vec<Point> = if inst.has_positions() {
+        inst.nodes.iter().filter_map(|v| v.pos).collect()
+    } else {
+        crate::geometry::fastmap(n, |i, j| 0.5 * (inst.d(i, j) + inst.d(j, i)))
+    };
+    pos.iter()
+        .map(|&p| {
+            let a = crate::geometry::polar_angle(pos[0], p);
+            ((a / std::f64::consts::TAU * 65536.0) as i32).clamp(0, 65535)
+        })
+        .collect()
 }
 
 /// The `k` nearest sites of every site (by the shorter direction), from a grid over the

@@ -131,3 +131,28 @@ fn scales_keep_fixed_point_distances_inside_the_range() {
         }
     }
 }
+
+#[test]
+fn without_positions_the_angles_come_from_the_distances() {
+    // Sites about a depot at (50, 50); the same instance as a matrix without positions.
+    let pts: Vec<(f64, f64, f64)> = (0..60)
+        .map(|i| ((i * 7919 % 1009) as f64, (i * 104729 % 1013) as f64, 1.0))
+        .collect();
+    let robot = Robot::new(Id::Num(1), 1e9, 0.0);
+    let inst = crate::search::tests::instance(&pts, vec![robot], true, Convention::Exact);
+    let n = inst.nodes.len();
+    let mut bare = inst.clone();
+    bare.dist = Distances::Matrix {
+        n,
+        d: (0..n * n).map(|k| inst.d(k / n, k % n)).collect(),
+    };
+    bare.nodes.iter_mut().for_each(|v| v.pos = None);
+    let (given, found) = (Data::new(&inst, 1, 0).angle, Data::new(&bare, 1, 0).angle);
+    // The picture is the plane's turned, and maybe mirrored: the turn from site 1 to each site
+    // is the same, or the same the other way, up to the angles' rounding (65536 to a turn).
+    let turn = |a: &[i32], i: usize| (a[i] - a[1]).rem_euclid(65536);
+    let close = |x: i32, y: i32| (x - y).rem_euclid(65536).min((y - x).rem_euclid(65536)) <= 2;
+    let same = (2..n).all(|i| close(turn(&found, i), turn(&given, i)));
+    let mirrored = (2..n).all(|i| close(turn(&found, i), (65536 - turn(&given, i)) % 65536));
+    assert!(same || mirrored, "{given:?}\n{found:?}");
+}

@@ -144,23 +144,23 @@ impl Run<'_, '_, '_> {
             if self.clock.done() {
                 return;
             }
-            match &self.data.angle {
-                Some(angle) if n >= 300 => {
-                    let w = self.rng.below(1000) as f64 / 1000.0 * 65536.0 / routes_guess;
-                    let rot = self.rng.below(65536) as f64;
-                    let mut keys: Vec<(f64, u32)> = (1..=n as u32)
-                        .map(|s| {
-                            let jitter = (self.rng.below(2001) as f64 / 1000.0 - 1.0) * w;
-                            (
-                                (angle[s as usize] as f64 + rot + jitter).rem_euclid(65536.0),
-                                s,
-                            )
-                        })
-                        .collect();
-                    keys.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-                    tour = keys.into_iter().map(|k| k.1).collect();
-                }
-                _ => self.rng.shuffle(&mut tour),
+            if n >= 300 {
+                let angle = &self.data.angle;
+                let w = self.rng.below(1000) as f64 / 1000.0 * 65536.0 / routes_guess;
+                let rot = self.rng.below(65536) as f64;
+                let mut keys: Vec<(f64, u32)> = (1..=n as u32)
+                    .map(|s| {
+                        let jitter = (self.rng.below(2001) as f64 / 1000.0 - 1.0) * w;
+                        (
+                            (angle[s as usize] as f64 + rot + jitter).rem_euclid(65536.0),
+                            s,
+                        )
+                    })
+                    .collect();
+                keys.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                tour = keys.into_iter().map(|k| k.1).collect();
+            } else {
+                self.rng.shuffle(&mut tour);
             }
             let routes = split(self.data, &self.pen, &tour, self.data.slots.len());
             self.educate(&routes, sink);

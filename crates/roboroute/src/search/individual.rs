@@ -136,22 +136,15 @@ impl Indiv {
     }
 }
 
-/// Polar angle (x 1000, as an integer for a total order) of a route's barycentre, or its first
-/// site's index when the instance has no positions.
+/// Polar angle (x 10^6, as an integer for a total order) of a route's barycentre.
 fn barycentre_angle(data: &Data, r: &[u32]) -> i64 {
-    match &data.angle {
-        Some(a) => {
-            let (mut sx, mut sy) = (0.0, 0.0);
-            for &s in r {
-                let t = a[s as usize] as f64 / 65536.0 * std::f64::consts::TAU;
-                sx += t.cos();
-                sy += t.sin();
-            }
-            let t = sy.atan2(sx);
-            (t * 1e6) as i64
-        }
-        None => r[0] as i64,
+    let (mut sx, mut sy) = (0.0, 0.0);
+    for &s in r {
+        let t = data.angle[s as usize] as f64 / 65536.0 * std::f64::consts::TAU;
+        sx += t.cos();
+        sy += t.sin();
     }
+    (sy.atan2(sx) * 1e6) as i64
 }
 
 #[cfg(test)]

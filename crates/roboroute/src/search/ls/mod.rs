@@ -58,7 +58,6 @@ pub(crate) struct Ls<'a> {
     pub ba: Vec<u32>,
     pub bb: Vec<u32>,
     pub bc: Vec<u32>,
-    pub swap_star: bool,
     /// Largest three route objectives (objective, route), for the makespan objective.
     top: [(f64, u32); 3],
     /// SWAP*'s three best insertion positions of each site into the other route.
@@ -118,7 +117,6 @@ impl<'a> Ls<'a> {
             ba: Vec::with_capacity(n),
             bb: Vec::with_capacity(n),
             bc: Vec::with_capacity(n),
-            swap_star: d.angle.is_some(),
             top: [(0.0, u32::MAX); 3],
             ins: vec![[(0, 0); 3]; n],
             cache: if r * n <= CACHE_MAX {
@@ -258,15 +256,14 @@ impl<'a> Ls<'a> {
             nd.cum_task = task;
             nd.cum_rev = rev;
             self.nodes[prev as usize].next = s;
-            if let Some(ang) = &self.d.angle {
-                if i == 0 {
-                    sector = Sector {
-                        start: ang[b],
-                        end: ang[b],
-                    };
-                } else {
-                    sector.extend(ang[b]);
-                }
+            let ang = self.d.angle[b];
+            if i == 0 {
+                sector = Sector {
+                    start: ang,
+                    end: ang,
+                };
+            } else {
+                sector.extend(ang);
             }
             prev = s;
         }

@@ -159,19 +159,17 @@ impl Ls<'_> {
                     self.empty_moves(&rm, depot);
                 }
             }
-            if self.swap_star {
-                for ri in 0..self.route_order.len() {
-                    if ri.is_multiple_of(16) && stop() {
-                        return;
-                    }
-                    let a = self.route_order[ri] as usize;
-                    let last = self.routes[a].tested_swapstar;
-                    self.routes[a].tested_swapstar = self.moves;
-                    if self.swap_star_pairs(a, last, loop_id == 0, stop) {
-                        // Stopped among `a`'s pairs: `a` is not tested since `last`.
-                        self.routes[a].tested_swapstar = last;
-                        return;
-                    }
+            for ri in 0..self.route_order.len() {
+                if ri.is_multiple_of(16) && stop() {
+                    return;
+                }
+                let a = self.route_order[ri] as usize;
+                let last = self.routes[a].tested_swapstar;
+                self.routes[a].tested_swapstar = self.moves;
+                if self.swap_star_pairs(a, last, loop_id == 0, stop) {
+                    // Stopped among `a`'s pairs: `a` is not tested since `last`.
+                    self.routes[a].tested_swapstar = last;
+                    return;
                 }
             }
             debug_assert!(
