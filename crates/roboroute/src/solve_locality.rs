@@ -19,6 +19,30 @@ pub(super) const LOCALITY_MIN: usize = 600;
 /// another come near one another, from `LOCALITY_MIN` sites: along a Hilbert curve through
 /// their positions, or where a site has no position, along `nearest_chain`. Up to
 /// `LOCALITY_MIN` sites `keep` stays as it is.
+///
+/// ```
+/// use roboroute::model::{Distances, Fleet, Id, Instance, Node, Robot};
+/// use roboroute::solve::locality_order;
+///
+/// // 800 sites on a line, listed out of order, known by their distances alone; the depot at 0.
+/// let n = 801;
+/// let x: Vec<f64> = (0..n).map(|i| (i * 337 % n) as f64).collect();
+/// let inst = Instance {
+///     name: "line".into(),
+///     nodes: (0..n)
+///         .map(|i| Node { id: Id::Num(i as u64), pos: None, task_energy: 1.0 })
+///         .collect(),
+///     fleet: Fleet::unlimited(Robot::new(Id::Num(1), 10.0, 0.0)),
+///     dist: Distances::Matrix { n, d: (0..n * n).map(|k| (x[k / n] - x[k % n]).abs()).collect() },
+///     excluded: Vec::new(),
+///     network: None,
+/// };
+/// let mut keep: Vec<usize> = (0..n).collect();
+/// locality_order(&inst, &mut keep);
+/// // The chain walks the line from the depot: the sites in the order of their places.
+/// assert_eq!(keep[0], 0);
+/// assert!(keep.windows(2).all(|w| x[w[0]] < x[w[1]]));
+/// ```
 pub fn locality_order(inst: &Instance, keep: &mut Vec<usize>) {
     if keep.len() <= LOCALITY_MIN + 1 {
         return;
