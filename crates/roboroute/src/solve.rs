@@ -50,6 +50,20 @@ pub enum Method {
     Exact,
 }
 
+impl Method {
+    /// The method's name as `--method` spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Paper => "paper",
+            Method::Sweep => "sweep",
+            Method::Savings => "savings",
+            Method::Nested => "nested",
+            Method::Best => "best",
+            Method::Exact => "exact",
+        }
+    }
+}
+
 /// What to plan and how.
 #[derive(Clone, Debug)]
 pub struct Options {
@@ -107,8 +121,9 @@ pub fn solve_observed(
         && !inst.has_positions()
     {
         return Err(crate::Error::Invalid(format!(
-            "method {:?} sweeps around the depot and needs site coordinates; {} has none (use savings or best)",
-            opts.method, inst.name
+            "method {} sweeps around the depot and needs site coordinates; {} has none (use savings or best)",
+            opts.method.name(),
+            inst.name
         )));
     }
     let dropped = screen(inst);
@@ -382,6 +397,29 @@ mod tests {
                 o.crossings = Crossings::Allow;
                 assert!(!solve(&inst, &o).unwrap().routes.is_empty());
             }
+        }
+    }
+
+    #[test]
+    fn sweeping_methods_refuse_an_instance_without_positions_by_their_names() {
+        let text = "NAME : M-n3\nTYPE : CVRP\nDIMENSION : 3\nEDGE_WEIGHT_TYPE : EXPLICIT\n\
+                    EDGE_WEIGHT_FORMAT : FULL_MATRIX\nCAPACITY : 2\nEDGE_WEIGHT_SECTION\n\
+                    0 1 2\n1 0 1\n2 1 0\nDEMAND_SECTION\n1 0\n2 1\n3 1\n\
+                    DEPOT_SECTION\n1\n-1\nEOF\n";
+        let inst = load_text(text, "m.vrp", None, &Overrides::default()).unwrap();
+        for (method, name) in [
+            (Method::Paper, "paper"),
+            (Method::Sweep, "sweep"),
+            (Method::Nested, "nested"),
+        ] {
+            let err = solve(&inst, &Options::method(method))
+                .unwrap_err()
+                .to_string();
+            assert!(err.contains(&format!("method {name} sweeps")), "{err}");
+        }
+        for method in [Method::Savings, Method::Best, Method::Exact] {
+            let plan = solve(&inst, &Options::method(method)).unwrap();
+            assert_eq!(plan.routes.len(), 1, "{method:?}");
         }
     }
 }
