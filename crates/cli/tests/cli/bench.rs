@@ -24,7 +24,7 @@ fn bench_skips_what_the_method_cannot_plan_and_goes_on() {
         "{text}{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    assert!(text.contains("M-n3.vrp: skipped: method Sweep"), "{text}");
+    assert!(text.contains("M-n3.vrp: skipped: method sweep"), "{text}");
     assert!(
         text.contains("over 1 instances; 1 plans valid; 1 skipped"),
         "{text}"
