@@ -40,14 +40,7 @@ impl MethodArg {
     }
 
     pub fn name(self) -> &'static str {
-        match self {
-            MethodArg::Paper => "paper",
-            MethodArg::Sweep => "sweep",
-            MethodArg::Savings => "savings",
-            MethodArg::Nested => "nested",
-            MethodArg::Best => "best",
-            MethodArg::Exact => "exact",
-        }
+        self.method().name()
     }
 }
 

@@ -71,10 +71,11 @@ fn nearest_chain(inst: &Instance, keep: &[usize]) -> Vec<usize> {
     let mut at = keep[0];
     while !left.is_empty() {
         let near = |j: usize| inst.d(at, j) + inst.d(j, at);
-        let mut best = 0;
-        for k in 1..left.len() {
-            if near(left[k]) < near(left[best]) {
-                best = k;
+        let (mut best, mut best_near) = (0, near(left[0]));
+        for (k, &j) in left.iter().enumerate().skip(1) {
+            let d = near(j);
+            if d < best_near {
+                (best, best_near) = (k, d);
             }
         }
         // `remove`, not `swap_remove`, keeps the sites left in their order, for the ties.

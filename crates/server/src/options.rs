@@ -25,14 +25,7 @@ pub enum MethodName {
 impl MethodName {
     /// The name written in the plan.
     pub fn name(self) -> &'static str {
-        match self {
-            MethodName::Paper => "paper",
-            MethodName::Sweep => "sweep",
-            MethodName::Savings => "savings",
-            MethodName::Nested => "nested",
-            MethodName::Best => "best",
-            MethodName::Exact => "exact",
-        }
+        self.method().name()
     }
 
     fn method(self) -> Method {
