@@ -2,7 +2,7 @@
 //! random small instances with random limits and fleets), the local search's predicted cost
 //! changes equal the recomputed ones (the `debug_assert` in `Ls::commit`, active in tests),
 //! and determinism under an iteration limit. Golden costs on CVRPLIB instances are in `golden`,
-//! the starting plan's tests in `start`.
+//! the starting plan's tests in `start`, instances given by a distance matrix alone in `matrix`.
 
 use super::*;
 use crate::model::{Convention, Distances, Fleet, Id, Node, Point, Robot};
@@ -429,4 +429,5 @@ fn a_fixed_fleet_too_small_leaves_sites_unassigned() {
 
 mod golden;
 mod large;
+mod matrix;
 mod start;
