@@ -36,10 +36,10 @@ const PIVOT_ROUNDS: usize = 5;
 /// }
 /// ```
 pub fn fastmap(n: usize, dist: impl Fn(usize, usize) -> f64) -> Vec<Point> {
-    let mut xy = vec![[0.0f64; 2]; n];
     if n < 2 {
         return vec![Point::new(0.0, 0.0); n];
     }
+    let mut xy = vec![[0.0f64; 2]; n];
     let mut big = 0.0f64;
     for j in 1..n {
         for v in [dist(0, j), dist(j, 0)] {

@@ -5,7 +5,6 @@
 //! both objectives, and the same seed and iteration limit give the same plan.
 
 use super::*;
-use crate::model::{Distances, Fleet, Id, Node, Robot};
 
 /// A matrix-only instance: the plane distances between the depot (50, 50) and the sites `pts`
 /// (x, y, task energy), each arc `k` lengthened by `surcharge[k % len]` of itself (one-way).
@@ -40,13 +39,6 @@ fn matrix_instance(pts: &[(f64, f64, f64)], surcharge: &[f64], fleet: Fleet) -> 
     }
 }
 
-/// The longest round trip from the depot to one site.
-fn longest_trip(inst: &Instance) -> f64 {
-    (1..inst.nodes.len())
-        .map(|i| inst.d(0, i) + inst.d(i, 0))
-        .fold(0.0, f64::max)
-}
-
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(24))]
 
@@ -62,20 +54,21 @@ proptest! {
         makespan in any::<bool>(),
         seed in 0..1000u64,
     ) {
+        let mut inst = matrix_instance(&pts, &surcharge, Fleet::unlimited(Robot::new(Id::Num(1), 1.0, 0.0)));
         // Every robot can serve any one site alone, so no site is screened out.
-        let probe = matrix_instance(&pts, &surcharge, Fleet::unlimited(Robot::new(Id::Num(1), 1.0, 0.0)));
-        let trip = longest_trip(&probe);
+        let trip = (1..inst.nodes.len())
+            .map(|i| inst.d(0, i) + inst.d(i, 0))
+            .fold(0.0, f64::max);
         let robot = |k: u64| {
             let mut r = Robot::new(Id::Num(k), cap + alpha * trip, alpha);
             r.max_sites = max_sites;
             r.max_distance = Some(trip.max(1.0) * 3.0);
             r
         };
-        let fleet = match fixed {
+        inst.fleet = match fixed {
             Some(m) => Fleet::fixed((1..=m as u64).map(robot).collect()),
             None => Fleet::unlimited(robot(1)),
         };
-        let inst = matrix_instance(&pts, &surcharge, fleet);
         prop_assert!(!inst.has_positions());
         let cr = if avoid { Crossings::Avoid } else { Crossings::Allow };
         let ob = if makespan { Objective::Makespan } else { Objective::Energy };
